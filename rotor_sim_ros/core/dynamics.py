@@ -1,0 +1,251 @@
+"""Right-hand side of the system equations of motion, eq (23), as one compiled kernel.
+
+State ``y = [u, u̇]`` with ``u = [q, (δ, γ) per pad, (x_sd, y_sd) per damper]``.  ``q`` are the
+structural coordinates of the linear rotor: its physical DOFs (``q = u_s``) or the coordinates
+of a reduced basis ``u_s = T q`` (:mod:`.reduction`); the kernel only sees the matrices
+
+    q̈ = −A_K q − (A_C + Ω A_G) q̇ + g a_g + B_j f_j + B_u f_u
+
+with ``A_K = M⁻¹K``, ``A_C = M⁻¹C``, ``A_G = M⁻¹G``, ``a_g`` the acceleration of a unit-gravity
+load, ``B_j`` the inputs of the support-node forces ``f_j`` (film bearings and linear bearings)
+and ``B_u`` of the unbalance forces.  ``T_j`` gives the support-node displacements ``T_j q``.
+
+Pads (eq (24)): ``I_pad δ̈ = M_p − c_rot δ̇ − k_rot δ`` and
+``M_pad γ̈ = F_p − c_piv γ̇ − k_piv γ``.  A housing in a damper:
+``m_h ẍ_sd = F_sfd + Σ_pads [(k_piv γ + c_piv γ̇) e_r + F_t e_t] − k_c x_sd − c_c ẋ_sd − m_h g ŷ``.
+Unbalance ``U`` at phase ``φ_k`` on a rotor turned by ``φ(t)``:
+``f_u = U (Ω² cos(φ + φ_k) + Ω̇ sin(φ + φ_k), Ω² sin(φ + φ_k) − Ω̇ cos(φ + φ_k))``.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+import numpy as np
+
+from ._jit import njit
+from .squeeze_film import N_DAMPER_RESULTS, damper_films
+from .tilting_pad import N_PAD_RESULTS, R_FP, R_FT, R_FX, R_FY, R_HMIN, R_MP, pad_films
+
+# pad dynamic parameters: columns of SystemArrays.pad_dyn
+PD_I, PD_M, PD_KROT, PD_CROT, PD_KPIV, PD_CPIV, PD_COS, PD_SIN = range(8)
+# damper dynamic parameters: columns of SystemArrays.damper_dyn
+DD_MASS, DD_K, DD_C, DD_SUPPORT = range(4)
+# speed control: ctrl[0:6] = (t0, phi0, omega0, accel, t_end, omega_end)
+C_T0, C_PHI0, C_OM0, C_ACC, C_TEND, C_OMEND = range(6)
+
+
+class SystemArrays(NamedTuple):
+    """Constant arrays of the assembled system (see module docstring)."""
+
+    n_q: int
+    AK: np.ndarray
+    AC: np.ndarray
+    AG: np.ndarray
+    ag: np.ndarray
+    Bj: np.ndarray
+    Tj: np.ndarray
+    Bu: np.ndarray
+    gravity: float
+    brg_support: np.ndarray      # support index of each tilting-pad bearing
+    brg_damper: np.ndarray       # damper index of each bearing, −1 if its housing is fixed
+    pad_dyn: np.ndarray          # (n_pads, 8)
+    damper_dyn: np.ndarray       # (n_dampers, 4)
+    lin_support: np.ndarray      # support index of each linear bearing
+    lin_kc: np.ndarray           # (n_lin, 8): kxx kxy kyx kyy cxx cxy cyx cyy
+    # pad-film kernel constants
+    pad_params: np.ndarray
+    pad_bearing: np.ndarray
+    pad_node_off: np.ndarray
+    pad_trig: np.ndarray
+    pad_weights: np.ndarray
+    # damper-film kernel constants
+    dmp_params: np.ndarray
+    dmp_node_off: np.ndarray
+    dmp_trig: np.ndarray
+    dmp_weights: np.ndarray
+
+
+class Workspace(NamedTuple):
+    """Scratch arrays reused by every evaluation (one set per integrator)."""
+
+    journal: np.ndarray
+    pads: np.ndarray
+    housing: np.ndarray
+    pad_res: np.ndarray
+    dmp_res: np.ndarray
+    pad_pressure: np.ndarray
+    dmp_pressure: np.ndarray
+    pad_work: np.ndarray
+    pad_fixed: np.ndarray
+    dmp_work: np.ndarray
+    dmp_fixed: np.ndarray
+    js: np.ndarray
+    jv: np.ndarray
+    fj: np.ndarray
+    fu: np.ndarray
+
+
+@njit
+def speed_at(t, ctrl):
+    """Rotor angle φ, speed Ω and acceleration Ω̇ at time ``t`` of a (possibly ramping) speed
+    segment ``ctrl``: from ``t0`` the speed ramps at ``accel`` until ``t_end``, then holds."""
+    dt = t - ctrl[C_T0]
+    tr = ctrl[C_TEND] - ctrl[C_T0]
+    if dt <= tr:
+        om = ctrl[C_OM0] + ctrl[C_ACC] * dt
+        phi = ctrl[C_PHI0] + ctrl[C_OM0] * dt + 0.5 * ctrl[C_ACC] * dt * dt
+        return phi, om, ctrl[C_ACC]
+    phi = ctrl[C_PHI0] + ctrl[C_OM0] * tr + 0.5 * ctrl[C_ACC] * tr * tr
+    return phi + ctrl[C_OMEND] * (dt - tr), ctrl[C_OMEND], 0.0
+
+
+@njit
+def rhs(t, y, dy, S, W, ctrl, unb):
+    """Evaluate ``dy = f(t, y)`` of eq (23); returns the smallest film thickness over all pads
+    and dampers as a fraction of its clearance (``≤ 0``: a film has closed).
+
+    ``ctrl`` is the speed segment (:func:`speed_at`); ``unb[k] = (U, φ_k)`` of each unbalance.
+    Film results stay in ``W.pad_res`` / ``W.dmp_res`` for the caller to record.
+    """
+    nq = S.n_q
+    n_pads = S.pad_dyn.shape[0]
+    n_dmp = S.damper_dyn.shape[0]
+    nu = nq + 2 * n_pads + 2 * n_dmp
+    phi, om, omd = speed_at(t, ctrl)
+    # support-node displacements and velocities
+    ns2 = S.Tj.shape[0]
+    for r in range(ns2):
+        a = 0.0
+        b = 0.0
+        for c in range(nq):
+            a += S.Tj[r, c] * y[c]
+            b += S.Tj[r, c] * y[nu + c]
+        W.js[r] = a
+        W.jv[r] = b
+        W.fj[r] = 0.0
+    h0 = nq + 2 * n_pads
+    # journal relative to its housing
+    for b in range(S.brg_support.shape[0]):
+        s = S.brg_support[b]
+        d = S.brg_damper[b]
+        hx = 0.0
+        hy = 0.0
+        hvx = 0.0
+        hvy = 0.0
+        if d >= 0:
+            hx = y[h0 + 2 * d]
+            hy = y[h0 + 2 * d + 1]
+            hvx = y[nu + h0 + 2 * d]
+            hvy = y[nu + h0 + 2 * d + 1]
+        W.journal[b, 0] = W.js[2 * s] - hx
+        W.journal[b, 1] = W.js[2 * s + 1] - hy
+        W.journal[b, 2] = W.jv[2 * s] - hvx
+        W.journal[b, 3] = W.jv[2 * s + 1] - hvy
+    for k in range(n_pads):
+        W.pads[k, 0] = y[nq + 2 * k]
+        W.pads[k, 1] = y[nq + 2 * k + 1]
+        W.pads[k, 2] = y[nu + nq + 2 * k]
+        W.pads[k, 3] = y[nu + nq + 2 * k + 1]
+    for d in range(n_dmp):
+        W.housing[d, 0] = y[h0 + 2 * d]
+        W.housing[d, 1] = y[h0 + 2 * d + 1]
+        W.housing[d, 2] = y[nu + h0 + 2 * d]
+        W.housing[d, 3] = y[nu + h0 + 2 * d + 1]
+    hmin = 1e300
+    if n_pads > 0:
+        pad_films(W.journal, W.pads, om, S.pad_params, S.pad_bearing, S.pad_node_off, S.pad_trig,
+                  S.pad_weights, W.pad_res, W.pad_pressure, W.pad_work, W.pad_fixed)
+        for k in range(n_pads):
+            rel = W.pad_res[k, R_HMIN] / S.pad_params[k, 1]
+            if rel < hmin:
+                hmin = rel
+    if n_dmp > 0:
+        damper_films(W.housing, S.dmp_params, S.dmp_node_off, S.dmp_trig, S.dmp_weights,
+                     W.dmp_res, W.dmp_pressure, W.dmp_work, W.dmp_fixed)
+        for d in range(n_dmp):
+            rel = W.dmp_res[d, 2] / S.dmp_params[d, 0]
+            if rel < hmin:
+                hmin = rel
+    # support forces: pad films on the journal, linear bearings
+    for k in range(n_pads):
+        s = S.brg_support[S.pad_bearing[k]]
+        W.fj[2 * s] += W.pad_res[k, R_FX]
+        W.fj[2 * s + 1] += W.pad_res[k, R_FY]
+    for i in range(S.lin_support.shape[0]):
+        s = S.lin_support[i]
+        x = W.js[2 * s]
+        yy = W.js[2 * s + 1]
+        vx = W.jv[2 * s]
+        vy = W.jv[2 * s + 1]
+        kc = S.lin_kc[i]
+        W.fj[2 * s] -= kc[0] * x + kc[1] * yy + kc[4] * vx + kc[5] * vy
+        W.fj[2 * s + 1] -= kc[2] * x + kc[3] * yy + kc[6] * vx + kc[7] * vy
+    om2 = om * om
+    for i in range(unb.shape[0]):
+        ang = phi + unb[i, 1]
+        ca = math.cos(ang)
+        sa = math.sin(ang)
+        W.fu[2 * i] = unb[i, 0] * (om2 * ca + omd * sa)
+        W.fu[2 * i + 1] = unb[i, 0] * (om2 * sa - omd * ca)
+    # structural coordinates
+    for r in range(nq):
+        dy[r] = y[nu + r]
+        acc = S.gravity * S.ag[r]
+        for c in range(nq):
+            acc -= S.AK[r, c] * y[c] + (S.AC[r, c] + om * S.AG[r, c]) * y[nu + c]
+        for c in range(ns2):
+            acc += S.Bj[r, c] * W.fj[c]
+        for c in range(2 * unb.shape[0]):
+            acc += S.Bu[r, c] * W.fu[c]
+        dy[nu + r] = acc
+    # pads
+    for k in range(n_pads):
+        pd = S.pad_dyn[k]
+        i = nq + 2 * k
+        dy[i] = y[nu + i]
+        dy[i + 1] = y[nu + i + 1]
+        dy[nu + i] = (W.pad_res[k, R_MP] - pd[PD_CROT] * y[nu + i] - pd[PD_KROT] * y[i]) \
+            / pd[PD_I]
+        dy[nu + i + 1] = (W.pad_res[k, R_FP] - pd[PD_CPIV] * y[nu + i + 1]
+                          - pd[PD_KPIV] * y[i + 1]) / pd[PD_M]
+    # housings
+    for d in range(n_dmp):
+        dd = S.damper_dyn[d]
+        i = h0 + 2 * d
+        dy[i] = y[nu + i]
+        dy[i + 1] = y[nu + i + 1]
+        fx = W.dmp_res[d, 0] - dd[DD_K] * y[i] - dd[DD_C] * y[nu + i]
+        fy = W.dmp_res[d, 1] - dd[DD_K] * y[i + 1] - dd[DD_C] * y[nu + i + 1] \
+            - dd[DD_MASS] * S.gravity
+        for k in range(n_pads):
+            if S.brg_damper[S.pad_bearing[k]] != d:
+                continue
+            pd = S.pad_dyn[k]
+            j = nq + 2 * k
+            fr = pd[PD_KPIV] * y[j + 1] + pd[PD_CPIV] * y[nu + j + 1]
+            ft = W.pad_res[k, R_FT]
+            fx += fr * pd[PD_COS] - ft * pd[PD_SIN]
+            fy += fr * pd[PD_SIN] + ft * pd[PD_COS]
+        dy[nu + i] = fx / dd[DD_MASS]
+        dy[nu + i + 1] = fy / dd[DD_MASS]
+    return hmin
+
+
+def make_workspace(S: SystemArrays, n_unbalance: int) -> Workspace:
+    """Allocate the scratch arrays for system ``S``."""
+    n_pads = S.pad_dyn.shape[0]
+    n_dmp = S.damper_dyn.shape[0]
+    pad_nn = int(np.max(np.diff(S.pad_node_off))) if n_pads else 1
+    dmp_nn = int(np.max(np.diff(S.dmp_node_off))) if n_dmp else 1
+    return Workspace(
+        journal=np.zeros((S.brg_support.shape[0], 4)), pads=np.zeros((n_pads, 4)),
+        housing=np.zeros((n_dmp, 4)), pad_res=np.zeros((n_pads, N_PAD_RESULTS)),
+        dmp_res=np.zeros((n_dmp, N_DAMPER_RESULTS)),
+        pad_pressure=np.zeros(max(int(S.pad_node_off[-1]), 1)),
+        dmp_pressure=np.zeros(max(int(S.dmp_node_off[-1]), 1)),
+        pad_work=np.zeros((17, pad_nn)), pad_fixed=np.zeros(pad_nn, dtype=np.bool_),
+        dmp_work=np.zeros((16, dmp_nn)), dmp_fixed=np.zeros(dmp_nn, dtype=np.bool_),
+        js=np.zeros(S.Tj.shape[0]), jv=np.zeros(S.Tj.shape[0]), fj=np.zeros(S.Tj.shape[0]),
+        fu=np.zeros(2 * n_unbalance))

@@ -1,0 +1,132 @@
+"""Static equilibrium of the rotor on its supports under gravity (the initial condition).
+
+The shaft is condensed onto the ``x, y`` DOFs of its support nodes (``s``):
+
+    K_c u_s = F_c + f_s(u_s, pads),   K_c = K_ss − K_so K_oo⁻¹ K_os,   F_c = F_s − K_so K_oo⁻¹ F_o
+
+and solved together with each pad's balance ``M_p = k_rot δ``, ``F_p = k_piv γ`` and, for a
+damper with a centering spring, the housing balance ``k_c x_sd = Σ pivot forces − m_h g ŷ``.
+A damper without a centering spring has no static load capacity (the squeeze film carries load
+only while the housing moves, eq (A4) with ``∂h/∂t = 0`` gives ``p = 0``): its housing is held
+at the damper centre for the equilibrium and released at ``t = 0``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.optimize
+
+from .dynamics import PD_COS, PD_KPIV, PD_KROT, PD_SIN
+from .system import RotorSystem
+
+
+@dataclass(frozen=True)
+class Equilibrium:
+    """A static equilibrium: physical shaft DOFs, pad ``(δ, γ)`` per pad, housing ``(x, y)`` per
+    damper, the full state vector and the final residual (N)."""
+
+    shaft: np.ndarray
+    pads: np.ndarray
+    housings: np.ndarray
+    state: np.ndarray
+    residual: float
+
+
+class EquilibriumError(RuntimeError):
+    """The static equilibrium could not be found."""
+
+
+def static_equilibrium(system: RotorSystem, speed: float | None = None,
+                       gravity: float | None = None, tol: float = 1e-9) -> Equilibrium:
+    """Solve the static equilibrium of ``system`` at ``speed`` (default: the model's)."""
+    model = system.model
+    om = model.speed if speed is None else speed
+    g = model.gravity if gravity is None else gravity
+    K = system.K
+    n = K.shape[0]
+    sdofs = np.array([4 * nd + c for nd in system.support_nodes for c in (0, 1)])
+    odofs = np.setdiff1d(np.arange(n), sdofs)
+    F = g * system.Fg
+    Koo = K[np.ix_(odofs, odofs)]
+    try:
+        KooiKos = np.linalg.solve(Koo, K[np.ix_(odofs, sdofs)])
+        KooiFo = np.linalg.solve(Koo, F[odofs])
+    except np.linalg.LinAlgError as exc:
+        raise EquilibriumError("the shaft is not held by its supports (need two or more support "
+                               "nodes to fix its rigid-body motion)") from exc
+    Kc = K[np.ix_(sdofs, sdofs)] - K[np.ix_(sdofs, odofs)] @ KooiKos
+    Fc = F[sdofs] - K[np.ix_(sdofs, odofs)] @ KooiFo
+    S = system.arrays
+    n_s = len(system.support_nodes)
+    n_p = system.n_pads
+    n_d = system.n_dampers
+    spring = [d for d in range(n_d) if S.damper_dyn[d, 1] > 0.0]
+    weight = max(abs(g) * model.rotor.mass, 1.0)
+    cp = S.pad_params[:, 1] if n_p else np.zeros(0)
+    radius = S.pad_params[:, 2] if n_p else np.zeros(0)
+    c_ref = float(cp.min()) if n_p else 1e-4
+    dmp_cd = S.dmp_params[:, 0] if n_d else np.zeros(0)
+    pk, dk = system.pad_kernel, system.damper_kernel
+
+    def unpack(z):
+        us = z[:2 * n_s] * c_ref
+        dl = z[2 * n_s:2 * n_s + n_p] * cp / radius
+        gm = z[2 * n_s + n_p:2 * n_s + 2 * n_p] * cp
+        hs = np.zeros((n_d, 2))
+        for i, d in enumerate(spring):
+            hs[d] = z[2 * n_s + 2 * n_p + 2 * i:2 * n_s + 2 * n_p + 2 * i + 2] * dmp_cd[d]
+        return us, dl, gm, hs
+
+    def residual(z):
+        us, dl, gm, hs = unpack(z)
+        f = np.zeros(2 * n_s)
+        r_pad = np.zeros(2 * n_p)
+        r_h = []
+        if n_p:
+            journal = np.zeros((len(S.brg_support), 4))
+            for b, s in enumerate(S.brg_support):
+                d = S.brg_damper[b]
+                journal[b, :2] = us[2 * s:2 * s + 2] - (hs[d] if d >= 0 else 0.0)
+            res = pk.evaluate(journal, np.column_stack([dl, gm, 0 * dl, 0 * gm]), om)
+            if np.any(res.h_min <= 0):
+                return np.full_like(z, 1e3)
+            for k in range(n_p):
+                s = S.brg_support[S.pad_bearing[k]]
+                f[2 * s] += res.fx[k]
+                f[2 * s + 1] += res.fy[k]
+            r_pad[:n_p] = (res.mp - S.pad_dyn[:, PD_KROT] * dl) / (weight * radius)
+            r_pad[n_p:] = (res.fp - S.pad_dyn[:, PD_KPIV] * gm) / weight
+            for d in spring:
+                fx, fy = 0.0, -S.damper_dyn[d, 0] * g
+                for k in range(n_p):
+                    if S.brg_damper[S.pad_bearing[k]] == d:
+                        fr = S.pad_dyn[k, PD_KPIV] * gm[k]
+                        fx += fr * S.pad_dyn[k, PD_COS] - res.ft[k] * S.pad_dyn[k, PD_SIN]
+                        fy += fr * S.pad_dyn[k, PD_SIN] + res.ft[k] * S.pad_dyn[k, PD_COS]
+                r_h += [(fx - S.damper_dyn[d, 1] * hs[d, 0]) / weight,
+                        (fy - S.damper_dyn[d, 1] * hs[d, 1]) / weight]
+        for i, s in enumerate(S.lin_support):
+            kc = S.lin_kc[i]
+            f[2 * s] -= kc[0] * us[2 * s] + kc[1] * us[2 * s + 1]
+            f[2 * s + 1] -= kc[2] * us[2 * s] + kc[3] * us[2 * s + 1]
+        r_s = (Kc @ us - Fc - f) / weight
+        return np.concatenate([r_s, r_pad, r_h])
+
+    z0 = np.zeros(2 * n_s + 2 * n_p + 2 * len(spring))
+    sol = scipy.optimize.root(residual, z0, method="hybr", tol=tol)
+    r = residual(sol.x)
+    if not sol.success and np.max(np.abs(r)) > 1e-8:
+        sol = scipy.optimize.root(residual, sol.x, method="lm", tol=tol)
+        r = residual(sol.x)
+    if np.max(np.abs(r)) > 1e-6:
+        raise EquilibriumError(f"static equilibrium did not converge: {sol.message} "
+                               f"(max residual {np.max(np.abs(r)) * weight:.3g} N)")
+    us, dl, gm, hs = unpack(sol.x)
+    shaft = np.zeros(n)
+    shaft[sdofs] = us
+    shaft[odofs] = KooiFo - KooiKos @ us
+    pads = np.column_stack([dl, gm])
+    state = system.state_from_physical(shaft, pads, hs)
+    return Equilibrium(shaft, pads, hs, state, float(np.max(np.abs(r)) * weight))

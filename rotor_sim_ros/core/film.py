@@ -1,0 +1,214 @@
+"""Finite-element solution of the reduced Reynolds equation, eq (5) and eq (A4).
+
+Both the tilting pad and the squeeze-film damper solve, on ``θ``, the ordinary differential
+equation obtained from eq (2) with the axial profile ``p = p_θ (1 − |z̄|ⁿ)`` of eq (4):
+
+    d/dθ (B1 h̄³/kx dp̃/dθ) − 3 (D/L)² h̄³/kz p̃ = B2 (½ ω ∂h̄/∂θ + ∂h̄/∂t)
+
+written with dimensional time so that the same kernel serves the pad (``ω`` = shaft speed) and
+the damper (``ω = 0``, eq (A4)).  ``p̃ = ω p̄`` is the pressure scaled by ``μ R² / C²``
+(``p = p̃ μ R² / C²``, with ``C = Cp`` on a pad and ``C = Cd`` in a damper), ``B1`` and ``B2``
+are those of eq (6).
+
+Discretisation: ``n_el`` linear elements of equal size ``Δθ``; element coefficients are the mean
+of the nodal values of ``h̄³/kx`` and ``h̄³/kz``; the leakage term and the load use the consistent
+(``Δθ/6 [2 1; 1 2]``) element matrices.  The weak form is
+
+    Σ_e ∫ B1 a p̃' w' + 3 (D/L)² c p̃ w dθ = −B2 ∫ (½ ω h̄' + ∂h̄/∂t) w dθ
+
+so a converging film (``h̄' < 0``) builds positive pressure.  A pad has ``p̃ = 0`` at its two
+edges (eq (3)); a damper is periodic, ``p̃(0) = p̃(2π)``, ``p̃'(0) = p̃'(2π)`` (eq (A2) as fixed by
+CONVENTIONS), which gives a cyclic tridiagonal system.
+
+Cavitation (``CAV_*``): the default is the Reynolds (Swift–Stieber) condition as the linear
+complementarity problem ``p̃ ≥ 0``, ``A p̃ − b ≥ 0``, ``p̃ᵀ(A p̃ − b) = 0``, solved exactly by a
+primal–dual active-set iteration (finite for the M-matrix ``A``); the Gümbel option solves the
+unconstrained problem and integrates the positive part only; ``CAV_NONE`` keeps the full film.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ._jit import njit
+
+CAV_REYNOLDS = 0
+CAV_GUMBEL = 1
+CAV_NONE = 2
+CAVITATION_MODELS = {"reynolds": CAV_REYNOLDS, "gumbel": CAV_GUMBEL, "none": CAV_NONE}
+
+MAX_ACTIVE_SET_ITERATIONS = 100
+
+
+def axial_factors(n: float) -> tuple[float, float, float]:
+    """``(B1, B2, ∫(1 − |z̄|ⁿ) dz / L)`` of eqs (4), (6): the weights of the axial profile."""
+    return (n + 4.0) / (n + 3.0), (n + 1.0) / n, n / (n + 1.0)
+
+
+@njit
+def assemble(h, dh, ht, omega, ikx, ikz, dth, b1, b2, axial, periodic, sub, dia, sup, rhs):
+    """Assemble the global tridiagonal system of the film on all ``nn`` nodes.
+
+    ``h, dh, ht``: ``h̄``, ``∂h̄/∂θ`` and ``∂h̄/∂t`` (1/s) at the nodes; ``ikx, ikz``: ``1/kx``,
+    ``1/kz`` at the nodes; ``axial = 3 (D/L)²``.  Row ``i`` reads
+    ``sub[i] p[i-1] + dia[i] p[i] + sup[i] p[i+1] = rhs[i]`` (indices cyclic when ``periodic``).
+    """
+    nn = h.shape[0]
+    n_el = nn if periodic else nn - 1
+    for i in range(nn):
+        sub[i] = 0.0
+        dia[i] = 0.0
+        sup[i] = 0.0
+        rhs[i] = 0.0
+    w6 = dth / 6.0
+    for e in range(n_el):
+        i = e
+        j = e + 1 if e + 1 < nn else 0
+        hi3 = h[i] * h[i] * h[i]
+        hj3 = h[j] * h[j] * h[j]
+        a = b1 * 0.5 * (hi3 * ikx[i] + hj3 * ikx[j]) / dth
+        c = axial * 0.5 * (hi3 * ikz[i] + hj3 * ikz[j]) * w6
+        dia[i] += a + 2.0 * c
+        dia[j] += a + 2.0 * c
+        sup[i] += -a + c
+        sub[j] += -a + c
+        fi = 0.5 * omega * dh[i] + ht[i]
+        fj = 0.5 * omega * dh[j] + ht[j]
+        rhs[i] -= b2 * w6 * (2.0 * fi + fj)
+        rhs[j] -= b2 * w6 * (fi + 2.0 * fj)
+
+
+@njit
+def solve_tridiagonal(sub, dia, sup, rhs, x, work):
+    """Thomas algorithm for a tridiagonal system (no pivoting: the film matrix is SPD)."""
+    n = dia.shape[0]
+    work[0] = sup[0] / dia[0]
+    x[0] = rhs[0] / dia[0]
+    for i in range(1, n):
+        m = 1.0 / (dia[i] - sub[i] * work[i - 1])
+        work[i] = sup[i] * m
+        x[i] = (rhs[i] - sub[i] * x[i - 1]) * m
+    for i in range(n - 2, -1, -1):
+        x[i] -= work[i] * x[i + 1]
+
+
+@njit
+def solve_cyclic(sub, dia, sup, rhs, x, work, z, u, dmod):
+    """Cyclic tridiagonal solve by the Sherman–Morrison correction of two Thomas solves.
+
+    The corners are ``A[0, n-1] = sub[0]`` and ``A[n-1, 0] = sup[n-1]``.
+    """
+    n = dia.shape[0]
+    beta = sub[0]
+    alpha = sup[n - 1]
+    gamma = -dia[0]
+    for i in range(n):
+        dmod[i] = dia[i]
+        u[i] = 0.0
+    dmod[0] = dia[0] - gamma
+    dmod[n - 1] = dia[n - 1] - alpha * beta / gamma
+    u[0] = gamma
+    u[n - 1] = alpha
+    solve_tridiagonal(sub, dmod, sup, rhs, x, work)
+    solve_tridiagonal(sub, dmod, sup, u, z, work)
+    fact = (x[0] + beta * x[n - 1] / gamma) / (1.0 + z[0] + beta * z[n - 1] / gamma)
+    for i in range(n):
+        x[i] -= fact * z[i]
+
+
+@njit
+def _solve_masked(sub, dia, sup, rhs, fixed, periodic, p, w_sub, w_dia, w_sup, w_rhs, work,
+                  z, u, dmod):
+    """Solve the system with the rows of ``fixed`` nodes replaced by ``p = 0``."""
+    n = dia.shape[0]
+    for i in range(n):
+        if fixed[i]:
+            w_sub[i] = 0.0
+            w_dia[i] = 1.0
+            w_sup[i] = 0.0
+            w_rhs[i] = 0.0
+        else:
+            w_sub[i] = sub[i]
+            w_dia[i] = dia[i]
+            w_sup[i] = sup[i]
+            w_rhs[i] = rhs[i]
+    if periodic:
+        solve_cyclic(w_sub, w_dia, w_sup, w_rhs, p, work, z, u, dmod)
+    else:
+        solve_tridiagonal(w_sub, w_dia, w_sup, w_rhs, p, work)
+    for i in range(n):
+        if fixed[i]:
+            p[i] = 0.0
+
+
+@njit
+def solve_film(sub, dia, sup, rhs, periodic, cavitation, p, fixed, ws):
+    """Solve the assembled film system for ``p̃`` with the chosen cavitation model.
+
+    The two end nodes of a non-periodic (pad) film are the Dirichlet edges ``p̃ = 0``.
+    ``fixed`` (bool, ``nn``) is overwritten with the final set of nodes held at ``p̃ = 0``;
+    ``ws`` is an ``(8, nn)`` workspace.  Returns the number of active-set
+    iterations (0 without cavitation), or ``-1`` if the iteration did not settle.
+    """
+    n = dia.shape[0]
+    w_sub, w_dia, w_sup, w_rhs, work, z, u, dmod = ws[0], ws[1], ws[2], ws[3], ws[4], ws[5], \
+        ws[6], ws[7]
+    for i in range(n):
+        fixed[i] = False
+    if not periodic:
+        fixed[0] = True
+        fixed[n - 1] = True
+    _solve_masked(sub, dia, sup, rhs, fixed, periodic, p, w_sub, w_dia, w_sup, w_rhs, work, z,
+                  u, dmod)
+    if cavitation != CAV_REYNOLDS:
+        if cavitation == CAV_GUMBEL:
+            for i in range(n):
+                if p[i] < 0.0:
+                    p[i] = 0.0
+        return 0
+    for it in range(1, MAX_ACTIVE_SET_ITERATIONS + 1):
+        changed = False
+        for i in range(n):
+            if not periodic and (i == 0 or i == n - 1):
+                continue
+            if fixed[i]:
+                im = i - 1 if i > 0 else n - 1
+                ip = i + 1 if i < n - 1 else 0
+                lam = dia[i] * p[i] - rhs[i]
+                if periodic or i > 0:
+                    lam += sub[i] * p[im]
+                if periodic or i < n - 1:
+                    lam += sup[i] * p[ip]
+                if lam < 0.0:
+                    fixed[i] = False
+                    changed = True
+            elif p[i] < 0.0:
+                fixed[i] = True
+                changed = True
+        if not changed:
+            return it
+        _solve_masked(sub, dia, sup, rhs, fixed, periodic, p, w_sub, w_dia, w_sup, w_rhs, work,
+                      z, u, dmod)
+    return -1
+
+
+def element_weights(theta: np.ndarray, funcs: list, periodic: bool) -> np.ndarray:
+    """Exact integrals ``∫ N_i(θ) g(θ) dθ`` of the nodal hat functions against each ``g``.
+
+    Returns ``(len(funcs), nn)``: the force of a nodal pressure field ``p`` is ``W @ p``.
+    """
+    xg, wg = np.polynomial.legendre.leggauss(8)
+    nn = len(theta)
+    n_el = nn if periodic else nn - 1
+    dth = theta[1] - theta[0]
+    out = np.zeros((len(funcs), nn))
+    for e in range(n_el):
+        t0 = theta[0] + e * dth
+        s = 0.5 * (xg + 1.0)
+        t = t0 + s * dth
+        j = (e + 1) % nn
+        for k, g in enumerate(funcs):
+            gv = g(t) * wg * 0.5 * dth
+            out[k, e] += np.sum(gv * (1.0 - s))
+            out[k, j] += np.sum(gv * s)
+    return out

@@ -1,0 +1,112 @@
+"""The data of a machine model: rotor, supports, excitation and sensors (all SI).
+
+A :class:`Model` is plain frozen data; :mod:`.modelfile` builds it from YAML and validates it,
+:mod:`.system` assembles it into equations of motion.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .rotor import Rotor
+from .squeeze_film import SqueezeFilmDamper
+from .tilting_pad import TiltingPadBearing
+
+
+@dataclass(frozen=True)
+class LinearBearing:
+    """Constant 8-coefficient support at ``node``: force on the journal
+    ``f = −K (x, y) − C (ẋ, ẏ)`` with ``K = [[kxx, kxy], [kyx, kyy]]`` (N/m), ``C`` likewise
+    (N·s/m)."""
+
+    node: int
+    kxx: float
+    kxy: float
+    kyx: float
+    kyy: float
+    cxx: float = 0.0
+    cxy: float = 0.0
+    cyx: float = 0.0
+    cyy: float = 0.0
+
+    @property
+    def K(self) -> np.ndarray:
+        """Stiffness matrix, N/m."""
+        return np.array([[self.kxx, self.kxy], [self.kyx, self.kyy]])
+
+    @property
+    def C(self) -> np.ndarray:
+        """Damping matrix, N·s/m."""
+        return np.array([[self.cxx, self.cxy], [self.cyx, self.cyy]])
+
+
+@dataclass(frozen=True)
+class Support:
+    """A named support at a shaft node: a tilting-pad bearing (optionally inside a
+    squeeze-film damper) or a linear bearing."""
+
+    name: str
+    tilting_pad: TiltingPadBearing | None = None
+    damper: SqueezeFilmDamper | None = None
+    linear: LinearBearing | None = None
+
+    @property
+    def node(self) -> int:
+        """Shaft node of the support."""
+        return self.tilting_pad.node if self.tilting_pad is not None else self.linear.node
+
+
+@dataclass(frozen=True)
+class Unbalance:
+    """Unbalance ``magnitude`` (kg·m) at shaft ``node`` with angular ``phase`` (rad)."""
+
+    node: int
+    magnitude: float
+    phase: float = 0.0
+
+
+@dataclass(frozen=True)
+class Probe:
+    """A displacement probe reading ``x cos θ + y sin θ`` of the shaft at ``node`` relative to
+    the casing (``mount="casing"``) or to the bearing housing in a damper (``"housing"``)."""
+
+    name: str
+    node: int
+    angle: float
+    mount: str = "casing"
+    support: str | None = None
+
+
+@dataclass(frozen=True)
+class Model:
+    """A complete machine model."""
+
+    name: str
+    description: str
+    rotor: Rotor
+    supports: tuple[Support, ...]
+    speed: float
+    unbalance: tuple[Unbalance, ...] = ()
+    probes: tuple[Probe, ...] = ()
+    gravity: float = 9.80665
+    dt: float = 8e-6
+    probe_noise: float = 0.0
+    contact_threshold: float = 0.0
+    extra: dict = field(default_factory=dict, compare=False)
+
+    @property
+    def tilting_pad_supports(self) -> tuple[Support, ...]:
+        """Supports with a tilting-pad bearing, in file order."""
+        return tuple(s for s in self.supports if s.tilting_pad is not None)
+
+    @property
+    def damper_supports(self) -> tuple[Support, ...]:
+        """Supports with a squeeze-film damper, in file order."""
+        return tuple(s for s in self.supports if s.damper is not None)
+
+    @property
+    def linear_supports(self) -> tuple[Support, ...]:
+        """Supports with a linear bearing, in file order."""
+        return tuple(s for s in self.supports if s.linear is not None)

@@ -1,0 +1,174 @@
+"""Assembly of a :class:`~.model.Model` into the state-space system of eq (23).
+
+For the paper's compressor the state has ``u = 31×4 + 8×2 + 2×2 = 144`` DOFs (and as many
+velocities) with the full basis; a Craig–Bampton basis (:mod:`.reduction`) replaces the
+``31×4`` shaft DOFs by fewer coordinates and keeps the pad and housing DOFs.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .dynamics import SystemArrays, Workspace, make_workspace, rhs
+from .model import Model
+from .reduction import Basis, craig_bampton, full_basis
+from .squeeze_film import DamperFilmKernel
+from .tilting_pad import PadFilmKernel
+
+
+@dataclass(frozen=True)
+class Channel:
+    """One recorded output signal: name, SI unit and the group it belongs to."""
+
+    name: str
+    unit: str
+    group: str
+
+
+class RotorSystem:
+    """The assembled equations of motion of a model.
+
+    Parameters
+    ----------
+    model : Model
+        The machine.
+    basis : {"full", "craig_bampton"} or Basis
+        Structural basis; ``"craig_bampton"`` keeps the support nodes' ``x, y`` physical and
+        fixed-interface modes up to ``max_frequency`` (rad/s).
+    unbalance_nodes : sequence of int
+        Nodes that can carry unbalance (the model's plus any a scenario adds).
+    record_nodes : sequence of int
+        Extra shaft nodes whose ``x, y`` are recorded (disks, mid-span).
+    """
+
+    def __init__(self, model: Model, basis: str | Basis = "full", max_frequency: float = 2.0e4,
+                 unbalance_nodes: tuple[int, ...] = (), record_nodes: tuple[int, ...] = ()):
+        self.model = model
+        rotor = model.rotor
+        self.M, self.K, self.C, self.G = rotor.matrices()
+        n_dof = rotor.n_dof
+        self.support_nodes = tuple(s.node for s in model.supports)
+        self.unbalance_nodes = tuple(dict.fromkeys(
+            [u.node for u in model.unbalance] + list(unbalance_nodes)))
+        self.record_nodes = tuple(dict.fromkeys(record_nodes))
+        self.Fg = rotor.gravity_force(1.0)
+        if isinstance(basis, Basis):
+            self.basis = basis
+        elif basis == "full":
+            self.basis = full_basis(n_dof)
+        elif basis == "craig_bampton":
+            loads = [self.Fg] + [self._unit_force(n, c) for n in self.unbalance_nodes
+                                 for c in (0, 1)]
+            boundary = [4 * n + c for n in self.support_nodes for c in (0, 1)]
+            self.basis = craig_bampton(self.M, self.K, boundary, max_frequency, loads)
+        else:
+            raise ValueError(f"basis {basis!r}: allowed 'full', 'craig_bampton' or a Basis")
+        T = self.basis.T
+        self.pad_kernel = PadFilmKernel(tuple(s.tilting_pad for s in model.tilting_pad_supports))
+        self.damper_kernel = DamperFilmKernel(tuple(s.damper for s in model.damper_supports))
+        self.n_q = T.shape[1]
+        self.n_pads = self.pad_kernel.n_pads
+        self.n_dampers = self.damper_kernel.n_dampers
+        self.n_u = self.n_q + 2 * self.n_pads + 2 * self.n_dampers
+        self.n_y = 2 * self.n_u
+        self.arrays = self._arrays()
+
+    # -- assembly -----------------------------------------------------------------------------
+    def _unit_force(self, node: int, comp: int) -> np.ndarray:
+        f = np.zeros(self.model.rotor.n_dof)
+        f[4 * node + comp] = 1.0
+        return f
+
+    def node_rows(self, nodes: tuple[int, ...]) -> np.ndarray:
+        """Rows of ``T`` giving ``x, y`` of each node in ``nodes`` from ``q``."""
+        idx = [4 * n + c for n in nodes for c in (0, 1)]
+        return self.basis.T[idx, :]
+
+    def _arrays(self) -> SystemArrays:
+        T = self.basis.T
+        Mr = T.T @ self.M @ T
+        Minv = np.linalg.inv(0.5 * (Mr + Mr.T))
+        Tj = self.node_rows(self.support_nodes)
+        Tu = self.node_rows(self.unbalance_nodes)
+        supports = self.model.supports
+        tpb = [i for i, s in enumerate(supports) if s.tilting_pad is not None]
+        dmp = [i for i, s in enumerate(supports) if s.damper is not None]
+        lin = [i for i, s in enumerate(supports) if s.linear is not None]
+        pad_dyn = []
+        for s in self.model.tilting_pad_supports:
+            for p in s.tilting_pad.pads:
+                pad_dyn.append([p.inertia, p.mass, p.rot_stiffness, p.rot_damping,
+                                p.pivot_stiffness, p.pivot_damping, np.cos(p.pivot_angle),
+                                np.sin(p.pivot_angle)])
+        damper_dyn = [[supports[i].damper.housing_mass, supports[i].damper.centering_stiffness,
+                       supports[i].damper.centering_damping, i] for i in dmp]
+        lin_kc = [[*supports[i].linear.K.ravel(), *supports[i].linear.C.ravel()] for i in lin]
+        pk, dk = self.pad_kernel, self.damper_kernel
+        c = lambda a: np.ascontiguousarray(a, dtype=float)  # noqa: E731
+        return SystemArrays(
+            n_q=self.n_q, AK=c(Minv @ (T.T @ self.K @ T)), AC=c(Minv @ (T.T @ self.C @ T)),
+            AG=c(Minv @ (T.T @ self.G @ T)), ag=c(Minv @ (T.T @ self.Fg)), Bj=c(Minv @ Tj.T),
+            Tj=c(Tj), Bu=c(Minv @ Tu.T).reshape(self.n_q, 2 * len(self.unbalance_nodes)),
+            gravity=float(self.model.gravity),
+            brg_support=np.array(tpb, dtype=np.int64),
+            brg_damper=np.array([dmp.index(i) if i in dmp else -1 for i in tpb],
+                                dtype=np.int64),
+            pad_dyn=c(np.array(pad_dyn).reshape(-1, 8)),
+            damper_dyn=c(np.array(damper_dyn, dtype=float).reshape(-1, 4)),
+            lin_support=np.array(lin, dtype=np.int64), lin_kc=c(np.array(lin_kc).reshape(-1, 8)),
+            pad_params=pk.params, pad_bearing=pk.pad_bearing, pad_node_off=pk.node_off,
+            pad_trig=pk.trig, pad_weights=pk.weights, dmp_params=dk.params,
+            dmp_node_off=dk.node_off, dmp_trig=dk.trig, dmp_weights=dk.weights)
+
+    def workspace(self) -> Workspace:
+        """Fresh scratch arrays for one integrator."""
+        return make_workspace(self.arrays, len(self.unbalance_nodes))
+
+    # -- state layout ---------------------------------------------------------------------------
+    def pad_index(self, k: int) -> int:
+        """Index in ``u`` of pad ``k``'s tilt δ (γ follows)."""
+        return self.n_q + 2 * k
+
+    def housing_index(self, d: int) -> int:
+        """Index in ``u`` of damper ``d``'s housing ``x_sd`` (``y_sd`` follows)."""
+        return self.n_q + 2 * self.n_pads + 2 * d
+
+    def shaft_displacement(self, y: np.ndarray) -> np.ndarray:
+        """Physical shaft DOFs ``u_s = T q`` of state(s) ``y`` (last axis)."""
+        return y[..., :self.n_q] @ self.basis.T.T
+
+    def state_from_physical(self, us: np.ndarray, pads: np.ndarray, housings: np.ndarray,
+                            vs: np.ndarray | None = None) -> np.ndarray:
+        """State vector from physical shaft DOFs, pad ``(δ, γ)`` rows and housing ``(x, y)``
+        rows (velocities zero unless ``vs`` gives the shaft's)."""
+        y = np.zeros(self.n_y)
+        y[:self.n_q] = self.basis.to_reduced(self.M, us)
+        if vs is not None:
+            y[self.n_u:self.n_u + self.n_q] = self.basis.to_reduced(self.M, vs)
+        y[self.n_q:self.n_q + 2 * self.n_pads] = np.asarray(pads, float).ravel()
+        h0 = self.n_q + 2 * self.n_pads
+        y[h0:h0 + 2 * self.n_dampers] = np.asarray(housings, float).ravel()
+        return y
+
+    def unbalance_table(self, unbalance) -> np.ndarray:
+        """``(n_slots, 2)`` table of ``(U, φ)`` for the kernel from a list of
+        :class:`~.model.Unbalance` (several at one node add as vectors)."""
+        tab = np.zeros((len(self.unbalance_nodes), 2))
+        for u in unbalance:
+            if u.node not in self.unbalance_nodes:
+                raise ValueError(f"unbalance at node {u.node}: the system was built with "
+                                 f"unbalance nodes {list(self.unbalance_nodes)}")
+            i = self.unbalance_nodes.index(u.node)
+            z = tab[i, 0] * np.exp(1j * tab[i, 1]) + u.magnitude * np.exp(1j * u.phase)
+            tab[i] = abs(z), np.angle(z)
+        return tab
+
+    def evaluate(self, t: float, y: np.ndarray, ctrl: np.ndarray, unb: np.ndarray,
+                 work: Workspace | None = None) -> tuple[np.ndarray, float, Workspace]:
+        """``(dy/dt, min relative film, workspace)`` at one state (Python convenience)."""
+        w = work if work is not None else self.workspace()
+        dy = np.zeros(self.n_y)
+        hmin = rhs(float(t), np.ascontiguousarray(y, float), dy, self.arrays, w, ctrl, unb)
+        return dy, hmin, w

@@ -1,0 +1,334 @@
+"""Nonlinear tilting-pad bearing (paper Sec. II): film thickness, pad pressure and forces.
+
+Per pad, the film thickness and its derivatives are eqs (7)–(9),
+
+    h̄ = 1 − X̄ cos θ − Ȳ sin θ − (m − γ̄) cos(θ − θp) − δ̄ sin(θ − θp)                  (7)
+    ∂h̄/∂t = −Ẋ/Cp cos θ − Ẏ/Cp sin θ + γ̇/Cp cos(θ − θp) − δ̇ R/Cp sin(θ − θp)          (8)·ω
+    ∂h̄/∂θ = X̄ sin θ − Ȳ cos θ + (m − γ̄) sin(θ − θp) − δ̄ cos(θ − θp)                  (9)
+
+with ``X̄ = X/Cp`` (journal centre relative to the bearing housing), ``γ̄ = γ/Cp``,
+``δ̄ = δ R/Cp`` and ``m = 1 − Cb/Cp``.  Eq (5) is solved by :mod:`.film` with the Ng–Pan–Elrod
+factors of :mod:`.turbulence` at every node (``Re_h = ρ R ω h/μ``) or laminar ``kx = kz = 12``.
+Forces, with the axial profile integrated (``∫ (1 − |z̄|ⁿ) dz = L n/(n+1)``) and reported as the
+force of the film **on the journal** (minus eqs (10)–(11)):
+
+    F_x = −R L n/(n+1) ∫ p cos θ dθ,   F_y = −R L n/(n+1) ∫ p sin θ dθ
+    F_p = R L n/(n+1) ∫ p dθ                   (12; ``pivot_force="printed"``)
+    F_p = R L n/(n+1) ∫ p cos(θ − θp) dθ       (``pivot_force="projected"``: the generalised
+                                                 force of the pad's radial DOF, ∂h/∂γ)
+    M_p = R L n/(n+1) ∫ p (−R sin(θ − θp)) dθ  (13; the generalised force of δ, ∂h/∂δ)
+
+with ``p = p̃ μ R²/Cp²``.  Each pad moves as ``M_pad γ̈ + c_piv γ̇ + k_piv γ = F_p`` and
+``I_pad δ̈ + c_rot δ̇ + k_rot δ = M_p`` (eq (23)/(24)); the pivot passes ``k_piv γ + c_piv γ̇``
+radially and the film's tangential force ``R L n/(n+1) ∫ p sin(θ − θp) dθ`` rigidly to the
+housing.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ._jit import njit
+from .film import CAV_REYNOLDS, CAVITATION_MODELS, assemble, axial_factors, element_weights, \
+    solve_film
+from .turbulence import inverse_kx_kz
+
+PIVOT_FORCE_MODELS = ("printed", "projected")
+STEEL_DENSITY = 7850.0
+
+
+@dataclass(frozen=True)
+class Pad:
+    """One tilting pad: geometry (rad, m), inertia and pivot/rotational support.
+
+    ``offset`` is the pivot position as a fraction of the arc from the leading edge (where the
+    journal surface enters the pad); ``preload`` is ``m = 1 − Cb/Cp``.
+    """
+
+    pivot_angle: float
+    arc: float
+    offset: float
+    preload: float
+    mass: float
+    inertia: float
+    pivot_stiffness: float
+    pivot_damping: float
+    rot_stiffness: float
+    rot_damping: float
+
+    @property
+    def leading_edge(self) -> float:
+        """Angle of the leading edge θ1, rad."""
+        return self.pivot_angle - self.offset * self.arc
+
+    @property
+    def trailing_edge(self) -> float:
+        """Angle of the trailing edge θ2, rad."""
+        return self.leading_edge + self.arc
+
+
+def pad_mass_properties(radius: float, pad_clearance: float, length: float, arc: float,
+                        offset: float, thickness: float,
+                        density: float = STEEL_DENSITY) -> tuple[float, float]:
+    """Mass (kg) and moment of inertia about the pivot (kg·m²) of a pad of annular-sector shape.
+
+    The pad spans ``arc`` between radii ``Ri = R + Cp`` and ``Ro = Ri + thickness`` over the
+    bearing length; the pivot sits on its back (radius ``Ro``) at ``offset`` of the arc.  The
+    inertia about the pivot is ``I_O − m r_c² + m d²`` with ``I_O = ρ L arc (Ro⁴ − Ri⁴)/4``, the
+    centroid radius ``r_c = 2 (Ro³ − Ri³) sin(arc/2) / (3 (Ro² − Ri²) arc/2)`` and ``d`` the
+    centroid–pivot distance.
+    """
+    ri = radius + pad_clearance
+    ro = ri + thickness
+    mass = density * length * 0.5 * arc * (ro**2 - ri**2)
+    i_o = density * length * arc * (ro**4 - ri**4) / 4.0
+    rc = 2.0 * (ro**3 - ri**3) * np.sin(0.5 * arc) / (3.0 * (ro**2 - ri**2) * 0.5 * arc)
+    alpha = (offset - 0.5) * arc
+    d2 = rc**2 + ro**2 - 2.0 * rc * ro * np.cos(alpha)
+    return float(mass), float(i_o - mass * rc**2 + mass * d2)
+
+
+@dataclass(frozen=True)
+class TiltingPadBearing:
+    """A tilting-pad journal bearing at shaft node ``node`` (Table 1 is the paper's example).
+
+    ``pad_clearance`` is ``Cp`` (common to all pads); each pad's preload fixes its ``Cb``.
+    ``axial_exponent`` is ``n`` of eq (4) (the paper uses 2.25 at ``L/D = 1``).
+    """
+
+    node: int
+    diameter: float
+    length: float
+    pad_clearance: float
+    viscosity: float
+    density: float
+    pads: tuple[Pad, ...]
+    n_elements: int = 30
+    axial_exponent: float = 2.25
+    turbulence: bool = True
+    cavitation: str = "reynolds"
+    pivot_force: str = "printed"
+
+    @property
+    def radius(self) -> float:
+        """Journal radius R, m."""
+        return 0.5 * self.diameter
+
+    @property
+    def bearing_clearance(self) -> float:
+        """Bearing (assembled) clearance ``Cb = Cp (1 − m)`` of the first pad, m."""
+        return self.pad_clearance * (1.0 - self.pads[0].preload)
+
+    def node_angles(self, pad: Pad) -> np.ndarray:
+        """The ``n_elements + 1`` node angles of a pad, leading to trailing edge."""
+        return np.linspace(pad.leading_edge, pad.trailing_edge, self.n_elements + 1)
+
+    def forces(self, journal: np.ndarray, pads: np.ndarray, speed: float) -> "BearingForces":
+        """Film forces for one journal/pad state (a convenience over :class:`PadFilmKernel`).
+
+        ``journal = (X, Y, Ẋ, Ẏ)`` relative to the housing (m, m/s); ``pads`` is
+        ``(n_pads, 4)`` of ``(δ, γ, δ̇, γ̇)`` (rad, m, rad/s, m/s); ``speed`` ω in rad/s.
+        """
+        kern = PadFilmKernel((self,))
+        return kern.evaluate(np.asarray(journal, float).reshape(1, 4),
+                             np.asarray(pads, float).reshape(-1, 4), speed)
+
+
+@dataclass(frozen=True)
+class BearingForces:
+    """Result of a pad-film evaluation, arrays over pads (SI).
+
+    ``fx, fy``: force of each pad's film on the journal; ``fp``: pivot (pad) force, positive
+    in compression; ``mp``: moment about the pivot; ``ft``: tangential film force carried by the
+    pivot; ``h_min``: minimum film thickness; ``pressure``: nodal pressure per pad (Pa) and
+    ``theta`` the node angles.
+    """
+
+    fx: np.ndarray
+    fy: np.ndarray
+    fp: np.ndarray
+    mp: np.ndarray
+    ft: np.ndarray
+    h_min: np.ndarray
+    theta: list
+    pressure: list
+
+    @property
+    def total(self) -> np.ndarray:
+        """Total force of the bearing on the journal ``(Fx, Fy)``, N."""
+        return np.array([self.fx.sum(), self.fy.sum()])
+
+
+# indices of the per-pad parameter table
+P_PRELOAD, P_CP, P_R, P_DTH, P_B1, P_B2, P_AXIAL, P_RE, P_SCALE, P_TURB, P_CAV = range(11)
+N_PAD_PARAMS = 11
+# rows of the weight table
+W_COS, W_SIN, W_FP, W_MP, W_FT = range(5)
+# columns of the per-pad result table
+R_FX, R_FY, R_FP, R_MP, R_FT, R_HMIN, R_ITER = range(7)
+N_PAD_RESULTS = 7
+
+
+class PadFilmKernel:
+    """Flat arrays describing every pad of a list of bearings, for the batched kernel.
+
+    Bearing ``b`` owns pads ``pad_bearing == b``; node data of pad ``k`` live in
+    ``node_off[k]:node_off[k+1]``.
+    """
+
+    def __init__(self, bearings: tuple[TiltingPadBearing, ...]):
+        rows, bearing_of, offs = [], [], [0]
+        trig, weights = [], []
+        for b_idx, brg in enumerate(bearings):
+            b1, b2, ax_frac = axial_factors(brg.axial_exponent)
+            r = brg.radius
+            for pad in brg.pads:
+                th = brg.node_angles(pad)
+                tp = pad.pivot_angle
+                dth = th[1] - th[0]
+                cp = brg.pad_clearance
+                scale = r * brg.length * ax_frac * brg.viscosity * r * r / (cp * cp)
+                rows.append([pad.preload, cp, r, dth, b1, b2, 3.0 * (brg.diameter / brg.length) ** 2,
+                             brg.density * r * cp / brg.viscosity, scale,
+                             1.0 if brg.turbulence else 0.0, CAVITATION_MODELS[brg.cavitation]])
+                fp = (lambda t: np.ones_like(t)) if brg.pivot_force == "printed" else \
+                    (lambda t, tp=tp: np.cos(t - tp))
+                w = element_weights(th, [np.cos, np.sin, fp,
+                                         lambda t, tp=tp, r=r: -r * np.sin(t - tp),
+                                         lambda t, tp=tp: np.sin(t - tp)], periodic=False)
+                weights.append(w * scale)
+                trig.append(np.stack([np.cos(th), np.sin(th), np.cos(th - tp), np.sin(th - tp)]))
+                bearing_of.append(b_idx)
+                offs.append(offs[-1] + len(th))
+        self.bearings = bearings
+        self.n_pads = len(rows)
+        self.params = np.array(rows, dtype=float).reshape(-1, N_PAD_PARAMS)
+        self.pad_bearing = np.array(bearing_of, dtype=np.int64)
+        self.node_off = np.array(offs, dtype=np.int64)
+        self.trig = np.ascontiguousarray(np.concatenate(trig, axis=1)) if trig else \
+            np.zeros((4, 0))
+        self.weights = np.ascontiguousarray(np.concatenate(weights, axis=1)) if weights else \
+            np.zeros((5, 0))
+        max_nn = int(np.max(np.diff(self.node_off))) if rows else 1
+        self.work = np.zeros((17, max_nn))
+        self.fixed = np.zeros(max_nn, dtype=np.bool_)
+
+    def args(self) -> tuple:
+        """The constant arguments of :func:`pad_films`, in order."""
+        return (self.params, self.pad_bearing, self.node_off, self.trig, self.weights)
+
+    def evaluate(self, journal: np.ndarray, pads: np.ndarray, speed: float) -> BearingForces:
+        """Evaluate all pads for journal states ``(n_bearings, 4)`` and pad states
+        ``(n_pads, 4)``; returns a :class:`BearingForces` over all pads."""
+        res = np.zeros((self.n_pads, N_PAD_RESULTS))
+        pres = np.zeros(self.node_off[-1])
+        pad_films(np.ascontiguousarray(journal, dtype=float), np.ascontiguousarray(pads, float),
+                  float(speed), *self.args(), res, pres, self.work, self.fixed)
+        scale = self.params[:, P_SCALE]
+        theta, pressure = [], []
+        for k, brg_idx in enumerate(self.pad_bearing):
+            brg = self.bearings[brg_idx]
+            s = slice(self.node_off[k], self.node_off[k + 1])
+            theta.append(np.arctan2(self.trig[1, s], self.trig[0, s]) % (2 * np.pi))
+            pressure.append(pres[s] * scale[k] / (brg.radius * brg.length
+                                                  * axial_factors(brg.axial_exponent)[2]))
+        return BearingForces(res[:, R_FX], res[:, R_FY], res[:, R_FP], res[:, R_MP],
+                             res[:, R_FT], res[:, R_HMIN], theta, pressure)
+
+
+@njit
+def pad_films(journal, pads, omega, params, pad_bearing, node_off, trig, weights, out,
+              pressure, work, fixed):
+    """Batched pad films: pressure and forces of every pad (eqs (5), (7)–(13)).
+
+    ``journal[b] = (X, Y, Ẋ, Ẏ)`` of bearing ``b`` relative to its housing; ``pads[k] =
+    (δ, γ, δ̇, γ̇)``.  Writes ``out[k] = (Fx, Fy, Fp, Mp, Ft, h_min, iterations)`` and the nodal
+    ``p̃`` into ``pressure``.  A pad whose film closes (``h̄ ≤ 0`` at a node) gets zero forces
+    and its (non-positive) ``h_min``; the caller turns that into a contact event.
+    """
+    n_pads = params.shape[0]
+    for k in range(n_pads):
+        b = pad_bearing[k]
+        m = params[k, P_PRELOAD]
+        cp = params[k, P_CP]
+        r = params[k, P_R]
+        dth = params[k, P_DTH]
+        x = journal[b, 0] / cp
+        y = journal[b, 1] / cp
+        xd = journal[b, 2] / cp
+        yd = journal[b, 3] / cp
+        dl = pads[k, 0] * r / cp
+        gm = pads[k, 1] / cp
+        dld = pads[k, 2] * r / cp
+        gmd = pads[k, 3] / cp
+        o0 = node_off[k]
+        nn = node_off[k + 1] - o0
+        h = work[8, :nn]
+        dh = work[9, :nn]
+        ht = work[10, :nn]
+        ikx = work[11, :nn]
+        ikz = work[12, :nn]
+        hmin = 1e300
+        for i in range(nn):
+            c = trig[0, o0 + i]
+            s = trig[1, o0 + i]
+            cpv = trig[2, o0 + i]
+            spv = trig[3, o0 + i]
+            h[i] = 1.0 - x * c - y * s - (m - gm) * cpv - dl * spv
+            dh[i] = x * s - y * c + (m - gm) * spv - dl * cpv
+            ht[i] = -xd * c - yd * s + gmd * cpv - dld * spv
+            if h[i] < hmin:
+                hmin = h[i]
+        out[k, R_HMIN] = hmin * cp
+        p = pressure[o0:o0 + nn]
+        if hmin <= 0.0:
+            for i in range(nn):
+                p[i] = 0.0
+            out[k, R_FX] = 0.0
+            out[k, R_FY] = 0.0
+            out[k, R_FP] = 0.0
+            out[k, R_MP] = 0.0
+            out[k, R_FT] = 0.0
+            out[k, R_ITER] = 0.0
+            continue
+        re_fac = params[k, P_RE] * abs(omega)
+        for i in range(nn):
+            if params[k, P_TURB] > 0.0:
+                ix, iz = inverse_kx_kz(re_fac * h[i])
+            else:
+                ix = 1.0 / 12.0
+                iz = 1.0 / 12.0
+            ikx[i] = ix
+            ikz[i] = iz
+        sub = work[13, :nn]
+        dia = work[14, :nn]
+        sup = work[15, :nn]
+        rhs = work[16, :nn]
+        assemble(h, dh, ht, omega, ikx, ikz, dth, params[k, P_B1], params[k, P_B2],
+                 params[k, P_AXIAL], False, sub, dia, sup, rhs)
+        it = solve_film(sub, dia, sup, rhs, False, int(params[k, P_CAV]), p, fixed[:nn],
+                        work[:8, :nn])
+        fx = 0.0
+        fy = 0.0
+        fp = 0.0
+        mp = 0.0
+        ft = 0.0
+        for i in range(nn):
+            j = o0 + i
+            fx -= weights[0, j] * p[i]
+            fy -= weights[1, j] * p[i]
+            fp += weights[2, j] * p[i]
+            mp += weights[3, j] * p[i]
+            ft += weights[4, j] * p[i]
+        out[k, R_FX] = fx
+        out[k, R_FY] = fy
+        out[k, R_FP] = fp
+        out[k, R_MP] = mp
+        out[k, R_FT] = ft
+        out[k, R_ITER] = it
+
+
+__all__ = ["Pad", "TiltingPadBearing", "BearingForces", "PadFilmKernel", "pad_films",
+           "pad_mass_properties", "PIVOT_FORCE_MODELS", "CAV_REYNOLDS"]

@@ -1,0 +1,151 @@
+"""Multi-channel waveform chunks as ``std_msgs/Float64MultiArray``.
+
+Layout (``docs/topics.md``):
+
+* ``layout.dim[0] = ("channel", C, C·N)``, ``layout.dim[1] = ("sample", N, N)``;
+* ``layout.data_offset = HEADER_LEN``: the first ``HEADER_LEN`` values of ``data`` are the
+  header ``(layout_version, sequence, first_sample_index, sample_interval, t0, n_channels,
+  n_samples, info_id)``; then the samples, channel-major (``data[H + c·N + n]``);
+* ``t0 = first_sample_index · sample_interval`` is the sim time (s) of the first sample;
+  consecutive chunks have consecutive ``sequence`` numbers and contiguous sample indices, so a
+  consumer detects a lost or reordered chunk from either;
+* ``info_id`` is the CRC-32 of the JSON channel description published (latched) on
+  ``<topic>/info``: channel names, SI units and the sample rate.
+"""
+
+from __future__ import annotations
+
+import array
+import json
+import zlib
+from dataclasses import dataclass
+
+import numpy as np
+from std_msgs.msg import Float64MultiArray, MultiArrayDimension, String
+
+LAYOUT_VERSION = 1
+HEADER_LEN = 8
+H_VERSION, H_SEQ, H_FIRST, H_DT, H_T0, H_NCH, H_NS, H_INFO = range(HEADER_LEN)
+
+
+class LayoutError(ValueError):
+    """A message does not follow the documented layout."""
+
+
+@dataclass(frozen=True)
+class ChannelInfo:
+    """Description of the channels of a data topic (sent on ``<topic>/info``)."""
+
+    kind: str
+    channels: tuple[str, ...]
+    units: tuple[str, ...]
+    sample_interval: float = 0.0
+    extra: tuple[tuple[str, object], ...] = ()
+
+    def to_json(self) -> str:
+        """Canonical JSON text of the description."""
+        d = {"kind": self.kind, "layout_version": LAYOUT_VERSION, "channels": list(self.channels),
+             "units": list(self.units), "sample_interval": self.sample_interval,
+             "sample_rate": 1.0 / self.sample_interval if self.sample_interval > 0 else 0.0}
+        d.update(dict(self.extra))
+        return json.dumps(d, sort_keys=True)
+
+    @property
+    def info_id(self) -> int:
+        """CRC-32 of :meth:`to_json`, carried in every chunk's header."""
+        return zlib.crc32(self.to_json().encode())
+
+    def to_msg(self) -> String:
+        """The ``std_msgs/String`` for the latched info topic."""
+        return String(data=self.to_json())
+
+    @classmethod
+    def from_json(cls, text: str) -> "ChannelInfo":
+        """Parse a description; raises :class:`LayoutError` if fields are missing."""
+        try:
+            d = json.loads(text)
+            kind, ch, un = d.pop("kind"), tuple(d.pop("channels")), tuple(d.pop("units"))
+            dt = float(d.pop("sample_interval"))
+        except (ValueError, KeyError, TypeError) as exc:
+            raise LayoutError(f"bad channel description: {exc}") from exc
+        d.pop("layout_version", None)
+        d.pop("sample_rate", None)
+        if len(ch) != len(un):
+            raise LayoutError(f"{len(ch)} channels but {len(un)} units")
+        return cls(kind, ch, un, dt, tuple(sorted(d.items())))
+
+    @classmethod
+    def from_msg(cls, msg: String) -> "ChannelInfo":
+        """Parse the ``std_msgs/String`` of an info topic."""
+        return cls.from_json(msg.data)
+
+
+@dataclass(frozen=True)
+class WaveformChunk:
+    """An unpacked waveform chunk: ``data[c, n]`` in SI units at times ``t0 + n·dt``."""
+
+    sequence: int
+    first_index: int
+    dt: float
+    data: np.ndarray
+    info_id: int
+
+    @property
+    def t0(self) -> float:
+        """Sim time of the first sample, s."""
+        return self.first_index * self.dt
+
+    @property
+    def times(self) -> np.ndarray:
+        """Sim time of every sample, s."""
+        return (self.first_index + np.arange(self.data.shape[1])) * self.dt
+
+
+def fill_float64(values: np.ndarray) -> array.array:
+    """Fast path for ``msg.data``: an ``array.array('d')`` built from the buffer (assigning a
+    numpy array directly copies element by element)."""
+    a = array.array("d")
+    a.frombytes(memoryview(np.ascontiguousarray(values, dtype=np.float64)).cast("B"))
+    return a
+
+
+def pack_waveform(sequence: int, first_index: int, dt: float, data: np.ndarray,
+                  info_id: int) -> Float64MultiArray:
+    """Pack ``data[c, n]`` (channels × samples) into a ``Float64MultiArray``."""
+    data = np.asarray(data, dtype=np.float64)
+    if data.ndim != 2:
+        raise LayoutError(f"waveform data must be 2-D (channels, samples), got {data.shape}")
+    c, n = data.shape
+    header = np.array([LAYOUT_VERSION, sequence, first_index, dt, first_index * dt, c, n,
+                       info_id], dtype=np.float64)
+    msg = Float64MultiArray()
+    msg.layout.dim = [MultiArrayDimension(label="channel", size=c, stride=c * n),
+                      MultiArrayDimension(label="sample", size=n, stride=n)]
+    msg.layout.data_offset = HEADER_LEN
+    msg.data = fill_float64(np.concatenate([header, data.ravel()]))
+    return msg
+
+
+def unpack_waveform(msg: Float64MultiArray, info: ChannelInfo | None = None) -> WaveformChunk:
+    """Unpack and check a waveform chunk; raises :class:`LayoutError` on any mismatch
+    (layout, sizes, header, channel count against ``info``) or on non-finite samples."""
+    dims = msg.layout.dim
+    if len(dims) != 2 or dims[0].label != "channel" or dims[1].label != "sample":
+        raise LayoutError("expected dims ('channel', 'sample')")
+    if msg.layout.data_offset != HEADER_LEN:
+        raise LayoutError(f"data_offset {msg.layout.data_offset}, expected {HEADER_LEN}")
+    raw = np.asarray(msg.data, dtype=np.float64)
+    c, n = int(dims[0].size), int(dims[1].size)
+    if raw.size != HEADER_LEN + c * n:
+        raise LayoutError(f"{raw.size} values for {c} channels × {n} samples + header")
+    h = raw[:HEADER_LEN]
+    if h[H_VERSION] != LAYOUT_VERSION or h[H_NCH] != c or h[H_NS] != n:
+        raise LayoutError("header does not match the layout")
+    if not np.all(np.isfinite(raw)):
+        raise LayoutError("non-finite values in the chunk")
+    if info is not None and len(info.channels) != c:
+        raise LayoutError(f"{c} channels, the description lists {len(info.channels)}")
+    if not h[H_DT] > 0:
+        raise LayoutError(f"sample interval {h[H_DT]} must be > 0")
+    return WaveformChunk(int(h[H_SEQ]), int(h[H_FIRST]), float(h[H_DT]),
+                         raw[HEADER_LEN:].reshape(c, n), int(h[H_INFO]))
