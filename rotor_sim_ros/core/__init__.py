@@ -1,0 +1,24 @@
+"""The physics core of rotor_sim_ros: plain Python, numpy, scipy and numba, no ROS.
+
+=====================  ==========================================================================
+module                 responsibility
+=====================  ==========================================================================
+``shaft``              Timoshenko shaft element and rigid disk matrices (paper Sec. III)
+``rotor``              assembly of the linear rotor ``M, K, C, G`` and gravity load
+``turbulence``         Ng–Pan–Elrod coefficients, eqs (1a)–(1.3)
+``film``               FE solution of the reduced Reynolds equation, eqs (5)/(A4), cavitation
+``tilting_pad``        tilting-pad film thickness, pressure, pad forces, eqs (7)–(13)
+``squeeze_film``       squeeze-film damper, Appendix A
+``model``              plain data of a machine model
+``modelfile``          YAML model and scenario files, validated on load
+``reduction``          full and Craig–Bampton structural bases
+``system``             assembly of eq (23) into arrays for the kernels
+``dynamics``           the compiled right-hand side of eq (23)
+``equilibrium``        static equilibrium under gravity (initial state)
+``integrators``        fixed-step RK4 (paper) and the Rosenbrock-W fast method
+``simulation``         chunked driver: events, speed and unbalance control, outputs
+``resample``           streaming anti-alias resampling to the output rate
+``linearize``          bearing coefficients, natural frequencies and log decrements
+``failures``           contact and numerical-failure events
+=====================  ==========================================================================
+"""

@@ -1,0 +1,63 @@
+"""Contact and numerical-failure events of a simulation.
+
+When a film closes (thickness at or below the contact threshold at any node of a pad or
+damper, in any integrator stage), the state becomes non-finite or diverges, the integrator
+stops *before* taking the offending step.  :class:`FailureEvent` says what, when and where;
+:class:`SimulationFailure` carries it together with the valid data computed before it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+CONTACT = "contact"
+NON_FINITE = "non_finite"
+DIVERGED = "diverged"
+
+
+@dataclass(frozen=True)
+class FailureEvent:
+    """A stop of the integration.
+
+    ``kind`` is ``"contact"`` (a film closed), ``"non_finite"`` or ``"diverged"``; ``time`` the
+    sim time of the offending state or stage (s); ``support`` and ``pad`` (1-based, ``None``
+    for a damper film or a non-film failure) locate the thinnest film; ``element`` is
+    ``"pad"`` or ``"damper"``; ``min_film`` its minimum film thickness (m, ``≤ 0`` when the
+    surfaces touch).
+    """
+
+    kind: str
+    time: float
+    support: str | None
+    element: str | None
+    pad: int | None
+    min_film: float
+
+    @property
+    def location(self) -> str:
+        """Human-readable location, e.g. ``left/pad4`` or ``right/damper``."""
+        if self.support is None:
+            return "system"
+        if self.element == "pad":
+            return f"{self.support}/pad{self.pad}"
+        return f"{self.support}/{self.element}"
+
+    def describe(self) -> str:
+        """One-line description for logs and diagnostics (film in µm)."""
+        what = {CONTACT: "film closed (contact)", NON_FINITE: "non-finite state",
+                DIVERGED: "state diverged"}[self.kind]
+        return (f"{what} at t = {self.time:.6f} s, {self.location}, minimum film "
+                f"{self.min_film * 1e6:.3f} µm")
+
+
+class SimulationFailure(RuntimeError):
+    """Raised by :meth:`~.simulation.Simulation.advance` when the integration stops.
+
+    ``event`` is the :class:`FailureEvent`; ``partial`` the chunk of valid samples computed
+    in this call before the failure (possibly empty).
+    """
+
+    def __init__(self, event: FailureEvent, partial):
+        super().__init__(event.describe())
+        self.event = event
+        self.partial = partial
