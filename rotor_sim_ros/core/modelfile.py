@@ -255,7 +255,9 @@ def _token(src: str, path: str, v: Any) -> str:
 
 def _choice(src: str, path: str, v: Any, choices: Sequence[str]) -> str:
     if not isinstance(v, str) or v not in choices:
-        raise _bad(src, path, v, f"must be one of {', '.join(choices)}")
+        rule = f"must be {choices[0]!r}" if len(choices) == 1 else \
+            f"must be one of {', '.join(choices)}"
+        raise _bad(src, path, v, rule)
     return v
 
 
@@ -531,7 +533,7 @@ def _pads(bsec: _Section, radius: float, cp: float, length: float,
         if angles[i] <= angles[i - 1]:
             raise _bad(src, items[i][0], items[i][1],
                        f"must be > {key}[{i - 1}] = {_fmt(angles[i - 1])} ({unit}): pads are "
-                       f"numbered by pivot angle, so the list is strictly increasing in {rng}")
+                       f"numbered by pivot angle, so the list is strictly increasing, each {rng}")
     if deg:
         angles = [math.radians(a) for a in angles]
     n = len(angles)
@@ -598,7 +600,7 @@ def _check_overlap(sec: _Section, angles: list[float], arcs: list[float],
             d_ji = (lead[i] - lead[j]) % two_pi
             if d_ij < arcs[i] - _OVERLAP_EPS or d_ji < arcs[j] - _OVERLAP_EPS:
                 def span(k: int) -> str:
-                    return (f"{math.degrees(lead[k]) % 360.0:.6g}°..."
+                    return (f"{math.degrees(lead[k]) % 360.0:.6g}° to "
                             f"{math.degrees(lead[k] + arcs[k]) % 360.0:.6g}°")
                 raise _fail(sec.src, sec.path,
                             f"pads {i + 1} and {j + 1} overlap (pad {i + 1} spans {span(i)}, "
