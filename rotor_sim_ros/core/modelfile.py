@@ -321,7 +321,7 @@ class _Section:
         return v
 
     def choice(self, key: str, choices: Sequence[str], default: Any = _REQUIRED) -> str:
-        """One of ``choices``."""
+        """Read one of ``choices``."""
         v = self.raw(key, default, f"one of {', '.join(choices)}")
         return _choice(self.src, self.sub(key), v, choices)
 
@@ -711,10 +711,9 @@ def _supports(top: _Section, n_nodes: int, speed: float) -> tuple[Support, ...]:
     return tuple(supports)
 
 
-def _speed(sec: _Section, required: bool = True) -> float | None:
-    key = sec.either("speed", "speed_rpm", required, "rad/s or rpm, > 0")
-    if key is None:
-        return None
+def _speed(sec: _Section) -> float:
+    """Read the required ``speed`` (rad/s) or ``speed_rpm`` of ``sec``, in rad/s."""
+    key = sec.either("speed", "speed_rpm", True, "rad/s or rpm, > 0")
     if key == "speed":
         return sec.number("speed", "rad/s", POSITIVE)
     return sec.number("speed_rpm", "rpm", POSITIVE) * _RPM
