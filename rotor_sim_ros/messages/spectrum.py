@@ -1,0 +1,303 @@
+"""Spectra, full spectra, order vectors and orbits as ``std_msgs/Float64MultiArray``.
+
+Layout (``docs/fft.md``), the pattern of :mod:`.waveform`:
+
+* ``layout.dim[0] = (row_label, R, R·K)``, ``layout.dim[1] = (col_label, K, K)`` with the labels
+  of :data:`KINDS`: ``spectrum`` ("channel", "frequency"), ``full_spectrum`` ("pair",
+  "frequency"), ``vectors`` ("channel", "field"), ``orbits`` ("pair", "field");
+* ``layout.data_offset = HEADER_LEN``: the first ``HEADER_LEN`` values of ``data`` are the
+  header ``(layout_version, sequence, t_start, t_end, n_rows, n_cols, info_id, aux)``; then the
+  values row-major (``data[H + r·K + k]``);
+* ``t_start``, ``t_end``: sim times (s) of the first and last input sample behind the values
+  (for averaged spectra, of the earliest block in the average);
+* ``aux``: the number of spectra in the average (``spectrum``, ``full_spectrum``) or the mean
+  shaft speed over the block in rad/s (``vectors``, ``orbits``);
+* ``info_id``: CRC-32 of the JSON description latched on ``<topic>/info``
+  (:class:`SpectrumInfo` or :class:`TableInfo`): row names, units, frequency axis or fields,
+  scaling, window, averaging.
+
+Values are SI (m, rad, Hz); vectors may hold NaN where an order is undefined.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import zlib
+from collections.abc import Sequence
+from dataclasses import dataclass, replace
+
+import numpy as np
+from std_msgs.msg import Float64MultiArray, MultiArrayDimension, String
+
+from .waveform import LAYOUT_VERSION, LayoutError, fill_float64
+
+HEADER_LEN = 8
+H_VERSION, H_SEQ, H_T_START, H_T_END, H_ROWS, H_COLS, H_INFO, H_AUX = range(HEADER_LEN)
+
+#: Dimension labels (rows, columns) of each message kind.
+KINDS = {
+    "spectrum": ("channel", "frequency"),
+    "full_spectrum": ("pair", "frequency"),
+    "vectors": ("channel", "field"),
+    "orbits": ("pair", "field"),
+}
+
+
+def _canonical(d: dict) -> str:
+    return json.dumps(d, sort_keys=True)
+
+
+def _parse(text: str, kinds: Sequence[str]) -> dict:
+    try:
+        d = json.loads(text)
+        if d.get("kind") not in kinds:
+            raise ValueError(f"kind {d.get('kind')!r} is not one of {list(kinds)}")
+    except (ValueError, AttributeError) as exc:
+        raise LayoutError(f"bad description: {exc}") from exc
+    return d
+
+
+@dataclass(frozen=True)
+class SpectrumInfo:
+    """Description of a ``spectrum`` or ``full_spectrum`` topic (sent on ``<topic>/info``).
+
+    Line ``k`` is at ``f0 + k·df`` Hz; a one-sided spectrum has ``lines + 1`` lines from DC, a
+    full spectrum ``2·lines + 1`` from ``-lines·df`` (positive = forward whirl).
+    """
+
+    kind: str
+    channels: tuple[str, ...]
+    units: tuple[str, ...]
+    f0: float
+    df: float
+    lines: int
+    scaling: str
+    window: str
+    averaging: str
+    averages: int
+    overlap: float
+    block_samples: int
+    sample_interval: float
+    enbw_bins: float
+    amplitude_correction: float
+    extra: tuple[tuple[str, object], ...] = ()
+
+    @property
+    def n_bins(self) -> int:
+        """Number of lines per row."""
+        return self.lines + 1 if self.kind == "spectrum" else 2 * self.lines + 1
+
+    @property
+    def frequencies(self) -> np.ndarray:
+        """Frequency of each line, Hz."""
+        return self.f0 + self.df * np.arange(self.n_bins)
+
+    def to_json(self) -> str:
+        """Canonical JSON text of the description."""
+        d = {"kind": self.kind, "layout_version": LAYOUT_VERSION, "channels": list(self.channels),
+             "units": list(self.units), "f0": self.f0, "df": self.df, "lines": self.lines,
+             "n_bins": self.n_bins, "scaling": self.scaling, "window": self.window,
+             "averaging": self.averaging, "averages": self.averages, "overlap": self.overlap,
+             "block_samples": self.block_samples, "sample_interval": self.sample_interval,
+             "enbw_bins": self.enbw_bins, "amplitude_correction": self.amplitude_correction}
+        d.update(dict(self.extra))
+        return _canonical(d)
+
+    @property
+    def info_id(self) -> int:
+        """CRC-32 of :meth:`to_json`, carried in every message's header."""
+        return zlib.crc32(self.to_json().encode())
+
+    def to_msg(self) -> String:
+        """Return the ``std_msgs/String`` for the latched info topic."""
+        return String(data=self.to_json())
+
+    @classmethod
+    def from_json(cls, text: str) -> SpectrumInfo:
+        """Parse a description; raises :class:`LayoutError` if fields are missing."""
+        d = _parse(text, ("spectrum", "full_spectrum"))
+        try:
+            info = cls(d.pop("kind"), tuple(d.pop("channels")), tuple(d.pop("units")),
+                       float(d.pop("f0")), float(d.pop("df")), int(d.pop("lines")),
+                       str(d.pop("scaling")), str(d.pop("window")), str(d.pop("averaging")),
+                       int(d.pop("averages")), float(d.pop("overlap")),
+                       int(d.pop("block_samples")), float(d.pop("sample_interval")),
+                       float(d.pop("enbw_bins")), float(d.pop("amplitude_correction")))
+        except (KeyError, TypeError, ValueError) as exc:
+            raise LayoutError(f"bad spectrum description: {exc}") from exc
+        d.pop("layout_version", None)
+        d.pop("n_bins", None)
+        if len(info.channels) != len(info.units):
+            raise LayoutError(f"{len(info.channels)} channels but {len(info.units)} units")
+        return replace(info, extra=tuple(sorted(d.items())))
+
+    @classmethod
+    def from_msg(cls, msg: String) -> SpectrumInfo:
+        """Parse the ``std_msgs/String`` of an info topic."""
+        return cls.from_json(msg.data)
+
+
+@dataclass(frozen=True)
+class TableInfo:
+    """Description of a ``vectors`` or ``orbits`` topic: rows, and a name and unit per field."""
+
+    kind: str
+    channels: tuple[str, ...]
+    fields: tuple[str, ...]
+    units: tuple[str, ...]
+    scaling: str
+    orders: tuple[float, ...]
+    extra: tuple[tuple[str, object], ...] = ()
+
+    def to_json(self) -> str:
+        """Canonical JSON text of the description."""
+        d = {"kind": self.kind, "layout_version": LAYOUT_VERSION, "channels": list(self.channels),
+             "fields": list(self.fields), "units": list(self.units), "scaling": self.scaling,
+             "orders": list(self.orders)}
+        d.update(dict(self.extra))
+        return _canonical(d)
+
+    @property
+    def info_id(self) -> int:
+        """CRC-32 of :meth:`to_json`, carried in every message's header."""
+        return zlib.crc32(self.to_json().encode())
+
+    def to_msg(self) -> String:
+        """Return the ``std_msgs/String`` for the latched info topic."""
+        return String(data=self.to_json())
+
+    @classmethod
+    def from_json(cls, text: str) -> TableInfo:
+        """Parse a description; raises :class:`LayoutError` if fields are missing."""
+        d = _parse(text, ("vectors", "orbits"))
+        try:
+            info = cls(d.pop("kind"), tuple(d.pop("channels")), tuple(d.pop("fields")),
+                       tuple(d.pop("units")), str(d.pop("scaling")),
+                       tuple(float(o) for o in d.pop("orders")))
+        except (KeyError, TypeError, ValueError) as exc:
+            raise LayoutError(f"bad table description: {exc}") from exc
+        d.pop("layout_version", None)
+        if len(info.fields) != len(info.units):
+            raise LayoutError(f"{len(info.fields)} fields but {len(info.units)} units")
+        return replace(info, extra=tuple(sorted(d.items())))
+
+    @classmethod
+    def from_msg(cls, msg: String) -> TableInfo:
+        """Parse the ``std_msgs/String`` of an info topic."""
+        return cls.from_json(msg.data)
+
+
+def _order_name(order: float) -> str:
+    return f"{order:g}X"
+
+
+def vector_fields(orders: Sequence[float], unit: str = "m") -> tuple[tuple[str, ...],
+                                                                     tuple[str, ...]]:
+    """Field names and units of a ``vectors`` row (see :func:`vector_table`)."""
+    fields, units = [], []
+    for o in orders:
+        fields += [f"{_order_name(o)}_amplitude", f"{_order_name(o)}_phase_lag"]
+        units += [unit, "rad"]
+    return tuple(fields) + ("direct_pk_pk", "subsync_rms"), tuple(units) + (unit, unit)
+
+
+def vector_table(amplitude: np.ndarray, phase_lag: np.ndarray, direct_pkpk: np.ndarray,
+                 subsync_rms: np.ndarray) -> np.ndarray:
+    """Rows ``[A_1, β_1, A_2, β_2, …, direct pk-pk, sub-synchronous RMS]`` per channel.
+
+    ``amplitude`` and ``phase_lag`` are ``(C, O)``; the amplitudes already in the topic's
+    scaling, the lags in rad.
+    """
+    amplitude, phase_lag = np.atleast_2d(amplitude), np.atleast_2d(phase_lag)
+    pairs = np.stack([amplitude, phase_lag], axis=-1).reshape(amplitude.shape[0], -1)
+    return np.column_stack([pairs, direct_pkpk, subsync_rms])
+
+
+ORBIT_FIELDS = ("forward", "reverse", "major", "minor", "major_angle", "precession")
+
+
+def orbit_fields(orders: Sequence[float], unit: str = "m") -> tuple[tuple[str, ...],
+                                                                    tuple[str, ...]]:
+    """Field names and units of an ``orbits`` row (see :func:`orbit_table`)."""
+    fields, units = [], []
+    for o in orders:
+        fields += [f"{_order_name(o)}_{f}" for f in ORBIT_FIELDS]
+        units += [unit, unit, unit, unit, "rad", "1"]
+    return tuple(fields), tuple(units)
+
+
+def orbit_table(forward: np.ndarray, reverse: np.ndarray, major: np.ndarray, minor: np.ndarray,
+                major_angle: np.ndarray, precession: np.ndarray) -> np.ndarray:
+    """Rows of ``ORBIT_FIELDS`` per order, per pair; every argument is ``(P, O)``.
+
+    ``forward``, ``reverse``, ``major`` and ``minor`` are in the topic's scaling (0-pk: the
+    phasor radii and semi-axes), ``major_angle`` in rad, ``precession`` +1 / −1 / 0.
+    """
+    cols = [np.atleast_2d(a) for a in (forward, reverse, major, minor, major_angle, precession)]
+    return np.stack(cols, axis=-1).reshape(cols[0].shape[0], -1)
+
+
+@dataclass(frozen=True, eq=False)
+class ResultFrame:
+    """An unpacked result message: ``values[row, col]`` in SI units."""
+
+    kind: str
+    sequence: int
+    t_start: float
+    t_end: float
+    values: np.ndarray
+    info_id: int
+    aux: float
+
+
+def pack_result(kind: str, sequence: int, t_start: float, t_end: float, values: np.ndarray,
+                info_id: int, aux: float = 0.0) -> Float64MultiArray:
+    """Pack ``values[row, col]`` of message ``kind`` (a key of :data:`KINDS`)."""
+    if kind not in KINDS:
+        raise LayoutError(f"kind {kind!r} is not one of {list(KINDS)}")
+    values = np.asarray(values, dtype=np.float64)
+    if values.ndim != 2:
+        raise LayoutError(f"values must be 2-D (rows, columns), got {values.shape}")
+    r, k = values.shape
+    header = np.array([LAYOUT_VERSION, sequence, t_start, t_end, r, k, info_id, aux],
+                      dtype=np.float64)
+    msg = Float64MultiArray()
+    rows, cols = KINDS[kind]
+    msg.layout.dim = [MultiArrayDimension(label=rows, size=r, stride=r * k),
+                      MultiArrayDimension(label=cols, size=k, stride=k)]
+    msg.layout.data_offset = HEADER_LEN
+    msg.data = fill_float64(np.concatenate([header, values.ravel()]))
+    return msg
+
+
+def unpack_result(kind: str, msg: Float64MultiArray,
+                  info: SpectrumInfo | TableInfo | None = None) -> ResultFrame:
+    """Unpack and check a result message of ``kind``.
+
+    Raises :class:`LayoutError` on any mismatch (labels, sizes, header, row and column counts
+    against ``info``). The caller compares ``info_id`` with its description's.
+    """
+    if kind not in KINDS:
+        raise LayoutError(f"kind {kind!r} is not one of {list(KINDS)}")
+    dims = msg.layout.dim
+    if len(dims) != 2 or (dims[0].label, dims[1].label) != KINDS[kind]:
+        raise LayoutError(f"expected dims {KINDS[kind]}")
+    if msg.layout.data_offset != HEADER_LEN:
+        raise LayoutError(f"data_offset {msg.layout.data_offset}, expected {HEADER_LEN}")
+    raw = np.asarray(msg.data, dtype=np.float64)
+    r, k = int(dims[0].size), int(dims[1].size)
+    if raw.size != HEADER_LEN + r * k:
+        raise LayoutError(f"{raw.size} values for {r} rows × {k} columns + header")
+    h = raw[:HEADER_LEN]
+    if h[H_VERSION] != LAYOUT_VERSION or h[H_ROWS] != r or h[H_COLS] != k:
+        raise LayoutError("header does not match the layout")
+    if info is not None:
+        cols = info.n_bins if isinstance(info, SpectrumInfo) else len(info.fields)
+        if info.kind != kind or len(info.channels) != r or cols != k:
+            raise LayoutError(f"{r} × {k} {kind} values, the description gives "
+                              f"{len(info.channels)} × {cols} {info.kind}")
+    if not all(math.isfinite(v) for v in h):
+        raise LayoutError("non-finite header")
+    return ResultFrame(kind, int(h[H_SEQ]), float(h[H_T_START]), float(h[H_T_END]),
+                       raw[HEADER_LEN:].reshape(r, k), int(h[H_INFO]), float(h[H_AUX]))
