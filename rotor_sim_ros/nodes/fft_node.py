@@ -1,0 +1,381 @@
+"""FFT / condition-monitoring node (``docs/fft.md``).
+
+Probe and keyphasor waveforms in; spectra, order vectors, orbits and diagnostics out. Wiring
+only: parameters → :class:`~rotor_sim_ros.monitoring.ConditionMonitor` → publishers.
+All topic names are relative (remappable) except ``/diagnostics``.
+"""
+
+from __future__ import annotations
+
+import math
+
+import rclpy
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from rcl_interfaces.msg import (
+    FloatingPointRange,
+    IntegerRange,
+    ParameterDescriptor,
+    SetParametersResult,
+)
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from std_msgs.msg import Float64MultiArray, String
+
+from ..messages.spectrum import (
+    SpectrumInfo,
+    TableInfo,
+    orbit_fields,
+    orbit_table,
+    pack_result,
+    vector_fields,
+    vector_table,
+)
+from ..messages.waveform import ChannelInfo, LayoutError, unpack_waveform
+from ..monitoring import (
+    ANGLE_CHANNEL,
+    SPEED_CHANNEL,
+    ConditionMonitor,
+    MonitorConfig,
+    MonitorResult,
+    ProbeSetup,
+)
+from ..monitoring.alarms import DANGER_FACTOR, Level
+from ..monitoring.spectrum import AVERAGING, SCALINGS, WINDOWS, scale_peak
+
+LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                     durability=DurabilityPolicy.TRANSIENT_LOCAL)
+#: Parameters that make up :class:`MonitorConfig`; changing any but the limits restarts it.
+CONFIG_PARAMETERS = ("lines", "fmax", "window", "overlap", "averaging", "averages", "scaling",
+                     "orders", "alarm_limit", "danger_limit")
+LIMIT_PARAMETERS = frozenset({"alarm_limit", "danger_limit"})
+_STALE = DiagnosticStatus.STALE
+
+
+def _float_range(lo: float, hi: float) -> list[FloatingPointRange]:
+    return [FloatingPointRange(from_value=lo, to_value=hi, step=0.0)]
+
+
+def _int_range(lo: int, hi: int) -> list[IntegerRange]:
+    return [IntegerRange(from_value=lo, to_value=hi, step=1)]
+
+
+PARAMETERS = {
+    "lines": (800, ParameterDescriptor(
+        description="spectral lines from DC to fmax (block = lines·fs/fmax samples)",
+        integer_range=_int_range(100, 6400))),
+    "fmax": (1000.0, ParameterDescriptor(
+        description="upper frequency of the spectra, Hz (below the input's Nyquist frequency)",
+        floating_point_range=_float_range(1.0, 1.0e6))),
+    "window": ("hann", ParameterDescriptor(
+        description=f"FFT window: {' | '.join(WINDOWS)} (flattop = HFT90D)")),
+    "overlap": (0.5, ParameterDescriptor(
+        description="fraction of a block shared with the next one",
+        floating_point_range=_float_range(0.0, 0.9))),
+    "averaging": ("none", ParameterDescriptor(
+        description=f"spectrum averaging: {' | '.join(AVERAGING)}")),
+    "averages": (8, ParameterDescriptor(
+        description="spectra per linear average / exponential time constant in blocks",
+        integer_range=_int_range(1, 1000))),
+    "scaling": ("peak_to_peak", ParameterDescriptor(
+        description=f"amplitude scaling on the wire (metres): {' | '.join(SCALINGS)}")),
+    "orders": ([0.5, 1.0, 2.0], ParameterDescriptor(
+        description="orders of running speed for the synchronous vectors and orbits")),
+    "alarm_limit": (0.0, ParameterDescriptor(
+        description="direct pk-pk alarm (WARN) limit, m; 0 = API 617 limit at running speed",
+        floating_point_range=_float_range(0.0, 0.01))),
+    "danger_limit": (0.0, ParameterDescriptor(
+        description=f"direct pk-pk danger (ERROR) limit, m; 0 = {DANGER_FACTOR}× alarm limit",
+        floating_point_range=_float_range(0.0, 0.01))),
+    "diagnostic_period": (1.0, ParameterDescriptor(
+        description="period of /diagnostics, s", read_only=True,
+        floating_point_range=_float_range(0.05, 60.0))),
+    "qos_depth": (50, ParameterDescriptor(
+        description="history depth of the reliable probes/keyphasor subscriptions",
+        read_only=True, integer_range=_int_range(1, 10000))),
+}
+
+
+class FftNode(Node):
+    """Condition monitoring of the ``probes`` and ``keyphasor`` waveform topics."""
+
+    def __init__(self, **kwargs) -> None:
+        super().__init__("fft", **kwargs)
+        for name, (default, descriptor) in PARAMETERS.items():
+            self.declare_parameter(name, default, descriptor)
+        self._config = self._config_with({})
+        self._probe_info: ChannelInfo | None = None
+        self._probes: ProbeSetup | None = None
+        self._keyphasor_info: ChannelInfo | None = None
+        self._monitor: ConditionMonitor | None = None
+        self._last: MonitorResult | None = None
+        # why no monitor runs: (level, text); STALE while waiting for input descriptions
+        self._problem: tuple[bytes, str] = (_STALE, "waiting for probes/info and keyphasor/info")
+        self._warning = ""  # last input problem since the last published block
+        self._counts = {"accepted": 0, "rejected": 0, "unprocessed": 0}
+        self._last_rejection = ""
+        self._sequence = 0
+        self._info_ids: dict[str, int] = {}
+        depth = self.get_parameter("qos_depth").value
+        data_qos = QoSProfile(depth=depth, reliability=ReliabilityPolicy.RELIABLE)
+        kinds = ("spectrum", "full_spectrum", "vectors", "orbits")
+        self._pub = {k: self.create_publisher(Float64MultiArray, k, 10) for k in kinds}
+        self._info_pub = {k: self.create_publisher(String, f"{k}/info", LATCHED) for k in kinds}
+        self._diagnostics = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
+        self.create_subscription(Float64MultiArray, "probes", self._on_probes, data_qos)
+        self.create_subscription(String, "probes/info", self._on_probes_info, LATCHED)
+        self.create_subscription(Float64MultiArray, "keyphasor", self._on_keyphasor, data_qos)
+        self.create_subscription(String, "keyphasor/info", self._on_keyphasor_info, LATCHED)
+        self.create_timer(self.get_parameter("diagnostic_period").value,
+                          self._publish_diagnostics)
+        self.add_on_set_parameters_callback(self._check_parameters)
+        self.add_post_set_parameters_callback(self._apply_parameters)
+
+    # -- parameters ---------------------------------------------------------------------------
+    def _config_with(self, changes: dict[str, object]) -> MonitorConfig:
+        values = {n: changes.get(n, self.get_parameter(n).value) for n in CONFIG_PARAMETERS}
+        values["orders"] = tuple(float(o) for o in values["orders"])
+        return MonitorConfig(**values)
+
+    def _check_parameters(self, params: list[Parameter]) -> SetParametersResult:
+        try:
+            config = self._config_with({p.name: p.value for p in params})
+            if self._probe_info is not None:
+                config.block_length(self._probe_info.sample_interval)
+        except (ValueError, TypeError) as exc:
+            return SetParametersResult(successful=False, reason=str(exc))
+        return SetParametersResult(successful=True)
+
+    def _apply_parameters(self, params: list[Parameter]) -> None:
+        names = {p.name for p in params} & set(CONFIG_PARAMETERS)
+        if not names:
+            return
+        self._config = self._config_with({})
+        if names <= LIMIT_PARAMETERS and self._monitor is not None:
+            self._monitor.set_limits(self._config.limits())
+        else:
+            self._rebuild()
+
+    # -- input descriptions ---------------------------------------------------------------------
+    def _on_probes_info(self, msg: String) -> None:
+        try:
+            info = ChannelInfo.from_msg(msg)
+            probes = ProbeSetup.from_description(info.channels, dict(info.extra))
+            if len(set(info.units)) != 1:
+                raise ValueError(f"probe channels must share one unit, got {list(info.units)}")
+        except (LayoutError, ValueError, TypeError) as exc:
+            self._reject(f"probes/info: {exc}")
+            return
+        self._probe_info, self._probes = info, probes
+        self._rebuild()
+
+    def _on_keyphasor_info(self, msg: String) -> None:
+        try:
+            info = ChannelInfo.from_msg(msg)
+            missing = {ANGLE_CHANNEL, SPEED_CHANNEL} - set(info.channels)
+            if missing:
+                raise ValueError(f"lacks channels {sorted(missing)}")
+        except (LayoutError, ValueError) as exc:
+            self._reject(f"keyphasor/info: {exc}")
+            return
+        self._keyphasor_info = info
+        self._rebuild()
+
+    def _rebuild(self) -> None:
+        self._monitor, self._last = None, None
+        if self._probe_info is None or self._keyphasor_info is None:
+            return
+        dt, dt_k = self._probe_info.sample_interval, self._keyphasor_info.sample_interval
+        try:
+            if not math.isclose(dt, dt_k, rel_tol=1e-9):
+                raise ValueError(f"keyphasor sampled every {dt_k} s, probes every {dt} s")
+            self._monitor = ConditionMonitor(self._config, self._probes,
+                                             self._keyphasor_info.channels, dt)
+        except ValueError as exc:
+            self._problem = (DiagnosticStatus.WARN, f"cannot monitor this input: {exc}")
+            self.get_logger().error(self._problem[1])
+            return
+        self._problem = (DiagnosticStatus.OK, "")
+        self._publish_infos()
+        m = self._monitor
+        self.get_logger().info(
+            f"monitoring {len(self._probes.channels)} probes at {1.0 / dt:g} Hz: blocks of "
+            f"{m.block} samples every {m.hop}, df {m.df:g} Hz, {self._config.window} window, "
+            f"{self._config.scaling} scaling")
+
+    def _publish_infos(self) -> None:
+        cfg, m, probes = self._config, self._monitor, self._probes
+        unit = self._probe_info.units[0]
+        source = (("source_info_id", self._probe_info.info_id),)
+        common = dict(lines=cfg.lines, scaling=cfg.scaling, window=cfg.window,
+                      averaging=cfg.averaging, averages=cfg.averages, overlap=cfg.overlap,
+                      block_samples=m.block, sample_interval=m.sample_interval,
+                      enbw_bins=m.window.enbw_bins,
+                      amplitude_correction=m.window.amplitude_correction)
+        infos = {
+            "spectrum": SpectrumInfo("spectrum", probes.channels, self._probe_info.units, 0.0,
+                                     m.df, extra=source, **common),
+            "vectors": TableInfo("vectors", probes.channels, *vector_fields(cfg.orders, unit),
+                                 cfg.scaling, cfg.orders, extra=source + (
+                                     ("phase", "API phase lag, keyphasor pulse to positive "
+                                               "peak, rad in [0, 2pi)"),)),
+        }
+        if probes.pairs:
+            whirl = source + (("whirl", "z = x + j*y in the fixed frame; f > 0 is forward"),)
+            infos["full_spectrum"] = SpectrumInfo(
+                "full_spectrum", probes.pair_names, (unit,) * len(probes.pairs),
+                -cfg.lines * m.df, m.df, extra=whirl, **common)
+            infos["orbits"] = TableInfo("orbits", probes.pair_names,
+                                        *orbit_fields(cfg.orders, unit), cfg.scaling,
+                                        cfg.orders, extra=whirl)
+        for kind, info in infos.items():
+            self._info_ids[kind] = info.info_id
+            self._info_pub[kind].publish(info.to_msg())
+
+    # -- data -----------------------------------------------------------------------------------
+    def _on_probes(self, msg: Float64MultiArray) -> None:
+        self._on_chunk("probes", msg, self._probe_info, ConditionMonitor.push_probes)
+
+    def _on_keyphasor(self, msg: Float64MultiArray) -> None:
+        self._on_chunk("keyphasor", msg, self._keyphasor_info, ConditionMonitor.push_keyphasor)
+
+    def _on_chunk(self, topic: str, msg: Float64MultiArray, info: ChannelInfo | None,
+                  push) -> None:
+        if self._monitor is None:
+            self._counts["unprocessed"] += 1
+            return
+        resets = sum(self._monitor.discontinuities.values())
+        try:
+            chunk = unpack_waveform(msg, info)
+            if chunk.info_id != info.info_id:
+                raise LayoutError(f"info_id {chunk.info_id} does not match {topic}/info "
+                                  f"({info.info_id})")
+            results = push(self._monitor, chunk.sequence, chunk.first_index, chunk.dt,
+                           chunk.data)
+        except (LayoutError, ValueError) as exc:
+            self._reject(f"{topic}: {exc}")
+            return
+        self._counts["accepted"] += 1
+        if sum(self._monitor.discontinuities.values()) > resets:
+            self._warn(f"{topic}: discontinuity at sample {chunk.first_index} (sequence "
+                       f"{chunk.sequence}): buffer and averages reset")
+        for result in results:
+            self._publish(result)
+
+    def _reject(self, reason: str) -> None:
+        self._counts["rejected"] += 1
+        self._last_rejection = reason
+        self._warn(f"rejected {reason}")
+
+    def _warn(self, text: str) -> None:
+        self.get_logger().warning(text, throttle_duration_sec=5.0)
+        first = not self._warning
+        self._warning = text
+        if first:
+            self._publish_diagnostics()
+
+    def _publish(self, r: MonitorResult) -> None:
+        scaling, seq = self._config.scaling, self._sequence
+        self._sequence += 1
+        ids = self._info_ids
+        self._pub["spectrum"].publish(pack_result(
+            "spectrum", seq, r.t_start, r.t_end, r.spectrum.amplitude(scaling),
+            ids["spectrum"], r.spectrum.n_averages))
+        table = vector_table(scale_peak(r.vectors.amplitude, scaling), r.vectors.phase_lag,
+                             r.direct_pkpk, r.subsync_rms)
+        self._pub["vectors"].publish(pack_result(
+            "vectors", seq, r.block_t_start, r.t_end, table, ids["vectors"], r.vectors.speed))
+        if self._probes.pairs:
+            self._pub["full_spectrum"].publish(pack_result(
+                "full_spectrum", seq, r.t_start, r.t_end, r.full_spectrum.amplitude(scaling),
+                ids["full_spectrum"], r.full_spectrum.n_averages))
+            o = r.orbits
+            table = orbit_table(*(scale_peak(v, scaling) for v in (
+                abs(o.forward), abs(o.reverse), o.semi_major, o.semi_minor)),
+                o.major_angle, o.precession)
+            self._pub["orbits"].publish(pack_result(
+                "orbits", seq, r.block_t_start, r.t_end, table, ids["orbits"], r.vectors.speed))
+        changed = self._last is None or any(
+            a.level != b.level for a, b in zip(r.alarms, self._last.alarms, strict=True))
+        self._last, self._warning = r, ""
+        if changed:
+            for name, a in zip(self._probes.channels, r.alarms, strict=True):
+                text = f"{name}: {a.level.name}: {a.message}"
+                if a.level == Level.OK:
+                    self.get_logger().info(text)
+                else:
+                    self.get_logger().warning(text)
+            self._publish_diagnostics()
+
+    # -- diagnostics ----------------------------------------------------------------------------
+    def _publish_diagnostics(self) -> None:
+        array = DiagnosticArray()
+        array.header.stamp = self.get_clock().now().to_msg()
+        array.status = [self._input_status()] + self._probe_statuses()
+        self._diagnostics.publish(array)
+
+    def _status(self, name: str, level: bytes, message: str,
+                values: dict[str, object]) -> DiagnosticStatus:
+        return DiagnosticStatus(
+            level=level, name=f"{self.get_name()}: {name}", message=message,
+            hardware_id=self.get_fully_qualified_name(),
+            values=[KeyValue(key=k, value=str(v)) for k, v in values.items()])
+
+    def _input_status(self) -> DiagnosticStatus:
+        values = {f"chunks_{k}": v for k, v in self._counts.items()}
+        values["last_rejection"] = self._last_rejection
+        m = self._monitor
+        if m is not None:
+            values.update({c.value: n for c, n in m.discontinuities.items()})
+            values.update(blocks=m.blocks, block_samples=m.block, hop_samples=m.hop,
+                          df_hz=f"{m.df:g}", sample_rate_hz=f"{1.0 / m.sample_interval:g}")
+        if self._warning:
+            level, message = DiagnosticStatus.WARN, self._warning
+        elif m is None:
+            level, message = self._problem
+        elif self._last is None:
+            level, message = _STALE, "waiting for the first block"
+        else:
+            level, message = DiagnosticStatus.OK, f"{m.blocks} blocks"
+        return self._status("input", level, message, values)
+
+    def _probe_statuses(self) -> list[DiagnosticStatus]:
+        r = self._last
+        if r is None:
+            return []
+        statuses = []
+        scaling = self._config.scaling
+        amplitude = scale_peak(r.vectors.amplitude, scaling)
+        lag = r.vectors.phase_lag_deg
+        for c, (name, a) in enumerate(zip(self._probes.channels, r.alarms, strict=True)):
+            values = {"direct_pk_pk_m": f"{a.value:.6g}", "alarm_limit_m": f"{a.alarm:.6g}",
+                      "danger_limit_m": f"{a.danger:.6g}", "limit_source": a.source,
+                      "speed_rpm": f"{a.speed_rpm:.1f}", "scaling": scaling}
+            for k, o in enumerate(self._config.orders):
+                values[f"{o:g}X_amplitude_m"] = f"{amplitude[c, k]:.6g}"
+                values[f"{o:g}X_phase_lag_deg"] = f"{lag[c, k]:.2f}"
+            values.update(subsync_rms_m=f"{r.subsync_rms[c]:.6g}",
+                          t_start_s=f"{r.block_t_start:.6f}", t_end_s=f"{r.t_end:.6f}")
+            statuses.append(self._status(f"probe {name}", bytes([int(a.level)]), a.message,
+                                         values))
+        return statuses
+
+
+def main(args: list[str] | None = None) -> None:
+    """Run the FFT node until shutdown."""
+    rclpy.init(args=args)
+    node = None
+    try:
+        node = FftNode()
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+
+
+if __name__ == "__main__":
+    main()
