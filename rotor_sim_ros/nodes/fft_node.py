@@ -116,7 +116,8 @@ class FftNode(Node):
         self._counts = {"accepted": 0, "rejected": 0, "unprocessed": 0}
         self._last_rejection = ""
         self._sequence = 0
-        self._info_ids: dict[str, int] = {}
+        self._info_ids: dict[str, int] = {}  # of the descriptions this node publishes
+        self._input_ids: dict[str, int] = {}  # of the input descriptions, by topic
         depth = self.get_parameter("qos_depth").value
         data_qos = QoSProfile(depth=depth, reliability=ReliabilityPolicy.RELIABLE)
         kinds = ("spectrum", "full_spectrum", "vectors", "orbits")
@@ -167,7 +168,10 @@ class FftNode(Node):
         except (LayoutError, ValueError, TypeError) as exc:
             self._reject(f"probes/info: {exc}")
             return
+        if info == self._probe_info:
+            return  # a republished description changes nothing
         self._probe_info, self._probes = info, probes
+        self._input_ids["probes"] = info.info_id
         self._rebuild()
 
     def _on_keyphasor_info(self, msg: String) -> None:
@@ -179,7 +183,10 @@ class FftNode(Node):
         except (LayoutError, ValueError) as exc:
             self._reject(f"keyphasor/info: {exc}")
             return
+        if info == self._keyphasor_info:
+            return
         self._keyphasor_info = info
+        self._input_ids["keyphasor"] = info.info_id
         self._rebuild()
 
     def _rebuild(self) -> None:
@@ -248,9 +255,9 @@ class FftNode(Node):
         resets = sum(self._monitor.discontinuities.values())
         try:
             chunk = unpack_waveform(msg, info)
-            if chunk.info_id != info.info_id:
+            if chunk.info_id != self._input_ids[topic]:
                 raise LayoutError(f"info_id {chunk.info_id} does not match {topic}/info "
-                                  f"({info.info_id})")
+                                  f"({self._input_ids[topic]})")
             results = push(self._monitor, chunk.sequence, chunk.first_index, chunk.dt,
                            chunk.data)
         except (LayoutError, ValueError) as exc:
