@@ -349,6 +349,28 @@ def test_monitor_rejects_bad_chunks_without_touching_state():
         np.testing.assert_array_equal(a.spectrum.power, b.spectrum.power)
 
 
+def test_probe_setup_from_the_description():
+    names = ["left_x", "left_y", "thrust"]
+    setup = ProbeSetup.from_description(names, {"pairs": [["left_x", "left_y"]]})
+    assert setup.pairs == ((0, 1),) and setup.pair_names == ("left_x/left_y",)
+    assert setup.angles_deg == (0.0, 90.0, 0.0)  # no angles: the pair's own frame
+    with pytest.raises(ValueError, match="pairs"):
+        ProbeSetup.from_description(names, {"pairs": [["left_x", "right_y"]]})
+    with pytest.raises(ValueError, match="angles"):
+        ProbeSetup.from_description(names, {"probe_angles_deg": [45.0]})
+    with pytest.raises(ValueError, match="parallel"):
+        ProbeSetup.from_description(names, {"pairs": [["left_x", "left_y"]],
+                                            "probe_angles_deg": [45.0, 225.0, 0.0]})
+    unpaired = ConditionMonitor(MonitorConfig(lines=400, fmax=FS / 5.12),
+                                ProbeSetup.from_description(names[2:], {}),
+                                ["shaft_angle", "shaft_speed"], DT)
+    phi = 2 * np.pi * 120.0 * np.arange(4096) * DT
+    unpaired.push_probes(0, 0, DT, np.cos(phi)[None])
+    r = unpaired.push_keyphasor(0, 0, DT, np.vstack([phi, np.full_like(phi, 240 * np.pi)]))[0]
+    assert r.full_spectrum.power.shape == (0, 801) and r.orbits.semi_major.shape == (0, 3)
+    assert r.vectors.amplitude[0, 1] == pytest.approx(1.0)
+
+
 @pytest.mark.parametrize(("kwargs", "reason"), [
     ({"window": "kaiser"}, "window"),
     ({"overlap": 1.0}, "overlap"),

@@ -8,7 +8,9 @@ All topic names are relative (remappable) except ``/diagnostics``.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 
+import numpy as np
 import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rcl_interfaces.msg import (
@@ -248,7 +250,8 @@ class FftNode(Node):
         self._on_chunk("keyphasor", msg, self._keyphasor_info, ConditionMonitor.push_keyphasor)
 
     def _on_chunk(self, topic: str, msg: Float64MultiArray, info: ChannelInfo | None,
-                  push) -> None:
+                  push: Callable[[ConditionMonitor, int, int, float, np.ndarray],
+                                 list[MonitorResult]]) -> None:
         if self._monitor is None:
             self._counts["unprocessed"] += 1
             return
