@@ -131,6 +131,7 @@ class Source:
         n.create_subscription(DiagnosticArray, "/diagnostics", self._keep("diagnostics"), 50)
         self.params = n.create_client(SetParameters, "/fft/set_parameters")
         self.k = 0
+        self.skip = False  # set to drop the next chunk pair: a gap in the stream
         n.create_timer(0.01, self._publish)  # 5× real time
         self.executor = SingleThreadedExecutor(context=context)
         self.executor.add_node(n)
@@ -141,6 +142,9 @@ class Source:
         return lambda msg: self.got.setdefault(key, []).append(msg)
 
     def _publish(self):
+        if self.skip:
+            self.skip, self.k = False, self.k + 1
+            return
         msg, phi = _probe_chunk(self.k)
         self.probes.publish(msg)
         self.keyphasor.publish(pack_waveform(self.k, self.k * CHUNK, DT,
@@ -223,6 +227,7 @@ def _latest(fft, kind, info_type):
     return info, unpack_result(kind, fft.got[kind][-1], info)
 
 
+@pytest.mark.ros
 def test_node_publishes_spectra_and_1x_vectors(fft):
     vinfo, vec = _latest(fft, "vectors", TableInfo)
     assert vinfo.scaling == "peak_to_peak" and vinfo.orders == (0.5, 1.0, 2.0)
@@ -246,6 +251,7 @@ def test_node_publishes_spectra_and_1x_vectors(fft):
     assert orbit["1X_major"] == pytest.approx(2 * AMP_1X, rel=1e-6)
 
 
+@pytest.mark.ros
 def test_alarm_limit_below_the_amplitude_gives_warn(fft):
     def probe_level(since):
         return fft.status("probe left_x", since)
@@ -275,6 +281,7 @@ def test_alarm_limit_below_the_amplitude_gives_warn(fft):
         s.level == DiagnosticStatus.OK for s in probe_level(since)))
 
 
+@pytest.mark.ros
 def test_bad_messages_give_warn_and_the_node_keeps_working(fft):
     since, seen = fft.count("diagnostics"), fft.count("vectors")
     wrong = Float64MultiArray(data=[1.0, 2.0, 3.0])
@@ -289,8 +296,9 @@ def test_bad_messages_give_warn_and_the_node_keeps_working(fft):
     fft.wait_for("both rejections counted", lambda: [
         s for s in fft.status("input", since)
         if int({kv.key: kv.value for kv in s.values}["chunks_rejected"]) >= 2])
+    after = fft.count("diagnostics")
     ok = fft.wait_for("input OK again", lambda: [
-        s for s in fft.status("input", since) if s.level == DiagnosticStatus.OK])[-1]
+        s for s in fft.status("input", after) if s.level == DiagnosticStatus.OK])[-1]
     assert {kv.key: kv.value for kv in ok.values}["gap"] == "0"  # the buffer was not reset
     fft.wait_for("more vectors", lambda: fft.count("vectors") > seen + 3)
     vinfo, vec = _latest(fft, "vectors", TableInfo)
@@ -298,6 +306,7 @@ def test_bad_messages_give_warn_and_the_node_keeps_working(fft):
     assert row["1X_amplitude"] == pytest.approx(2 * AMP_1X, rel=1e-6)
 
 
+@pytest.mark.ros
 def test_bad_parameter_update_is_rejected_with_a_reason(fft):
     for name, value, reason in (("window", "kaiser", "window must be one of"),
                                 ("fmax", 2000.0, "Nyquist"),
@@ -316,3 +325,20 @@ def test_bad_parameter_update_is_rejected_with_a_reason(fft):
     sinfo, spec = _latest(fft, "spectrum", SpectrumInfo)
     assert spec.info_id == sinfo.info_id
     assert spec.values[1, 10] == pytest.approx(2 * AMP_1X, rel=1e-6)
+
+
+@pytest.mark.ros
+def test_a_gap_resets_and_is_flagged(fft):
+    since, seen = fft.count("diagnostics"), fft.count("vectors")
+    fft.skip = True
+    warn = fft.wait_for("a discontinuity WARN", lambda: [
+        s for s in fft.status("input", since) if s.level == DiagnosticStatus.WARN])[0]
+    assert "discontinuity" in warn.message and "reset" in warn.message
+    after = fft.count("diagnostics")
+    ok = fft.wait_for("input OK after the gap", lambda: [
+        s for s in fft.status("input", after) if s.level == DiagnosticStatus.OK])[-1]
+    assert {kv.key: kv.value for kv in ok.values}["gap"] == "1"
+    fft.wait_for("vectors after the gap", lambda: fft.count("vectors") > seen + 2)
+    vinfo, vec = _latest(fft, "vectors", TableInfo)
+    assert vec.values[0, vinfo.fields.index("1X_amplitude")] == pytest.approx(2 * AMP_1X,
+                                                                              rel=1e-6)
