@@ -303,7 +303,8 @@ def _monitor(config, n_probes=2):
     return ConditionMonitor(config, setup, ["shaft_angle", "shaft_speed"], DT)
 
 
-def _feed(monitor, first_chunk, n_chunks, size=512, omega=2 * np.pi * 120.0, skip=()):
+def _feed(monitor, first_chunk, n_chunks, size=512, omega=2 * np.pi * 120.0, skip=(),
+          skip_keyphasor=()):
     results = []
     for c in range(first_chunk, first_chunk + n_chunks):
         if c in skip:
@@ -312,8 +313,9 @@ def _feed(monitor, first_chunk, n_chunks, size=512, omega=2 * np.pi * 120.0, ski
         phi = omega * idx * DT
         x = np.vstack([1e-5 * np.cos(phi), 1e-5 * np.sin(phi)])
         results += monitor.push_probes(c, c * size, DT, x)
-        results += monitor.push_keyphasor(c, c * size, DT, np.vstack([phi, np.full_like(phi,
-                                                                                       omega)]))
+        if c not in skip_keyphasor:
+            results += monitor.push_keyphasor(c, c * size, DT,
+                                              np.vstack([phi, np.full_like(phi, omega)]))
     return results
 
 
@@ -324,10 +326,12 @@ def test_monitor_gap_restarts_blocks_and_averages():
     before = _feed(mon, 0, 12)
     assert [r.spectrum.n_averages for r in before] == list(range(1, len(before) + 1))
     after = _feed(mon, 12, 12, skip={12})  # chunk 12 lost
-    assert mon.discontinuities[Continuity.GAP] == 1
+    assert mon.discontinuities[Continuity.GAP] == 1 and mon.unmatched == 0
     assert after[0].spectrum.n_averages == 1
     assert after[0].block_t_start == pytest.approx(13 * 512 * DT)  # restarts after the gap
     assert all(r.t_start >= 13 * 512 * DT - 1e-12 for r in after)
+    _feed(mon, 24, 4, skip_keyphasor={25})  # only the keyphasor chunk is lost
+    assert mon.discontinuities[Continuity.GAP] == 2 and mon.unmatched == 1
 
 
 def test_monitor_rejects_bad_chunks_without_touching_state():

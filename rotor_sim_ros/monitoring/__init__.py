@@ -233,6 +233,11 @@ class ConditionMonitor:
         self.blocks = 0
 
     @property
+    def unmatched(self) -> int:
+        """Chunks dropped because the other stream never delivered their sample range."""
+        return self._joiner.dropped
+
+    @property
     def df(self) -> float:
         """Line spacing, Hz."""
         return 1.0 / (self.block * self.sample_interval)

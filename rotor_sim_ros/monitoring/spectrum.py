@@ -153,12 +153,6 @@ class Spectrum:
             raise ValueError(f"scaling must be one of {', '.join(SCALINGS)}, not {scaling!r}")
         return np.sqrt(self.power * factor)
 
-    def band_rms(self, f_low: float, f_high: float) -> np.ndarray:
-        """RMS of the lines with ``f_low <= f <= f_high`` (Parseval, ENBW-corrected)."""
-        f = self.frequencies
-        sel = (f >= f_low) & (f <= f_high)
-        return np.sqrt(self.power[..., sel].sum(axis=-1) / self.enbw_bins)
-
     def overall_rms(self) -> np.ndarray:
         """RMS of the signal within the spectrum's band (Parseval, ENBW-corrected)."""
         return np.sqrt(self.power.sum(axis=-1) / self.enbw_bins)

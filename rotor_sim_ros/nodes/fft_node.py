@@ -338,6 +338,7 @@ class FftNode(Node):
         m = self._monitor
         if m is not None:
             values.update({c.value: n for c, n in m.discontinuities.items()})
+            values["chunks_unmatched"] = m.unmatched
             values.update(blocks=m.blocks, block_samples=m.block, hop_samples=m.hop,
                           df_hz=f"{m.df:g}", sample_rate_hz=f"{1.0 / m.sample_interval:g}")
         if self._warning:
