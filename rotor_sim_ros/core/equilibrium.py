@@ -8,7 +8,9 @@ and solved together with each pad's balance ``M_p = k_rot δ``, ``F_p = k_piv γ
 damper with a centering spring, the housing balance ``k_c x_sd = Σ pivot forces − m_h g ŷ``.
 A damper without a centering spring has no static load capacity (the squeeze film carries load
 only while the housing moves, eq (A4) with ``∂h/∂t = 0`` gives ``p = 0``): its housing is held
-at the damper centre for the equilibrium and released at ``t = 0``.
+at the damper centre for the equilibrium and released at ``t = 0``.  The film model is only
+piecewise smooth (cavitation as complementarity); if Newton's method fails from the centred
+start, it restarts from the equilibrium computed with Gümbel cavitation.
 """
 
 from __future__ import annotations
@@ -79,7 +81,7 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
             hs[d] = z[2 * n_s + 2 * n_p + 2 * i:2 * n_s + 2 * n_p + 2 * i + 2] * dmp_cd[d]
         return us, dl, gm, hs
 
-    def residual(z):
+    def residual(z, cavitation=None):
         us, dl, gm, hs = unpack(z)
         f = np.zeros(2 * n_s)
         r_pad = np.zeros(2 * n_p)
@@ -89,7 +91,7 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
             for b, s in enumerate(S.brg_support):
                 d = S.brg_damper[b]
                 journal[b, :2] = us[2 * s:2 * s + 2] - (hs[d] if d >= 0 else 0.0)
-            res = pk.evaluate(journal, np.column_stack([dl, gm, 0 * dl, 0 * gm]), om)
+            res = pk.evaluate(journal, np.column_stack([dl, gm, 0 * dl, 0 * gm]), om, cavitation)
             if np.any(res.h_min <= 0):
                 return np.full_like(z, 1e3)
             for k in range(n_p):
@@ -118,8 +120,14 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
     sol = scipy.optimize.root(residual, z0, method="hybr", tol=tol)
     r = residual(sol.x)
     if not sol.success and np.max(np.abs(r)) > 1e-8:
-        sol = scipy.optimize.root(residual, sol.x, method="lm", tol=tol)
-        r = residual(sol.x)
+        # the complementarity (Reynolds) film is only piecewise smooth: start again from the
+        # equilibrium with Gümbel cavitation, which is smoother and lies close to it
+        start = scipy.optimize.root(lambda z: residual(z, "gumbel"), z0, method="hybr", tol=tol)
+        for method in ("hybr", "lm"):
+            sol = scipy.optimize.root(residual, start.x, method=method, tol=tol)
+            r = residual(sol.x)
+            if np.max(np.abs(r)) <= 1e-8:
+                break
     if np.max(np.abs(r)) > 1e-6:
         raise EquilibriumError(f"static equilibrium did not converge: {sol.message} "
                                f"(max residual {np.max(np.abs(r)) * weight:.3g} N)")

@@ -79,6 +79,30 @@ def assemble(h, dh, ht, omega, ikx, ikz, dth, b1, b2, axial, periodic, sub, dia,
 
 
 @njit
+def assemble_load(ht, dth, b2, periodic, rhs):
+    """Load vector of eq (5) for a film-thickness rate ``ht`` alone (``ω = 0``): the part of
+    :func:`assemble`'s ``rhs`` that is linear in the velocities of eq (8)."""
+    nn = ht.shape[0]
+    n_el = nn if periodic else nn - 1
+    w6 = dth / 6.0
+    for i in range(nn):
+        rhs[i] = 0.0
+    for e in range(n_el):
+        j = e + 1 if e + 1 < nn else 0
+        rhs[e] -= b2 * w6 * (2.0 * ht[e] + ht[j])
+        rhs[j] -= b2 * w6 * (ht[e] + 2.0 * ht[j])
+
+
+@njit
+def solve_fixed_set(sub, dia, sup, rhs, fixed, periodic, p, ws):
+    """Solve the film system with the nodes of ``fixed`` held at ``p̃ = 0`` (``fixed`` is not
+    changed): with the final set of :func:`solve_film` this is the exact derivative of its
+    solution along a change of ``rhs``."""
+    _solve_masked(sub, dia, sup, rhs, fixed, periodic, p, ws[0], ws[1], ws[2], ws[3], ws[4],
+                  ws[5], ws[6], ws[7])
+
+
+@njit
 def solve_tridiagonal(sub, dia, sup, rhs, x, work):
     """Thomas algorithm for a tridiagonal system (no pivoting: the film matrix is SPD)."""
     n = dia.shape[0]
@@ -142,19 +166,46 @@ def _solve_masked(sub, dia, sup, rhs, fixed, periodic, p, w_sub, w_dia, w_sup, w
 
 
 @njit
+def _no_pressure(sup, rhs, periodic):
+    """True when no free node is loaded towards positive pressure and the system is an
+    M-matrix (non-positive off-diagonals), i.e. the film carries no pressure at all."""
+    n = rhs.shape[0]
+    lo = 0 if periodic else 1
+    hi = n if periodic else n - 1
+    for i in range(lo, hi):
+        if rhs[i] > 0.0:
+            return False
+    for i in range(n if periodic else n - 1):
+        if sup[i] > 0.0:
+            return False
+    return True
+
+
+@njit
 def solve_film(sub, dia, sup, rhs, periodic, cavitation, p, fixed, ws):
     """Solve the assembled film system for ``p̃`` with the chosen cavitation model.
 
     The two end nodes of a non-periodic (pad) film are the Dirichlet edges ``p̃ = 0``.
-    ``fixed`` (bool, ``nn``) is overwritten with the final set of nodes held at ``p̃ = 0``;
+    ``fixed`` (bool, ``nn``) is the starting guess of the cavitated set (the result of the
+    previous call on this film: a warm start) and is overwritten with the final set of nodes
+    held at ``p̃ = 0``.  The active-set iteration ends at the unique solution of the
+    complementarity problem whatever the start, so the warm start only saves iterations.
     ``ws`` is an ``(8, nn)`` workspace.  Returns the number of active-set
     iterations (0 without cavitation), or ``-1`` if the iteration did not settle.
     """
     n = dia.shape[0]
     w_sub, w_dia, w_sup, w_rhs, work, z, u, dmod = ws[0], ws[1], ws[2], ws[3], ws[4], ws[5], \
         ws[6], ws[7]
-    for i in range(n):
-        fixed[i] = False
+    if cavitation != CAV_NONE and _no_pressure(sup, rhs, periodic):
+        # the film matrix is an M-matrix (A⁻¹ ≥ 0), so a load with no positive entry has the
+        # complementarity solution p̃ = 0 (and the unconstrained one ≤ 0, clipped to 0)
+        for i in range(n):
+            p[i] = 0.0
+            fixed[i] = True
+        return 0
+    if cavitation != CAV_REYNOLDS:
+        for i in range(n):
+            fixed[i] = False
     if not periodic:
         fixed[0] = True
         fixed[n - 1] = True

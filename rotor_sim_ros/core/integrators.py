@@ -22,6 +22,7 @@ import numpy as np
 
 from ._jit import njit
 from .dynamics import Workspace, rhs
+from .jacobian import assemble_jacobian, jacobian_times, make_jacobian_work, solve_stage
 
 OK, CONTACT, NON_FINITE, DIVERGED = 0, 1, 2, 3
 DIVERGENCE_LIMIT = 1.0e3
@@ -201,3 +202,209 @@ class RK4(Integrator):
         return rk4_advance(n_steps, self.step_index, self.t_origin, self.dt, self.y, self.S,
                            self.W, self.ctrl, self.unbalance, self.threshold, *self.obs,
                            rec_lin, rec_pad, rec_dmp, self._stage)
+
+
+# ROS34PW2 (Rang & Angermann, BIT 45 (2005) 761-787): 4 stages, order 3 for any W, L-stable,
+# stiffly accurate.  Hairer–Wanner form: (I − h γ J) k_i = h f(t + α_i h, y + Σ α_ij k_j)
+# + h J Σ γ_ij k_j,  y₁ = y + Σ b_i k_i.
+ROSW_GAMMA = 0.435866521508459
+ROSW_ALPHA = np.array([[0.0, 0.0, 0.0, 0.0],
+                       [0.87173304301691801, 0.0, 0.0, 0.0],
+                       [0.84457060015369423, -0.11299064236484185, 0.0, 0.0],
+                       [0.0, 0.0, 1.0, 0.0]])
+ROSW_GAMMA_IJ = np.array([[0.0, 0.0, 0.0, 0.0],
+                          [-0.87173304301691801, 0.0, 0.0, 0.0],
+                          [-0.90338057013044082, 0.054180672388095326, 0.0, 0.0],
+                          [0.24212380706095346, -1.2232505839045147, 0.54526025533510214, 0.0]])
+ROSW_B = np.array([0.24212380706095346, -1.2232505839045147, 1.5452602553351020,
+                   0.435866521508459])
+ROSW_BHAT = np.array([0.37810903145819369, -0.096042292212423178, 0.5, 0.2179332607542295])
+
+
+@njit
+def _rosw_step(t, h, y, y_out, S, W, ctrl, unb, threshold, J, alpha, gam, b, bhat, g, stage,
+               scale, record_n, o_ptr, o_idx, o_val, rec_lin, rec_pad, rec_dmp, jac):
+    """One ROS34PW2 step of size ``h`` from ``(t, y)`` into ``y_out``.
+
+    Assembles the Jacobian first when ``jac`` is true; records the outputs at ``y`` (first
+    stage) when ``record_n >= 0``.  Returns ``(ok, error_norm, t_stage, h_min)``: ``ok`` is
+    false if a stage met a closed film; ``error_norm`` is the embedded error estimate of the
+    film-relevant DOFs (journals, pads, housings) weighted by ``scale`` (1 = tolerance).
+    """
+    n_y = y.shape[0]
+    nu = n_y // 2
+    hg = h * g
+    ks = stage[:4]
+    yt = stage[4]
+    f = stage[5]
+    corr = stage[6]
+    jc = stage[7]
+    r = stage[8]
+    for i in range(4):
+        for j in range(n_y):
+            yt[j] = y[j]
+            corr[j] = 0.0
+        for m in range(i):
+            a = alpha[i, m]
+            gg = gam[i, m]
+            for j in range(n_y):
+                yt[j] += a * ks[m, j]
+                corr[j] += gg * ks[m, j]
+        ti = t + (alpha[i, 0] + alpha[i, 1] + alpha[i, 2] + alpha[i, 3]) * h
+        hm = rhs(ti, yt, f, S, W, ctrl, unb)
+        if hm <= threshold:
+            return False, 0.0, ti, hm
+        if i == 0:
+            if record_n >= 0:
+                _record(record_n, y, W, o_ptr, o_idx, o_val, rec_lin, rec_pad, rec_dmp)
+            if jac:
+                assemble_jacobian(t, S, W, J, ctrl, hg)
+            for j in range(n_y):
+                r[j] = h * f[j]
+        else:
+            jacobian_times(J, corr, jc, nu)
+            for j in range(n_y):
+                r[j] = h * (f[j] + jc[j])
+        solve_stage(J, hg, r, ks[i], nu)
+    for j in range(n_y):
+        y_out[j] = y[j] + b[0] * ks[0, j] + b[1] * ks[1, j] + b[2] * ks[2, j] + b[3] * ks[3, j]
+    # embedded error on the film-relevant DOFs: support nodes (via T_j), pads, housings
+    err = 0.0
+    nq = S.n_q
+    for rr in range(S.Tj.shape[0]):
+        e = 0.0
+        for c in range(nq):
+            e += S.Tj[rr, c] * ((b[0] - bhat[0]) * ks[0, c] + (b[1] - bhat[1]) * ks[1, c]
+                                + (b[2] - bhat[2]) * ks[2, c] + (b[3] - bhat[3]) * ks[3, c])
+        e = abs(e) / scale[rr]
+        if e > err:
+            err = e
+    for j in range(nq, nu):
+        e = abs((b[0] - bhat[0]) * ks[0, j] + (b[1] - bhat[1]) * ks[1, j]
+                + (b[2] - bhat[2]) * ks[2, j] + (b[3] - bhat[3]) * ks[3, j])
+        e /= scale[S.Tj.shape[0] + j - nq]
+        if e > err:
+            err = e
+    return True, err, t, 1.0
+
+
+@njit
+def rosw_advance(n_steps, i0, t_origin, dt, y, S, W, ctrl, unb, threshold, o_ptr, o_idx, o_val,
+                 rec_lin, rec_pad, rec_dmp, stage, J, jac_interval, alpha, gam, b, bhat, g,
+                 scale, max_split, ysub, stats):
+    """ROS34PW2 Rosenbrock-W steps on the fixed output grid ``t_n = t_origin + n·dt``.
+
+    The Jacobian is refreshed every ``jac_interval`` grid steps (counted from step 0, so
+    chunking does not change the refresh points; a new integrator also refreshes at once).  A
+    step whose embedded error estimate exceeds 1 (in units of ``scale``) or whose stages meet a
+    closed film is redone as 2, 4, … ``max_split`` sub-steps from the same state (each with a
+    fresh Jacobian); only the grid states are recorded, so the output stays uniform.  A film
+    that still closes at the finest sub-step is a contact.  ``stats[0]`` counts split steps,
+    ``stats[1]`` sub-steps taken.  Same returns and records as :func:`rk4_advance`.
+    """
+    n_y = y.shape[0]
+    for n in range(n_steps):
+        t = t_origin + (i0 + n) * dt
+        jac = (i0 + n) % jac_interval == 0 or J.valid[0] == 0
+        ok, err, tf, hm = _rosw_step(t, dt, y, ysub[0], S, W, ctrl, unb, threshold, J, alpha,
+                                     gam, b, bhat, g, stage, scale, n, o_ptr, o_idx, o_val,
+                                     rec_lin, rec_pad, rec_dmp, jac)
+        J.valid[0] = 1
+        if not ok and tf == t:
+            return n, CONTACT, tf, hm
+        m = 1
+        while not ok or err > 1.0:
+            m *= 2
+            if m > max_split:
+                if not ok:
+                    return n, CONTACT, tf, hm
+                break
+            for j in range(n_y):
+                ysub[1, j] = y[j]
+            h = dt / m
+            ok = True
+            err = 0.0
+            for sub in range(m):
+                ts = t + sub * h
+                ok, e, tf, hm = _rosw_step(ts, h, ysub[1], ysub[0], S, W, ctrl, unb, threshold,
+                                           J, alpha, gam, b, bhat, g, stage, scale, -1, o_ptr,
+                                           o_idx, o_val, rec_lin, rec_pad, rec_dmp, True)
+                if not ok:
+                    break
+                err = max(err, e)
+                for j in range(n_y):
+                    ysub[1, j] = ysub[0, j]
+            J.valid[0] = 0
+            stats[1] += m
+        if m > 1:
+            stats[0] += 1
+            for j in range(n_y):
+                ysub[0, j] = ysub[1, j]
+        code = _check(ysub[0])
+        if code != OK:
+            return n, code, t + dt, 1.0
+        for j in range(n_y):
+            y[j] = ysub[0, j]
+    return n_steps, OK, t_origin + (i0 + n_steps) * dt, 1.0
+
+
+class ROSW(Integrator):
+    """The fast method: Rosenbrock-W ROS34PW2 with error-controlled sub-stepping.
+
+    Order 3 with any Jacobian approximation and L-stable, so the stiff pad and film modes
+    (rates up to ~10⁵–10⁶ s⁻¹) do not limit the step; the film Jacobian is refreshed every
+    ``jac_interval`` steps.  Each grid step whose embedded error on the film DOFs exceeds
+    ``tolerance`` × clearance (or whose stages close a film) is redone in 2, 4, … sub-steps,
+    so fast transients (a pad loading, a housing landing on its squeeze film) are resolved
+    while the grid — and the output — stays uniform.  Runs on a Craig–Bampton shaft basis by
+    default.
+    """
+
+    name = "rosw"
+    order = 3
+    n_stages = 4
+    default_dt = 1.0 / 12800.0
+
+    def __init__(self, system_arrays, workspace, *args, jac_interval: int = 4,
+                 tolerance: float = 1e-3, max_split: int = 64, **kwargs):
+        super().__init__(system_arrays, workspace, *args, **kwargs)
+        if jac_interval < 1:
+            raise ValueError(f"jac_interval = {jac_interval}: must be >= 1")
+        if not tolerance > 0:
+            raise ValueError(f"tolerance = {tolerance}: must be > 0")
+        if max_split < 1:
+            raise ValueError(f"max_split = {max_split}: must be >= 1")
+        self.jac_interval = int(jac_interval)
+        self.tolerance = float(tolerance)
+        self.max_split = int(max_split)
+        self.J = make_jacobian_work(system_arrays, workspace)
+        self._stage = np.zeros((9, self.y.size))
+        self._ysub = np.zeros((2, self.y.size))
+        self.stats = np.zeros(2, dtype=np.int64)
+        self._scale = self._error_scale()
+
+    def _error_scale(self) -> np.ndarray:
+        """Error scale of the film-relevant DOFs: tolerance × the film clearance (support
+        ``x, y`` rows, pad ``δ`` in rad via ``Cp/R``, pad ``γ``, housing ``x, y``)."""
+        S = self.S
+        n_sup = S.Tj.shape[0] // 2
+        cp_of = np.full(n_sup, np.inf)
+        for b, s_idx in enumerate(S.brg_support):
+            cp_of[s_idx] = S.pad_params[np.flatnonzero(S.pad_bearing == b)[0], 1]
+        finite = cp_of[np.isfinite(cp_of)]
+        default = finite.min() if finite.size else 1e-4
+        cp_of[~np.isfinite(cp_of)] = default
+        scale = [c for c in cp_of for _ in (0, 1)]
+        for k in range(S.pad_dyn.shape[0]):
+            cp, r = S.pad_params[k, 1], S.pad_params[k, 2]
+            scale += [cp / r, cp]
+        for d in range(S.damper_dyn.shape[0]):
+            scale += [S.dmp_params[d, 0]] * 2
+        return self.tolerance * np.array(scale, dtype=float)
+
+    def _run(self, n_steps, rec_lin, rec_pad, rec_dmp):
+        return rosw_advance(n_steps, self.step_index, self.t_origin, self.dt, self.y, self.S,
+                            self.W, self.ctrl, self.unbalance, self.threshold, *self.obs,
+                            rec_lin, rec_pad, rec_dmp, self._stage, self.J, self.jac_interval,
+                            ROSW_ALPHA, ROSW_GAMMA_IJ, ROSW_B, ROSW_BHAT, ROSW_GAMMA,
+                            self._scale, self.max_split, self._ysub, self.stats)

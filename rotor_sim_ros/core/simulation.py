@@ -110,7 +110,7 @@ class SpeedSegment:
         return phi, om, np.where(ramp, self.accel, 0.0)
 
 
-METHODS = {"rk4": (integrators.RK4, "full")}
+METHODS = {"rk4": (integrators.RK4, "full"), "rosw": (integrators.ROSW, "craig_bampton")}
 """Integration methods: name → (integrator class, default structural basis)."""
 
 

@@ -22,7 +22,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._jit import njit
-from .film import CAVITATION_MODELS, assemble, axial_factors, element_weights, solve_film
+from .film import CAVITATION_MODELS, assemble, assemble_load, axial_factors, element_weights, \
+    solve_film, solve_fixed_set
 
 # per-damper parameter table
 D_CD, D_DTH, D_B1, D_B2, D_AXIAL, D_CAV = range(6)
@@ -103,7 +104,7 @@ class DamperFilmKernel:
             np.zeros((2, 0))
         max_nn = int(np.max(np.diff(self.node_off))) if rows else 1
         self.work = np.zeros((16, max_nn))
-        self.fixed = np.zeros(max_nn, dtype=np.bool_)
+        self.fixed = np.zeros(int(self.node_off[-1]) if rows else 1, dtype=np.bool_)
 
     def args(self) -> tuple:
         """The constant arguments of :func:`damper_films`, in order."""
@@ -168,7 +169,7 @@ def damper_films(housing, params, node_off, trig, weights, out, pressure, work, 
         rhs = work[15, :nn]
         assemble(h, dh, ht, 0.0, ik, ik, params[k, D_DTH], params[k, D_B1], params[k, D_B2],
                  params[k, D_AXIAL], True, sub, dia, sup, rhs)
-        it = solve_film(sub, dia, sup, rhs, True, int(params[k, D_CAV]), p, fixed[:nn],
+        it = solve_film(sub, dia, sup, rhs, True, int(params[k, D_CAV]), p, fixed[o0:o0 + nn],
                         work[:8, :nn])
         fx = 0.0
         fy = 0.0
@@ -178,3 +179,53 @@ def damper_films(housing, params, node_off, trig, weights, out, pressure, work, 
         out[k, R_FX] = fx
         out[k, R_FY] = fy
         out[k, R_ITER] = it
+
+
+@njit
+def damper_velocity_derivatives(housing, params, node_off, trig, weights, fixed, out, pressure,
+                                work):
+    """Exact derivatives of the damper force ``(F_x, F_y)`` with respect to the housing
+    velocity ``(ẋ, ẏ)`` for the cavitated set ``fixed`` of the last :func:`damper_films` call:
+    ``out[d, o, c]`` (unit-rate loads ``−cos θ/Cd``, ``−sin θ/Cd`` of eq (A6))."""
+    for k in range(params.shape[0]):
+        cd = params[k, D_CD]
+        o0 = node_off[k]
+        nn = node_off[k + 1] - o0
+        h = work[8, :nn]
+        dh = work[9, :nn]
+        ht = work[10, :nn]
+        ik = work[11, :nn]
+        hmin = 1e300
+        for i in range(nn):
+            c = trig[0, o0 + i]
+            s = trig[1, o0 + i]
+            h[i] = 1.0 - housing[k, 0] / cd * c - housing[k, 1] / cd * s
+            dh[i] = 0.0
+            ht[i] = 0.0
+            ik[i] = 1.0 / 12.0
+            if h[i] < hmin:
+                hmin = h[i]
+        for o in range(2):
+            for c in range(2):
+                out[k, o, c] = 0.0
+        if hmin <= 0.0:
+            continue
+        sub = work[12, :nn]
+        dia = work[13, :nn]
+        sup = work[14, :nn]
+        rhs = work[15, :nn]
+        assemble(h, dh, ht, 0.0, ik, ik, params[k, D_DTH], params[k, D_B1], params[k, D_B2],
+                 params[k, D_AXIAL], True, sub, dia, sup, rhs)
+        p = pressure[o0:o0 + nn]
+        for c in range(2):
+            for i in range(nn):
+                ht[i] = -trig[c, o0 + i] / cd
+            assemble_load(ht, params[k, D_DTH], params[k, D_B2], True, rhs)
+            solve_fixed_set(sub, dia, sup, rhs, fixed[o0:o0 + nn], True, p, work[:8, :nn])
+            fx = 0.0
+            fy = 0.0
+            for i in range(nn):
+                fx -= weights[0, o0 + i] * p[i]
+                fy -= weights[1, o0 + i] * p[i]
+            out[k, 0, c] = fx
+            out[k, 1, c] = fy

@@ -31,8 +31,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._jit import njit
-from .film import CAV_REYNOLDS, CAVITATION_MODELS, assemble, axial_factors, element_weights, \
-    solve_film
+from .film import CAV_REYNOLDS, CAVITATION_MODELS, assemble, assemble_load, axial_factors, \
+    element_weights, solve_film, solve_fixed_set
 from .turbulence import inverse_kx_kz
 
 PIVOT_FORCE_MODELS = ("printed", "projected")
@@ -213,19 +213,26 @@ class PadFilmKernel:
             np.zeros((5, 0))
         max_nn = int(np.max(np.diff(self.node_off))) if rows else 1
         self.work = np.zeros((17, max_nn))
-        self.fixed = np.zeros(max_nn, dtype=np.bool_)
+        self.fixed = np.zeros(int(self.node_off[-1]) if rows else 1, dtype=np.bool_)
 
     def args(self) -> tuple:
         """The constant arguments of :func:`pad_films`, in order."""
         return (self.params, self.pad_bearing, self.node_off, self.trig, self.weights)
 
-    def evaluate(self, journal: np.ndarray, pads: np.ndarray, speed: float) -> BearingForces:
+    def evaluate(self, journal: np.ndarray, pads: np.ndarray, speed: float,
+                 cavitation: str | None = None) -> BearingForces:
         """Evaluate all pads for journal states ``(n_bearings, 4)`` and pad states
-        ``(n_pads, 4)``; returns a :class:`BearingForces` over all pads."""
+        ``(n_pads, 4)``; returns a :class:`BearingForces` over all pads.  ``cavitation``
+        overrides the bearings' cavitation model for this evaluation."""
         res = np.zeros((self.n_pads, N_PAD_RESULTS))
         pres = np.zeros(self.node_off[-1])
+        args = self.args()
+        if cavitation is not None:
+            params = self.params.copy()
+            params[:, P_CAV] = CAVITATION_MODELS[cavitation]
+            args = (params,) + args[1:]
         pad_films(np.ascontiguousarray(journal, dtype=float), np.ascontiguousarray(pads, float),
-                  float(speed), *self.args(), res, pres, self.work, self.fixed)
+                  float(speed), *args, res, pres, self.work, self.fixed)
         scale = self.params[:, P_SCALE]
         theta, pressure = [], []
         for k, brg_idx in enumerate(self.pad_bearing):
@@ -239,6 +246,55 @@ class PadFilmKernel:
 
 
 @njit
+def pad_film_state(k, journal, pads, omega, params, pad_bearing, node_off, trig, work):
+    """Film of pad ``k``: ``h̄``, ``∂h̄/∂θ``, ``∂h̄/∂t`` (eqs (7)–(9)) and ``1/kx``, ``1/kz``
+    (eqs (1a)–(1.3)) at its nodes, in ``work[8:13, :nn]``; returns the smallest ``h̄``."""
+    b = pad_bearing[k]
+    m = params[k, P_PRELOAD]
+    cp = params[k, P_CP]
+    r = params[k, P_R]
+    x = journal[b, 0] / cp
+    y = journal[b, 1] / cp
+    xd = journal[b, 2] / cp
+    yd = journal[b, 3] / cp
+    dl = pads[k, 0] * r / cp
+    gm = pads[k, 1] / cp
+    dld = pads[k, 2] * r / cp
+    gmd = pads[k, 3] / cp
+    o0 = node_off[k]
+    nn = node_off[k + 1] - o0
+    h = work[8, :nn]
+    dh = work[9, :nn]
+    ht = work[10, :nn]
+    ikx = work[11, :nn]
+    ikz = work[12, :nn]
+    hmin = 1e300
+    for i in range(nn):
+        c = trig[0, o0 + i]
+        s = trig[1, o0 + i]
+        cpv = trig[2, o0 + i]
+        spv = trig[3, o0 + i]
+        h[i] = 1.0 - x * c - y * s - (m - gm) * cpv - dl * spv
+        dh[i] = x * s - y * c + (m - gm) * spv - dl * cpv
+        ht[i] = -xd * c - yd * s + gmd * cpv - dld * spv
+        if h[i] < hmin:
+            hmin = h[i]
+    if hmin <= 0.0:
+        return hmin
+    re_fac = params[k, P_RE] * abs(omega)
+    turbulent = params[k, P_TURB] > 0.0
+    for i in range(nn):
+        if turbulent:
+            ix, iz = inverse_kx_kz(re_fac * h[i])
+        else:
+            ix = 1.0 / 12.0
+            iz = 1.0 / 12.0
+        ikx[i] = ix
+        ikz[i] = iz
+    return hmin
+
+
+@njit
 def pad_films(journal, pads, omega, params, pad_bearing, node_off, trig, weights, out,
               pressure, work, fixed):
     """Batched pad films: pressure and forces of every pad (eqs (5), (7)–(13)).
@@ -248,67 +304,26 @@ def pad_films(journal, pads, omega, params, pad_bearing, node_off, trig, weights
     ``p̃`` into ``pressure``.  A pad whose film closes (``h̄ ≤ 0`` at a node) gets zero forces
     and its (non-positive) ``h_min``; the caller turns that into a contact event.
     """
-    n_pads = params.shape[0]
-    for k in range(n_pads):
-        b = pad_bearing[k]
-        m = params[k, P_PRELOAD]
-        cp = params[k, P_CP]
-        r = params[k, P_R]
-        dth = params[k, P_DTH]
-        x = journal[b, 0] / cp
-        y = journal[b, 1] / cp
-        xd = journal[b, 2] / cp
-        yd = journal[b, 3] / cp
-        dl = pads[k, 0] * r / cp
-        gm = pads[k, 1] / cp
-        dld = pads[k, 2] * r / cp
-        gmd = pads[k, 3] / cp
+    for k in range(params.shape[0]):
         o0 = node_off[k]
         nn = node_off[k + 1] - o0
-        h = work[8, :nn]
-        dh = work[9, :nn]
-        ht = work[10, :nn]
-        ikx = work[11, :nn]
-        ikz = work[12, :nn]
-        hmin = 1e300
-        for i in range(nn):
-            c = trig[0, o0 + i]
-            s = trig[1, o0 + i]
-            cpv = trig[2, o0 + i]
-            spv = trig[3, o0 + i]
-            h[i] = 1.0 - x * c - y * s - (m - gm) * cpv - dl * spv
-            dh[i] = x * s - y * c + (m - gm) * spv - dl * cpv
-            ht[i] = -xd * c - yd * s + gmd * cpv - dld * spv
-            if h[i] < hmin:
-                hmin = h[i]
-        out[k, R_HMIN] = hmin * cp
+        hmin = pad_film_state(k, journal, pads, omega, params, pad_bearing, node_off, trig, work)
+        out[k, R_HMIN] = hmin * params[k, P_CP]
         p = pressure[o0:o0 + nn]
         if hmin <= 0.0:
             for i in range(nn):
                 p[i] = 0.0
-            out[k, R_FX] = 0.0
-            out[k, R_FY] = 0.0
-            out[k, R_FP] = 0.0
-            out[k, R_MP] = 0.0
-            out[k, R_FT] = 0.0
-            out[k, R_ITER] = 0.0
+            for o in (R_FX, R_FY, R_FP, R_MP, R_FT, R_ITER):
+                out[k, o] = 0.0
             continue
-        re_fac = params[k, P_RE] * abs(omega)
-        for i in range(nn):
-            if params[k, P_TURB] > 0.0:
-                ix, iz = inverse_kx_kz(re_fac * h[i])
-            else:
-                ix = 1.0 / 12.0
-                iz = 1.0 / 12.0
-            ikx[i] = ix
-            ikz[i] = iz
         sub = work[13, :nn]
         dia = work[14, :nn]
         sup = work[15, :nn]
         rhs = work[16, :nn]
-        assemble(h, dh, ht, omega, ikx, ikz, dth, params[k, P_B1], params[k, P_B2],
-                 params[k, P_AXIAL], False, sub, dia, sup, rhs)
-        it = solve_film(sub, dia, sup, rhs, False, int(params[k, P_CAV]), p, fixed[:nn],
+        assemble(work[8, :nn], work[9, :nn], work[10, :nn], omega, work[11, :nn], work[12, :nn],
+                 params[k, P_DTH], params[k, P_B1], params[k, P_B2], params[k, P_AXIAL], False,
+                 sub, dia, sup, rhs)
+        it = solve_film(sub, dia, sup, rhs, False, int(params[k, P_CAV]), p, fixed[o0:o0 + nn],
                         work[:8, :nn])
         fx = 0.0
         fy = 0.0
@@ -317,11 +332,11 @@ def pad_films(journal, pads, omega, params, pad_bearing, node_off, trig, weights
         ft = 0.0
         for i in range(nn):
             j = o0 + i
-            fx -= weights[0, j] * p[i]
-            fy -= weights[1, j] * p[i]
-            fp += weights[2, j] * p[i]
-            mp += weights[3, j] * p[i]
-            ft += weights[4, j] * p[i]
+            fx -= weights[W_COS, j] * p[i]
+            fy -= weights[W_SIN, j] * p[i]
+            fp += weights[W_FP, j] * p[i]
+            mp += weights[W_MP, j] * p[i]
+            ft += weights[W_FT, j] * p[i]
         out[k, R_FX] = fx
         out[k, R_FY] = fy
         out[k, R_FP] = fp
@@ -330,5 +345,69 @@ def pad_films(journal, pads, omega, params, pad_bearing, node_off, trig, weights
         out[k, R_ITER] = it
 
 
+@njit
+def pad_velocity_derivatives(journal, pads, omega, params, pad_bearing, node_off, trig,
+                             weights, fixed, out, pressure, work):
+    """Exact derivatives of the pad outputs ``(F_x, F_y, F_p, M_p, F_t)`` with respect to the
+    journal velocities ``(Ẋ, Ẏ)`` and the pad's ``(δ̇, γ̇)``: ``out[k, o, c]`` for
+    ``c = (Ẋ, Ẏ, δ̇, γ̇)``.
+
+    The pressure of eq (5) is linear in the rates of eq (8) for a given cavitated set, so each
+    column is one solve with the final set ``fixed`` of the last :func:`pad_films` call and the
+    load of a unit rate: ``∂h̄/∂t = −cos θ/Cp`` (Ẋ), ``−sin θ/Cp`` (Ẏ),
+    ``−(R/Cp) sin(θ − θp)`` (δ̇), ``cos(θ − θp)/Cp`` (γ̇).
+    """
+    for k in range(params.shape[0]):
+        o0 = node_off[k]
+        nn = node_off[k + 1] - o0
+        hmin = pad_film_state(k, journal, pads, omega, params, pad_bearing, node_off, trig, work)
+        for o in range(5):
+            for c in range(4):
+                out[k, o, c] = 0.0
+        if hmin <= 0.0:
+            continue
+        cp = params[k, P_CP]
+        sub = work[13, :nn]
+        dia = work[14, :nn]
+        sup = work[15, :nn]
+        rhs = work[16, :nn]
+        assemble(work[8, :nn], work[9, :nn], work[10, :nn], omega, work[11, :nn], work[12, :nn],
+                 params[k, P_DTH], params[k, P_B1], params[k, P_B2], params[k, P_AXIAL], False,
+                 sub, dia, sup, rhs)
+        ht = work[10, :nn]
+        p = pressure[o0:o0 + nn]
+        for c in range(4):
+            for i in range(nn):
+                j = o0 + i
+                if c == 0:
+                    ht[i] = -trig[0, j] / cp
+                elif c == 1:
+                    ht[i] = -trig[1, j] / cp
+                elif c == 2:
+                    ht[i] = -params[k, P_R] / cp * trig[3, j]
+                else:
+                    ht[i] = trig[2, j] / cp
+            assemble_load(ht, params[k, P_DTH], params[k, P_B2], False, rhs)
+            solve_fixed_set(sub, dia, sup, rhs, fixed[o0:o0 + nn], False, p, work[:8, :nn])
+            fx = 0.0
+            fy = 0.0
+            fp = 0.0
+            mp = 0.0
+            ft = 0.0
+            for i in range(nn):
+                j = o0 + i
+                fx -= weights[W_COS, j] * p[i]
+                fy -= weights[W_SIN, j] * p[i]
+                fp += weights[W_FP, j] * p[i]
+                mp += weights[W_MP, j] * p[i]
+                ft += weights[W_FT, j] * p[i]
+            out[k, 0, c] = fx
+            out[k, 1, c] = fy
+            out[k, 2, c] = fp
+            out[k, 3, c] = mp
+            out[k, 4, c] = ft
+
+
 __all__ = ["Pad", "TiltingPadBearing", "BearingForces", "PadFilmKernel", "pad_films",
+           "pad_film_state", "pad_velocity_derivatives",
            "pad_mass_properties", "PIVOT_FORCE_MODELS", "CAV_REYNOLDS"]
