@@ -363,9 +363,9 @@ class ROSW(Integrator):
     name = "rosw"
     order = 3
     n_stages = 4
-    default_dt = 1.0 / 12800.0
+    default_dt = 1.0 / 6400.0
 
-    def __init__(self, system_arrays, workspace, *args, jac_interval: int = 4,
+    def __init__(self, system_arrays, workspace, *args, jac_interval: int = 2,
                  tolerance: float = 1e-3, max_split: int = 64, **kwargs):
         super().__init__(system_arrays, workspace, *args, **kwargs)
         if jac_interval < 1:

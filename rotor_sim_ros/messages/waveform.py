@@ -19,6 +19,7 @@ import array
 import json
 import zlib
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 from std_msgs.msg import Float64MultiArray, MultiArrayDimension, String
@@ -50,7 +51,7 @@ class ChannelInfo:
         d.update(dict(self.extra))
         return json.dumps(d, sort_keys=True)
 
-    @property
+    @cached_property
     def info_id(self) -> int:
         """CRC-32 of :meth:`to_json`, carried in every chunk's header."""
         return zlib.crc32(self.to_json().encode())
