@@ -1,0 +1,1 @@
+"""Offline tools: the ``rotor-sim`` command line, MCAP bags and plots (``docs/offline.md``)."""

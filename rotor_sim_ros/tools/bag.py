@@ -1,0 +1,468 @@
+"""ROS 2 bags in MCAP: writing them with embedded message definitions, reading streams back.
+
+Files written by :class:`BagWriter` are what ``ros2 bag record`` (rosbag2's ``mcap`` storage
+plugin) writes, so ``ros2 bag play``/``info``, ``rosbags``, ``mcap_ros2`` and Foxglove read them:
+
+* profile ``ros2``; one schema per message type, named ``pkg/msg/Type``, encoding ``ros2msg``:
+  the ``.msg`` text from the package's share directory with every nested type appended the
+  rosbag2 way (a line of 80 ``=``, ``MSG: pkg/Type``, its text; depth-first, each type once);
+* one channel per topic, message encoding ``cdr``, with the ``offered_qos_profiles`` metadata
+  rosbag2 uses to re-create the publisher on playback (latched topics ``transient_local``);
+  the QoS is written in the integer form of bag metadata version 8, which the ``rosbag2``
+  metadata record (``serialized_metadata`` empty, ``ROS_DISTRO``) tells rosbag2 to expect;
+* messages are ``rclpy.serialization.serialize_message`` bytes; ``log_time`` and
+  ``publish_time`` are given by the caller in nanoseconds;
+* optional MCAP metadata records (name → string map) for provenance; players ignore them.
+
+:func:`read_streams` reads the waveform topics of such a bag (or of any bag holding the
+simulator's topics) back into one array per topic, checked with
+:func:`~rotor_sim_ros.messages.waveform.unpack_waveform` against the latched descriptions.
+"""
+
+from __future__ import annotations
+
+import importlib
+import json
+import math
+import re
+import sys
+from dataclasses import dataclass, field
+from functools import cache
+from pathlib import Path
+from types import TracebackType
+
+import numpy as np
+from mcap.reader import make_reader
+from mcap.writer import CompressionType, Writer
+from rclpy.serialization import deserialize_message, serialize_message
+from std_msgs.msg import Float64MultiArray, String
+
+from ..messages.waveform import ChannelInfo, LayoutError, unpack_waveform
+
+DELIMITER = "=" * 80
+PRIMITIVE_TYPES = frozenset({"bool", "byte", "char", "float32", "float64", "int8", "uint8",
+                             "int16", "uint16", "int32", "uint32", "int64", "uint64", "string",
+                             "wstring"})
+_FIELD_TYPE = re.compile(r"(?:^|\n)\s*([a-zA-Z0-9_/]+)(?:\[[^\]]*\])?\s+")
+_BOUNDED = re.compile(r"^(w?string)<=\d+$")
+ROS_DISTRO = "jazzy"
+RUN_METADATA = "rotor_sim_ros"
+"""Name of the MCAP metadata record describing the run (model summary, method, seed, ...)."""
+RESULT_METADATA = "rotor_sim_ros/result"
+"""Name of the MCAP metadata record written at the end of a run (status, last sim time)."""
+
+QOS_HISTORY_KEEP_LAST = 1
+QOS_RELIABLE = 1
+QOS_TRANSIENT_LOCAL = 1
+QOS_VOLATILE = 2
+QOS_LIVELINESS_AUTOMATIC = 1
+
+
+class BagError(RuntimeError):
+    """A bag that cannot be written or read as expected."""
+
+
+def type_name(msg_type: type) -> str:
+    """Return the ROS name ``pkg/msg/Type`` of a generated Python message class."""
+    package = msg_type.__module__.split(".")[0]
+    return f"{package}/msg/{msg_type.__name__}"
+
+
+def message_class(name: str) -> type:
+    """Return the Python class of ``pkg/msg/Type`` (or ``pkg/Type``)."""
+    parts = name.split("/")
+    if len(parts) == 2:
+        parts = [parts[0], "msg", parts[1]]
+    if len(parts) != 3:
+        raise BagError(f"message type {name!r}: expected pkg/msg/Type")
+    try:
+        return getattr(importlib.import_module(f"{parts[0]}.{parts[1]}"), parts[2])
+    except (ImportError, AttributeError) as exc:
+        raise BagError(f"message type {name!r} is not installed: {exc}") from exc
+
+
+def share_directory(package: str) -> Path:
+    """Return the share directory of a message package.
+
+    The ament index is asked first (needs ``AMENT_PREFIX_PATH``); then the install prefix of
+    the package's Python module (``<prefix>/lib/pythonX.Y/site-packages/<pkg>`` →
+    ``<prefix>/share/<pkg>``) and ``sys.prefix``.
+    """
+    try:
+        from ament_index_python.packages import get_package_share_directory
+        return Path(get_package_share_directory(package))
+    except (ImportError, LookupError, OSError, ValueError):
+        pass
+    candidates = []
+    try:
+        module = importlib.import_module(package)
+        if module.__file__:
+            candidates.append(Path(module.__file__).resolve().parents[4] / "share" / package)
+    except (ImportError, IndexError):
+        pass
+    candidates.append(Path(sys.prefix) / "share" / package)
+    for path in candidates:
+        if path.is_dir():
+            return path
+    raise BagError(f"no share directory found for package {package!r} "
+                   f"(looked in the ament index and {', '.join(map(str, candidates))})")
+
+
+@cache
+def _msg_text(package: str, name: str) -> str:
+    path = share_directory(package) / "msg" / f"{name}.msg"
+    try:
+        return path.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise BagError(f"cannot read the definition of {package}/msg/{name}: {exc}") from exc
+
+
+def _dependencies(text: str, package: str) -> list[str]:
+    deps = set()
+    for match in _FIELD_TYPE.finditer(text):
+        field_type = match.group(1)
+        if field_type in PRIMITIVE_TYPES or _BOUNDED.match(field_type):
+            continue
+        deps.add(field_type if "/" in field_type else f"{package}/{field_type}")
+    return sorted(deps)
+
+
+@cache
+def message_definition(name: str) -> str:
+    """Return the complete ``ros2msg`` definition of ``pkg/msg/Type`` as rosbag2 stores it.
+
+    The type's own ``.msg`` text comes first; each nested type follows once, depth-first in
+    sorted order, after a line of 80 ``=`` and ``MSG: pkg/Type``.
+    """
+    parts = name.split("/")
+    package, short = parts[0], parts[-1]
+    seen: set[str] = set()
+
+    def text_of(pkg: str, typ: str) -> str:
+        text = _msg_text(pkg, typ)
+        out = text
+        for dep in _dependencies(text, pkg):
+            if dep in seen:
+                continue
+            seen.add(dep)
+            dep_pkg, dep_typ = dep.split("/")[0], dep.split("/")[-1]
+            out += f"\n{DELIMITER}\nMSG: {dep}\n" + text_of(dep_pkg, dep_typ)
+        return out
+
+    return text_of(package, short)
+
+
+def qos_profiles_yaml(latched: bool, depth: int) -> str:
+    """Return the ``offered_qos_profiles`` channel metadata of one reliable publisher.
+
+    Integer policies (bag metadata version 8): history keep-last ``depth``, reliable,
+    ``transient_local`` when ``latched`` else volatile, automatic liveliness, durations
+    unspecified (0).
+    """
+    durability = QOS_TRANSIENT_LOCAL if latched else QOS_VOLATILE
+    zero = "\n    sec: 0\n    nsec: 0"
+    return (f"- history: {QOS_HISTORY_KEEP_LAST}\n  depth: {int(depth)}\n"
+            f"  reliability: {QOS_RELIABLE}\n  durability: {durability}\n"
+            f"  deadline:{zero}\n  lifespan:{zero}\n  liveliness: {QOS_LIVELINESS_AUTOMATIC}\n"
+            f"  liveliness_lease_duration:{zero}\n  avoid_ros_namespace_conventions: false\n")
+
+
+class BagWriter:
+    """Write a ROS 2 MCAP bag (a context manager; :meth:`close` finishes the file).
+
+    Parameters
+    ----------
+    path : str or Path
+        The ``.mcap`` file to create.
+    overwrite : bool
+        Replace an existing file; otherwise an existing file raises :class:`FileExistsError`
+        and is left untouched.
+    compression : {"zstd", "lz4", "none"}
+        Chunk compression.
+    chunk_size : int
+        Target uncompressed chunk size, bytes.
+
+    """
+
+    def __init__(self, path: str | Path, overwrite: bool = False, compression: str = "zstd",
+                 chunk_size: int = 4 * 1024 * 1024):
+        kinds = {"zstd": CompressionType.ZSTD, "lz4": CompressionType.LZ4,
+                 "none": CompressionType.NONE}
+        if compression not in kinds:
+            raise ValueError(f"compression {compression!r}: allowed {', '.join(kinds)}")
+        self.path = Path(path)
+        self._file = open(self.path, "wb" if overwrite else "xb")  # noqa: SIM115 (closed in close)
+        self._writer = Writer(self._file, chunk_size=chunk_size, compression=kinds[compression])
+        self._writer.start(profile="ros2", library="rotor_sim_ros")
+        self._writer.add_metadata("rosbag2", {"serialized_metadata": "", "ROS_DISTRO": ROS_DISTRO})
+        self._schemas: dict[str, int] = {}
+        self._channels: dict[str, tuple[int, type]] = {}
+        self._sequence: dict[str, int] = {}
+        self.counts: dict[str, int] = {}
+        self.closed = False
+
+    def __enter__(self) -> BagWriter:
+        return self
+
+    def __exit__(self, exc_type: type[BaseException] | None, exc: BaseException | None,
+                 tb: TracebackType | None) -> None:
+        self.close()
+
+    def add_topic(self, topic: str, msg_type: type, latched: bool = False,
+                  depth: int = 10) -> None:
+        """Register ``topic`` (an absolute name) carrying ``msg_type``.
+
+        ``latched`` topics are recorded as offered ``transient_local`` (depth 1 is usual).
+        """
+        if topic in self._channels:
+            if self._channels[topic][1] is not msg_type:
+                raise BagError(f"topic {topic!r} already registered with another type")
+            return
+        name = type_name(msg_type)
+        if name not in self._schemas:
+            self._schemas[name] = self._writer.register_schema(
+                name=name, encoding="ros2msg", data=message_definition(name).encode())
+        channel = self._writer.register_channel(
+            topic=topic, message_encoding="cdr", schema_id=self._schemas[name],
+            metadata={"offered_qos_profiles": qos_profiles_yaml(latched, depth),
+                      "topic_type_hash": ""})
+        self._channels[topic] = (channel, msg_type)
+        self._sequence[topic] = 0
+        self.counts[topic] = 0
+
+    def write(self, topic: str, msg: object, log_time: int,
+              publish_time: int | None = None) -> None:
+        """Serialize and write ``msg`` on a registered topic at ``log_time`` (ns)."""
+        if self.closed:
+            raise BagError(f"{self.path}: bag already closed")
+        if topic not in self._channels:
+            self.add_topic(topic, type(msg))
+        channel, msg_type = self._channels[topic]
+        if not isinstance(msg, msg_type):
+            raise BagError(f"topic {topic!r} carries {type_name(msg_type)}, "
+                           f"not {type_name(type(msg))}")
+        self._writer.add_message(channel_id=channel, log_time=int(log_time),
+                                 publish_time=int(log_time if publish_time is None
+                                                  else publish_time),
+                                 data=serialize_message(msg), sequence=self._sequence[topic])
+        self._sequence[topic] += 1
+        self.counts[topic] += 1
+
+    def add_metadata(self, name: str, data: dict[str, str]) -> None:
+        """Write an MCAP metadata record (string → string)."""
+        self._writer.add_metadata(name, {str(k): str(v) for k, v in data.items()})
+
+    def close(self) -> None:
+        """Write the summary and close the file (idempotent)."""
+        if self.closed:
+            return
+        self.closed = True
+        try:
+            self._writer.finish()
+        finally:
+            self._file.close()
+
+
+# -- reading ------------------------------------------------------------------------------------
+
+@dataclass
+class StreamData:
+    """One waveform topic read back: ``data[c, n]`` (SI) at sample indices ``index``."""
+
+    topic: str
+    info: ChannelInfo | None
+    dt: float
+    index: np.ndarray
+    data: np.ndarray
+    chunks: int
+    stamps: np.ndarray = field(repr=False)
+
+    @property
+    def times(self) -> np.ndarray:
+        """Sim time of every sample, s."""
+        return self.index * self.dt
+
+    @property
+    def channels(self) -> tuple[str, ...]:
+        """Channel names (from the description), or ``ch0 …``."""
+        if self.info is not None:
+            return self.info.channels
+        return tuple(f"ch{i}" for i in range(self.data.shape[0]))
+
+    @property
+    def units(self) -> tuple[str, ...]:
+        """Channel units (from the description), or empty strings."""
+        if self.info is not None:
+            return self.info.units
+        return ("",) * self.data.shape[0]
+
+    def channel(self, name: str) -> np.ndarray:
+        """Return the samples of one channel, by name."""
+        try:
+            return self.data[self.channels.index(name)]
+        except ValueError:
+            raise KeyError(f"{self.topic}: no channel {name!r} "
+                           f"(channels: {', '.join(self.channels)})") from None
+
+    @property
+    def gaps(self) -> int:
+        """Number of discontinuities in the sample indices (lost or filtered chunks)."""
+        return int(np.count_nonzero(np.diff(self.index) != 1)) if self.index.size > 1 else 0
+
+
+@dataclass
+class Recording:
+    """What :func:`read_streams` found in a bag."""
+
+    path: Path
+    streams: dict[str, StreamData]
+    texts: dict[str, str]
+    topics: dict[str, tuple[str, int]]
+    metadata: dict[str, dict[str, str]]
+
+    def stream(self, name: str) -> StreamData:
+        """Return the stream of topic ``name`` (absolute, or its last component: ``probes``)."""
+        if name in self.streams:
+            return self.streams[name]
+        matches = [s for t, s in self.streams.items() if t.rsplit("/", 1)[-1] == name]
+        if len(matches) == 1:
+            return matches[0]
+        raise KeyError(f"{self.path}: no waveform topic {name!r} "
+                       f"(topics: {', '.join(self.streams) or 'none'})")
+
+    def has(self, name: str) -> bool:
+        """Whether a waveform topic ``name`` exists (as for :meth:`stream`)."""
+        try:
+            self.stream(name)
+        except KeyError:
+            return False
+        return True
+
+
+def read_streams(path: str | Path, t0: float | None = None, t1: float | None = None) -> Recording:
+    """Read the waveform topics of a bag, each concatenated over its chunks.
+
+    A waveform topic is a ``std_msgs/msg/Float64MultiArray`` topic; its description is the
+    first message on ``<topic>/info`` whose CRC matches the chunks' ``info_id``.  Samples are
+    kept when their time is in ``[t0, t1]`` (s; ``None``: unbounded).  Other
+    ``std_msgs/msg/String`` topics are returned as text (their first message).
+
+    Raises
+    ------
+    BagError
+        If the file is not a readable MCAP file.
+    LayoutError
+        If a chunk does not follow the waveform layout or contradicts its description.
+
+    """
+    path = Path(path)
+    try:
+        handle = open(path, "rb")  # noqa: SIM115 (closed below)
+    except OSError as exc:
+        raise BagError(f"cannot open {path}: {exc}") from exc
+    raw: dict[str, list[tuple[int, Float64MultiArray]]] = {}
+    texts: dict[str, str] = {}
+    topics: dict[str, tuple[str, int]] = {}
+    metadata: dict[str, dict[str, str]] = {}
+    try:
+        reader = make_reader(handle)
+        for record in reader.iter_metadata():
+            metadata[record.name] = dict(record.metadata)
+        for schema, channel, message in reader.iter_messages(log_time_order=False):
+            name = schema.name if schema is not None else ""
+            kind, count = topics.get(channel.topic, (name, 0))
+            topics[channel.topic] = (kind, count + 1)
+            if name == "std_msgs/msg/Float64MultiArray":
+                msg = deserialize_message(message.data, Float64MultiArray)
+                raw.setdefault(channel.topic, []).append((message.log_time, msg))
+            elif name == "std_msgs/msg/String" and channel.topic not in texts:
+                texts[channel.topic] = deserialize_message(message.data, String).data
+    except BagError:
+        raise
+    except Exception as exc:  # the mcap reader raises many types on corrupt input
+        raise BagError(f"{path}: not a readable MCAP bag: {exc}") from exc
+    finally:
+        handle.close()
+    streams = {topic: _concatenate(topic, chunks, texts.get(f"{topic}/info"), t0, t1)
+               for topic, chunks in raw.items()}
+    return Recording(path, streams, texts, topics, metadata)
+
+
+def _concatenate(topic: str, chunks: list[tuple[int, Float64MultiArray]], info_text: str | None,
+                 t0: float | None, t1: float | None) -> StreamData:
+    info = ChannelInfo.from_json(info_text) if info_text is not None else None
+    parts, index, stamps = [], [], []
+    dt = 0.0
+    for stamp, msg in chunks:
+        wf = unpack_waveform(msg, info)
+        if info is not None and wf.info_id != info.info_id:
+            raise LayoutError(f"{topic}: chunk {wf.sequence} has info_id {wf.info_id}, "
+                              f"the description {info.info_id}")
+        if dt and abs(wf.dt - dt) > 1e-12 * dt:
+            raise LayoutError(f"{topic}: sample interval changes from {dt} to {wf.dt}")
+        dt = wf.dt
+        idx = wf.first_index + np.arange(wf.data.shape[1])
+        keep = np.ones(idx.size, dtype=bool)
+        if t0 is not None:
+            keep &= idx * dt >= t0 - 1e-12
+        if t1 is not None:
+            keep &= idx * dt <= t1 + 1e-12
+        stamps.append(stamp)
+        if np.any(keep):
+            parts.append(wf.data[:, keep])
+            index.append(idx[keep])
+    n_channels = len(info.channels) if info is not None else (
+        parts[0].shape[0] if parts else 0)
+    data = np.concatenate(parts, axis=1) if parts else np.zeros((n_channels, 0))
+    idx = np.concatenate(index) if index else np.zeros(0, dtype=np.int64)
+    order = np.argsort(idx, kind="stable")
+    return StreamData(topic, info, dt, idx[order], data[:, order], len(chunks),
+                      np.asarray(stamps, dtype=np.int64))
+
+
+# -- model summary ------------------------------------------------------------------------------
+
+def model_summary(model) -> dict:
+    """Plain-data facts about a model that plots need and the streams do not carry.
+
+    Keys: ``model`` (name), ``source`` (file), ``bearings`` (support → ``node``,
+    ``bearing_clearance``, ``pad_clearance`` (m), ``pivot_angles_deg``), ``dampers`` (support →
+    ``node``, ``clearance`` (m)), ``disks`` (name → node), ``record_nodes``.
+    """
+    bearings = {}
+    for s in model.tilting_pad_supports:
+        tp = s.tilting_pad
+        bearings[s.name] = {"node": tp.node, "bearing_clearance": tp.bearing_clearance,
+                            "pad_clearance": tp.pad_clearance,
+                            "pivot_angles_deg": [round(math.degrees(p.pivot_angle), 9)
+                                                 for p in tp.pads]}
+    dampers = {s.name: {"node": s.damper.node, "clearance": s.damper.clearance}
+               for s in model.damper_supports}
+    return {"model": model.name, "source": str(model.extra.get("source", "")),
+            "bearings": bearings, "dampers": dampers,
+            "disks": {k: int(v) for k, v in model.extra.get("disks", {}).items()},
+            "record_nodes": [int(n) for n in model.extra.get("record_nodes", ())]}
+
+
+def model_summary_of(rec: Recording) -> dict:
+    """Return the model summary of a recording.
+
+    It is read from the :data:`RUN_METADATA` record, else built from the shipped model named in
+    the stream descriptions; ``{}`` if neither is available.
+    """
+    text = rec.metadata.get(RUN_METADATA, {}).get("model_summary")
+    if text:
+        try:
+            return json.loads(text)
+        except ValueError:
+            pass
+    from ..core.modelfile import ModelFileError, load_model
+    from ..paths import resolve_model
+    for stream in rec.streams.values():
+        name = dict(stream.info.extra).get("model") if stream.info is not None else None
+        if name:
+            try:
+                return model_summary(load_model(resolve_model(name)))
+            except (FileNotFoundError, ModelFileError):
+                return {}
+    return {}
