@@ -1,0 +1,336 @@
+"""Engineering plots of a recorded bag (``rotor-sim plot``), drawn with matplotlib's Agg canvas.
+
+Figures are built with :class:`matplotlib.figure.Figure` (no ``pyplot`` state), one per file:
+
+=========================  ====================================================================
+file                       content
+=========================  ====================================================================
+``orbit_bearings.png``     journal centre relative to its housing, per tilting-pad bearing,
+                           inside the bearing clearance circle ``Cb`` (µm)
+``orbit_nodes.png``        orbits of the recorded shaft nodes (µm, fixed frame)
+``orbit_housings.png``     housing (bearing outer ring) inside the damper clearance ``Cd`` (µm)
+``probes.png``             probe time histories (µm), titled with each probe's µm pk-pk
+``bearing_forces.png``     film force on the journal per bearing, x and y (N)
+``pads_<support>.png``     per pad: pivot force F_p (N), tilt δ (mrad), pivot γ (µm),
+                           minimum film (µm)
+``spectrum_<probe>.png``   amplitude spectrum of one probe (µm pk-pk, Hann window) with the
+                           running-speed orders marked
+``waterfall_<probe>.png``  spectra of successive blocks vs time (µm pk-pk, Hann, 50 % overlap)
+=========================  ====================================================================
+
+Clearances and disk names come from the bag's ``rotor_sim_ros`` metadata record
+(:func:`~rotor_sim_ros.tools.bag.model_summary`) or, failing that, from the shipped model named
+in the streams' descriptions; without either the circles are left out and the title says so.
+All data on the wire are SI; the conversion to display units happens here only.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+
+from ..monitoring.spectrum import make_window, power_spectrum
+from .bag import Recording, StreamData, model_summary_of
+
+UM = 1e6
+MRAD = 1e3
+ORDERS = (0.5, 1.0, 2.0, 3.0)
+SCALING_LABEL = "µm pk-pk"
+
+
+def _figure(width: float, height: float) -> Figure:
+    fig = Figure(figsize=(width, height), layout="constrained")
+    FigureCanvasAgg(fig)
+    return fig
+
+
+def _circle(ax, radius_um: float, label: str, style: str = "-") -> None:
+    th = np.linspace(0.0, 2.0 * math.pi, 361)
+    ax.plot(radius_um * np.cos(th), radius_um * np.sin(th), style, color="0.4", lw=1.0,
+            label=label)
+
+
+def _orbit_axes(ax, x: np.ndarray, y: np.ndarray, title: str) -> None:
+    ax.plot(x * UM, y * UM, lw=0.8, label="orbit")
+    if x.size:
+        ax.plot(x[0] * UM, y[0] * UM, "o", ms=4, color="tab:green", label="start")
+        ax.plot(x[-1] * UM, y[-1] * UM, "s", ms=4, color="tab:red", label="end")
+    ax.set_xlabel("x (horizontal), µm")
+    ax.set_ylabel("y (vertical, up), µm")
+    ax.set_title(title)
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.grid(True, lw=0.3)
+    ax.legend(loc="upper right", fontsize="x-small")
+
+
+def _grid(n: int) -> tuple[int, int]:
+    cols = min(n, 2)
+    return max(math.ceil(n / cols), 1), max(cols, 1)
+
+
+def _time_span(stream: StreamData) -> str:
+    t = stream.times
+    return f"t = {t[0]:.3f}–{t[-1]:.3f} s" if t.size else "no samples"
+
+
+def bearing_orbits(rec: Recording, summary: dict) -> Figure:
+    """Journal orbits relative to the housing, one axes per bearing, with the ``Cb`` circle."""
+    journal = rec.stream("journal")
+    supports = [c[:-2] for c in journal.channels if c.endswith("_x")]
+    rows, cols = _grid(len(supports))
+    fig = _figure(5.5 * cols, 5.0 * rows)
+    bearings = summary.get("bearings", {})
+    for i, s in enumerate(supports):
+        ax = fig.add_subplot(rows, cols, i + 1)
+        b = bearings.get(s)
+        if b is not None:
+            _circle(ax, b["bearing_clearance"] * UM,
+                    f"bearing clearance Cb = {b['bearing_clearance'] * UM:.1f} µm")
+            if abs(b["pad_clearance"] - b["bearing_clearance"]) > 1e-12:
+                _circle(ax, b["pad_clearance"] * UM,
+                        f"pad clearance Cp = {b['pad_clearance'] * UM:.1f} µm", "--")
+        where = "" if b is not None else " (clearance unknown)"
+        _orbit_axes(ax, journal.channel(f"{s}_x"), journal.channel(f"{s}_y"),
+                    f"journal in bearing '{s}' (relative to housing){where}")
+    fig.suptitle(f"Shaft orbits at the bearings, {_time_span(journal)}")
+    return fig
+
+
+def node_orbits(rec: Recording, summary: dict) -> Figure:
+    """Orbits of the recorded shaft nodes (fixed frame, static deflection included)."""
+    nodes = rec.stream("nodes")
+    names = [c[:-2] for c in nodes.channels if c.endswith("_x")]
+    disks = {int(v): k for k, v in summary.get("disks", {}).items()}
+    rows, cols = _grid(len(names))
+    fig = _figure(5.5 * cols, 5.0 * rows)
+    for i, n in enumerate(names):
+        ax = fig.add_subplot(rows, cols, i + 1)
+        node = int(n.removeprefix("node"))
+        label = f"node {node}" + (f" ({disks[node]})" if node in disks else "")
+        _orbit_axes(ax, nodes.channel(f"{n}_x"), nodes.channel(f"{n}_y"), label)
+    fig.suptitle(f"Shaft orbits at the recorded nodes (absolute), {_time_span(nodes)}")
+    return fig
+
+
+def housing_orbits(rec: Recording, summary: dict) -> Figure:
+    """Housing orbits inside the damper clearance circle ``Cd``, one axes per damper."""
+    dampers = rec.stream("dampers")
+    supports = [c[:-len("_housing_x")] for c in dampers.channels if c.endswith("_housing_x")]
+    rows, cols = _grid(len(supports))
+    fig = _figure(5.5 * cols, 5.0 * rows)
+    info = summary.get("dampers", {})
+    for i, s in enumerate(supports):
+        ax = fig.add_subplot(rows, cols, i + 1)
+        d = info.get(s)
+        if d is not None:
+            _circle(ax, d["clearance"] * UM,
+                    f"damper clearance Cd = {d['clearance'] * UM:.1f} µm")
+        where = "" if d is not None else " (clearance unknown)"
+        _orbit_axes(ax, dampers.channel(f"{s}_housing_x"), dampers.channel(f"{s}_housing_y"),
+                    f"housing in damper '{s}'{where}")
+    fig.suptitle(f"Squeeze-film damper housing orbits, {_time_span(dampers)}")
+    return fig
+
+
+def probe_histories(rec: Recording) -> Figure:
+    """Time history of every probe, titled with its peak-to-peak value."""
+    probes = rec.stream("probes")
+    n = len(probes.channels)
+    fig = _figure(10.0, 2.2 * n + 1.0)
+    axes = fig.subplots(n, 1, sharex=True, squeeze=False)[:, 0]
+    t = probes.times
+    for ax, name, values in zip(axes, probes.channels, probes.data, strict=True):
+        ptp = float(np.ptp(values)) * UM if values.size else 0.0
+        ax.plot(t, values * UM, lw=0.7, label=name)
+        ax.set_ylabel("displacement, µm")
+        ax.set_title(f"probe {name}: {ptp:.2f} {SCALING_LABEL} over the window", fontsize="small")
+        ax.grid(True, lw=0.3)
+        ax.legend(loc="upper right", fontsize="x-small")
+    axes[-1].set_xlabel("time, s")
+    fig.suptitle("Proximity probes (shaft relative to the probe mount)")
+    return fig
+
+
+def bearing_forces(rec: Recording) -> Figure:
+    """Film force on the journal per bearing, x and y components."""
+    forces = rec.stream("bearing_forces")
+    supports = [c[:-3] for c in forces.channels if c.endswith("_fx")]
+    fig = _figure(10.0, 2.6 * len(supports) + 1.0)
+    axes = fig.subplots(len(supports), 1, sharex=True, squeeze=False)[:, 0]
+    for ax, s in zip(axes, supports, strict=True):
+        ax.plot(forces.times, forces.channel(f"{s}_fx"), lw=0.7, label="F_x")
+        ax.plot(forces.times, forces.channel(f"{s}_fy"), lw=0.7, label="F_y")
+        ax.set_ylabel("force, N")
+        ax.set_title(f"bearing '{s}': film force on the journal", fontsize="small")
+        ax.grid(True, lw=0.3)
+        ax.legend(loc="upper right", fontsize="x-small")
+    axes[-1].set_xlabel("time, s")
+    fig.suptitle("Bearing forces")
+    return fig
+
+
+def pad_histories(rec: Recording, support: str) -> Figure:
+    """Pivot force, tilt, pivot displacement and minimum film of each pad of one bearing."""
+    pads = rec.stream("pads")
+    prefix = f"{support}_pad"
+    pad_ids = sorted({int(c[len(prefix):].split("_")[0]) for c in pads.channels
+                      if c.startswith(prefix)})
+    rows = (("force", "pivot force F_p (compression +), N", 1.0),
+            ("tilt", "tilt δ, mrad", MRAD),
+            ("pivot", "pivot displacement γ, µm", UM),
+            ("h_min", "minimum film, µm", UM))
+    fig = _figure(10.0, 10.0)
+    axes = fig.subplots(len(rows), 1, sharex=True)
+    for ax, (key, label, scale) in zip(axes, rows, strict=True):
+        for k in pad_ids:
+            ax.plot(pads.times, pads.channel(f"{prefix}{k}_{key}") * scale, lw=0.7,
+                    label=f"pad {k}")
+        ax.set_ylabel(label)
+        ax.grid(True, lw=0.3)
+        ax.legend(loc="upper right", fontsize="x-small", ncols=min(len(pad_ids), 4))
+    axes[-1].set_xlabel("time, s")
+    fig.suptitle(f"Pads of bearing '{support}', {_time_span(pads)}")
+    return fig
+
+
+def _running_speed_hz(rec: Recording) -> float | None:
+    if not rec.has("keyphasor"):
+        return None
+    kp = rec.stream("keyphasor")
+    if "shaft_speed" not in kp.channels or kp.data.shape[1] == 0:
+        return None
+    return float(np.mean(kp.channel("shaft_speed"))) / (2.0 * math.pi)
+
+
+def _mark_orders(ax, speed_hz: float | None, fmax: float, color: str = "0.3") -> None:
+    if speed_hz is None or speed_hz <= 0:
+        return
+    for order in ORDERS:
+        f = order * speed_hz
+        if f < fmax:
+            ax.axvline(f, color=color, ls=":", lw=0.8, alpha=0.7)
+            ax.text(f, 0.99, f" {order:g}X", transform=ax.get_xaxis_transform(),
+                    va="top", fontsize="x-small", color=color)
+
+
+def _fmax(speed_hz: float | None, dt: float) -> float:
+    nyquist = 0.5 / dt
+    if speed_hz is None or speed_hz <= 0:
+        return nyquist
+    return min(nyquist, max(10.0 * speed_hz, 100.0))
+
+
+def probe_spectrum(rec: Recording, probe: str) -> Figure:
+    """Amplitude spectrum of one probe over the whole record (Hann window, µm pk-pk)."""
+    probes = rec.stream("probes")
+    x = probes.channel(probe)
+    if x.size < 16:
+        raise ValueError(f"probe {probe!r}: {x.size} samples, too few for a spectrum")
+    spec = power_spectrum(x - x.mean(), make_window("hann", x.size), probes.dt)
+    speed = _running_speed_hz(rec)
+    fmax = _fmax(speed, probes.dt)
+    f = spec.frequencies
+    sel = f <= fmax
+    fig = _figure(10.0, 4.5)
+    ax = fig.add_subplot()
+    ax.plot(f[sel], spec.amplitude("peak_to_peak")[sel] * UM, lw=0.8, label=probe)
+    _mark_orders(ax, speed, fmax)
+    ax.set_xlabel("frequency, Hz")
+    ax.set_ylabel(f"amplitude, {SCALING_LABEL}")
+    ax.set_xlim(0.0, fmax)
+    ax.grid(True, lw=0.3)
+    ax.legend(loc="upper right", fontsize="x-small")
+    run = f", running speed {speed * 60:.0f} rpm" if speed else ""
+    ax.set_title(f"Spectrum of probe {probe}: {SCALING_LABEL}, Hann window, "
+                 f"Δf = {spec.df:.2f} Hz, mean removed, {_time_span(probes)}{run}",
+                 fontsize="small")
+    return fig
+
+
+def probe_waterfall(rec: Recording, probe: str) -> Figure:
+    """Spectra of successive blocks of one probe vs time (Hann, 50 % overlap, µm pk-pk).
+
+    The block aims at a line spacing of an eighth of the running speed, and is kept to at
+    most a quarter of the record so that at least seven blocks are drawn.
+    """
+    probes = rec.stream("probes")
+    x = probes.channel(probe)
+    t = probes.times
+    speed = _running_speed_hz(rec)
+    wanted = math.ceil(8.0 / (speed * probes.dt)) if speed else 4096
+    n = max(min(wanted, x.size // 4), 32)
+    if x.size < 2 * n:
+        raise ValueError(f"probe {probe!r}: {x.size} samples, too few for a waterfall")
+    hop = n // 2
+    starts = np.arange(0, x.size - n + 1, hop)
+    blocks = np.stack([x[s:s + n] - x[s:s + n].mean() for s in starts])
+    spec = power_spectrum(blocks, make_window("hann", n), probes.dt)
+    fmax = _fmax(speed, probes.dt)
+    f = spec.frequencies
+    sel = f <= fmax
+    amp = spec.amplitude("peak_to_peak")[:, sel] * UM
+    centres = t[starts + n // 2]
+    fig = _figure(10.0, 6.0)
+    ax = fig.add_subplot()
+    mesh = ax.pcolormesh(f[sel], centres, amp, shading="nearest", cmap="viridis")
+    cbar = fig.colorbar(mesh, ax=ax)
+    cbar.set_label(f"amplitude, {SCALING_LABEL}")
+    _mark_orders(ax, speed, fmax, color="w")
+    ax.set_xlabel("frequency, Hz")
+    ax.set_ylabel("time (block centre), s")
+    ax.set_xlim(0.0, f[sel][-1])
+    ax.set_title(f"Waterfall of probe {probe}: {SCALING_LABEL}, Hann window, block {n} samples "
+                 f"({n * probes.dt * 1e3:.1f} ms, Δf = {spec.df:.1f} Hz), 50 % overlap",
+                 fontsize="small")
+    return fig
+
+
+def build_figures(rec: Recording, probe: str | None = None,
+                  summary: dict | None = None) -> dict[str, Figure]:
+    """All figures the recording supports, keyed by file name.
+
+    ``probe`` selects the probe of the spectrum and waterfall (default: the first);
+    ``summary`` overrides the model summary found with the recording.
+    """
+    summary = model_summary_of(rec) if summary is None else summary
+    figures: dict[str, Figure] = {}
+    if rec.has("journal"):
+        figures["orbit_bearings.png"] = bearing_orbits(rec, summary)
+    if rec.has("nodes"):
+        figures["orbit_nodes.png"] = node_orbits(rec, summary)
+    if rec.has("dampers"):
+        figures["orbit_housings.png"] = housing_orbits(rec, summary)
+    if rec.has("probes"):
+        probes = rec.stream("probes")
+        figures["probes.png"] = probe_histories(rec)
+        name = probe if probe is not None else probes.channels[0]
+        if name not in probes.channels:
+            raise KeyError(f"no probe {name!r} (probes: {', '.join(probes.channels)})")
+        figures[f"spectrum_{name}.png"] = probe_spectrum(rec, name)
+        figures[f"waterfall_{name}.png"] = probe_waterfall(rec, name)
+    elif probe is not None:
+        raise KeyError(f"no probe {probe!r}: the bag has no probes topic")
+    if rec.has("bearing_forces"):
+        figures["bearing_forces.png"] = bearing_forces(rec)
+    if rec.has("pads"):
+        pads = rec.stream("pads")
+        supports = dict.fromkeys(c.split("_pad")[0] for c in pads.channels if "_pad" in c)
+        for s in supports:
+            figures[f"pads_{s}.png"] = pad_histories(rec, s)
+    return figures
+
+
+def save_figures(figures: dict[str, Figure], out_dir: str | Path, dpi: int = 110) -> list[Path]:
+    """Write each figure as ``out_dir/<name>`` (PNG); returns the paths in order."""
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    written = []
+    for name, fig in figures.items():
+        path = out / name
+        fig.savefig(path, dpi=dpi)
+        written.append(path)
+    return written
