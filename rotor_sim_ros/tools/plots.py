@@ -146,11 +146,11 @@ def probe_histories(rec: Recording) -> Figure:
     for ax, name, values in zip(axes, probes.channels, probes.data, strict=True):
         ptp = float(np.ptp(values)) * UM if values.size else 0.0
         ax.plot(t, values * UM, lw=0.7, label=name)
+        ax.set_xlabel("time, s")
         ax.set_ylabel("displacement, µm")
         ax.set_title(f"probe {name}: {ptp:.2f} {SCALING_LABEL} over the window", fontsize="small")
         ax.grid(True, lw=0.3)
         ax.legend(loc="upper right", fontsize="x-small")
-    axes[-1].set_xlabel("time, s")
     fig.suptitle("Proximity probes (shaft relative to the probe mount)")
     return fig
 
@@ -164,11 +164,11 @@ def bearing_forces(rec: Recording) -> Figure:
     for ax, s in zip(axes, supports, strict=True):
         ax.plot(forces.times, forces.channel(f"{s}_fx"), lw=0.7, label="F_x")
         ax.plot(forces.times, forces.channel(f"{s}_fy"), lw=0.7, label="F_y")
+        ax.set_xlabel("time, s")
         ax.set_ylabel("force, N")
         ax.set_title(f"bearing '{s}': film force on the journal", fontsize="small")
         ax.grid(True, lw=0.3)
         ax.legend(loc="upper right", fontsize="x-small")
-    axes[-1].set_xlabel("time, s")
     fig.suptitle("Bearing forces")
     return fig
 
@@ -189,10 +189,10 @@ def pad_histories(rec: Recording, support: str) -> Figure:
         for k in pad_ids:
             ax.plot(pads.times, pads.channel(f"{prefix}{k}_{key}") * scale, lw=0.7,
                     label=f"pad {k}")
+        ax.set_xlabel("time, s")
         ax.set_ylabel(label)
         ax.grid(True, lw=0.3)
         ax.legend(loc="upper right", fontsize="x-small", ncols=min(len(pad_ids), 4))
-    axes[-1].set_xlabel("time, s")
     fig.suptitle(f"Pads of bearing '{support}', {_time_span(pads)}")
     return fig
 
