@@ -245,9 +245,9 @@ def make_workspace(S: SystemArrays, n_unbalance: int) -> Workspace:
         dmp_res=np.zeros((n_dmp, N_DAMPER_RESULTS)),
         pad_pressure=np.zeros(max(int(S.pad_node_off[-1]), 1)),
         dmp_pressure=np.zeros(max(int(S.dmp_node_off[-1]), 1)),
-        pad_work=np.zeros((17, pad_nn)),
+        pad_work=np.zeros((20, pad_nn)),
         pad_fixed=np.zeros(max(int(S.pad_node_off[-1]), 1), dtype=np.bool_),
-        dmp_work=np.zeros((16, dmp_nn)),
+        dmp_work=np.zeros((18, dmp_nn)),
         dmp_fixed=np.zeros(max(int(S.dmp_node_off[-1]), 1), dtype=np.bool_),
         js=np.zeros(S.Tj.shape[0]), jv=np.zeros(S.Tj.shape[0]), fj=np.zeros(S.Tj.shape[0]),
         fu=np.zeros(2 * n_unbalance))

@@ -94,12 +94,74 @@ def assemble_load(ht, dth, b2, periodic, rhs):
 
 
 @njit
-def solve_fixed_set(sub, dia, sup, rhs, fixed, periodic, p, ws):
-    """Solve the film system with the nodes of ``fixed`` held at ``p̃ = 0`` (``fixed`` is not
-    changed): with the final set of :func:`solve_film` this is the exact derivative of its
-    solution along a change of ``rhs``."""
-    _solve_masked(sub, dia, sup, rhs, fixed, periodic, p, ws[0], ws[1], ws[2], ws[3], ws[4],
-                  ws[5], ws[6], ws[7])
+def factor_fixed_set(sub, dia, sup, fixed, periodic, fac):
+    """Factor the film system with the nodes of ``fixed`` held at ``p̃ = 0`` for repeated
+    solves (:func:`solve_factored`); ``fac`` is ``(5, nn)``.
+
+    Rows: masked sub-diagonal, Thomas pivots ``1/(d_i − a_i c'_{i−1})``, ``c'_i``, and for a
+    periodic film the Sherman–Morrison vector ``z`` with ``fac[4, :2] = (β/γ, 1/(1 + z₀ +
+    β z_{n−1}/γ))``.
+    """
+    n = dia.shape[0]
+    a = fac[0]
+    m = fac[1]
+    cp = fac[2]
+    beta = 0.0 if fixed[0] else sub[0]
+    alpha = 0.0 if fixed[n - 1] else sup[n - 1]
+    gamma = -1.0 if fixed[0] else -dia[0]
+    for i in range(n):
+        if fixed[i]:
+            a[i] = 0.0
+            d = 1.0
+            c = 0.0
+        else:
+            a[i] = sub[i]
+            d = dia[i]
+            c = sup[i]
+        if periodic and i == 0:
+            d -= gamma
+        if periodic and i == n - 1:
+            d -= alpha * beta / gamma
+        if i == 0:
+            m[0] = 1.0 / d
+        else:
+            m[i] = 1.0 / (d - a[i] * cp[i - 1])
+        cp[i] = c * m[i]
+    if periodic:
+        z = fac[3]
+        z[0] = gamma * m[0]
+        for i in range(1, n):
+            u = alpha if i == n - 1 else 0.0
+            z[i] = (u - a[i] * z[i - 1]) * m[i]
+        for i in range(n - 2, -1, -1):
+            z[i] -= cp[i] * z[i + 1]
+        fac[4, 0] = beta / gamma
+        fac[4, 1] = 1.0 / (1.0 + z[0] + beta * z[n - 1] / gamma)
+
+
+@njit
+def solve_factored(fac, rhs, fixed, periodic, x):
+    """Solve with the factors of :func:`factor_fixed_set` (``rhs`` of fixed nodes ignored):
+    with the final set of :func:`solve_film` this is the exact derivative of its solution
+    along a change of the system."""
+    n = rhs.shape[0]
+    a = fac[0]
+    m = fac[1]
+    cp = fac[2]
+    x[0] = 0.0 if fixed[0] else rhs[0] * m[0]
+    for i in range(1, n):
+        r = 0.0 if fixed[i] else rhs[i]
+        x[i] = (r - a[i] * x[i - 1]) * m[i]
+    for i in range(n - 2, -1, -1):
+        x[i] -= cp[i] * x[i + 1]
+    if periodic:
+        z = fac[3]
+        f = (x[0] + fac[4, 0] * x[n - 1]) * fac[4, 1]
+        for i in range(n):
+            x[i] -= f * z[i]
+    for i in range(n):
+        if fixed[i]:
+            x[i] = 0.0
 
 
 @njit
@@ -198,10 +260,12 @@ def solve_film(sub, dia, sup, rhs, periodic, cavitation, p, fixed, ws):
         ws[6], ws[7]
     if cavitation != CAV_NONE and _no_pressure(sup, rhs, periodic):
         # the film matrix is an M-matrix (A⁻¹ ≥ 0), so a load with no positive entry has the
-        # complementarity solution p̃ = 0 (and the unconstrained one ≤ 0, clipped to 0)
+        # complementarity solution p̃ = 0 (and the unconstrained one ≤ 0, clipped to 0);
+        # nodes without load (a film at rest) are left free, so that the derivatives taken with
+        # this set keep the squeeze film of the first motion
         for i in range(n):
             p[i] = 0.0
-            fixed[i] = True
+            fixed[i] = rhs[i] < 0.0 or (not periodic and (i == 0 or i == n - 1))
         return 0
     if cavitation != CAV_REYNOLDS:
         for i in range(n):

@@ -2,16 +2,12 @@
 
 With ``y = [u, v]`` and ``f = [v, a(u, v)]`` the Jacobian is ``[[0, I], [J_p, J_v]]`` with
 ``J_p = ∂a/∂u`` and ``J_v = ∂a/∂v``.  The linear structure (``−A_K``, ``−(A_C + Ω A_G)``,
-linear bearings, pivot and centering springs) is exact; the film terms come from the *same*
-film kernels that :func:`.dynamics.rhs` calls:
-
-* velocity derivatives exactly, by one extra solve per rate with the cavitated set of the
-  evaluation (:func:`.tilting_pad.pad_velocity_derivatives`,
-  :func:`.squeeze_film.damper_velocity_derivatives`: the pressure is linear in the rates);
-* position derivatives by forward differences, perturbing one input of every bearing, pad or
-  damper at a time (the films are independent of each other, so two evaluations per input kind
-  give every block): pad outputs ``(F_x, F_y, F_p, M_p, F_t)`` against the journal ``(X, Y)``
-  relative to the housing and the pad's ``(δ, γ)``; damper force against the housing ``(x, y)``.
+linear bearings, pivot and centering springs) is exact, and so are the film terms: for the
+cavitated set of the evaluation, the film pressure solves a linear system, and
+:func:`.tilting_pad.pad_film_derivatives` / :func:`.squeeze_film.damper_film_derivatives`
+differentiate it with one extra solve per input (pad outputs ``(F_x, F_y, F_p, M_p, F_t)``
+against the journal ``(X, Y, Ẋ, Ẏ)`` relative to the housing and the pad's ``(δ, γ, δ̇, γ̇)``;
+damper force against the housing ``(x, y, ẋ, ẏ)``).
 
 :func:`assemble_jacobian` chains them through the journal map ``T_j`` and the force inputs
 ``B_j`` and forms ``S = I − hγ J_v − (hγ)² J_p``, whose inverse solves the stage equations
@@ -27,13 +23,8 @@ import numpy as np
 from ._jit import njit
 from .dynamics import (DD_C, DD_K, DD_MASS, PD_COS, PD_CPIV, PD_CROT, PD_I, PD_KPIV, PD_KROT,
                        PD_M, PD_SIN, SystemArrays, Workspace, speed_at)
-from .squeeze_film import damper_films, damper_velocity_derivatives
-from .tilting_pad import R_FP, R_FT, R_FX, R_FY, R_MP, pad_films, pad_velocity_derivatives
-
-FD_RELATIVE_STEP = 1e-4
-"""Forward-difference step of the position derivatives, as a fraction of the clearance."""
-
-PAD_OUT = (R_FX, R_FY, R_FP, R_MP, R_FT)
+from .squeeze_film import damper_film_derivatives
+from .tilting_pad import pad_film_derivatives
 
 
 class JacobianWork(NamedTuple):
@@ -47,20 +38,10 @@ class JacobianWork(NamedTuple):
     Fv: np.ndarray        # … and w.r.t. v
     Dr: np.ndarray        # (n_pads, 5, 4) pad outputs vs journal (X, Y, Ẋ, Ẏ)
     Ds: np.ndarray        # (n_pads, 5, 4) pad outputs vs (δ, γ, δ̇, γ̇)
-    Dv: np.ndarray        # (n_pads, 5, 4) velocity derivatives (Ẋ, Ẏ, δ̇, γ̇)
+    Dv: np.ndarray        # (n_pads, 5, 8) vs (X, Y, δ, γ, Ẋ, Ẏ, δ̇, γ̇)
     Dd: np.ndarray        # (n_dampers, 2, 4) damper force vs housing (x, y, ẋ, ẏ)
-    Ddv: np.ndarray       # (n_dampers, 2, 2) damper velocity derivatives
-    journal: np.ndarray
-    pads: np.ndarray
-    housing: np.ndarray
-    pad_base: np.ndarray
-    pad_pert: np.ndarray
-    dmp_base: np.ndarray
-    dmp_pert: np.ndarray
     pressure: np.ndarray
     dmp_pressure: np.ndarray
-    fixed: np.ndarray
-    dmp_fixed: np.ndarray
     row: np.ndarray
     valid: np.ndarray     # [0] = 1 once assembled
 
@@ -74,84 +55,35 @@ def make_jacobian_work(S: SystemArrays, W: Workspace) -> JacobianWork:
     return JacobianWork(
         Jp=np.zeros((nu, nu)), Jv=np.zeros((nu, nu)), Sm=np.zeros((nu, nu)),
         Sinv=np.zeros((nu, nu)), Fp=np.zeros((ns2, nu)), Fv=np.zeros((ns2, nu)),
-        Dr=np.zeros((n_pads, 5, 4)), Ds=np.zeros((n_pads, 5, 4)), Dv=np.zeros((n_pads, 5, 4)),
-        Dd=np.zeros((n_dmp, 2, 4)), Ddv=np.zeros((n_dmp, 2, 2)),
-        journal=np.zeros_like(W.journal), pads=np.zeros_like(W.pads),
-        housing=np.zeros_like(W.housing), pad_base=np.zeros_like(W.pad_res),
-        pad_pert=np.zeros_like(W.pad_res), dmp_base=np.zeros_like(W.dmp_res),
-        dmp_pert=np.zeros_like(W.dmp_res), pressure=np.zeros_like(W.pad_pressure),
-        dmp_pressure=np.zeros_like(W.dmp_pressure), fixed=np.zeros_like(W.pad_fixed),
-        dmp_fixed=np.zeros_like(W.dmp_fixed), row=np.zeros(nu),
+        Dr=np.zeros((n_pads, 5, 4)), Ds=np.zeros((n_pads, 5, 4)), Dv=np.zeros((n_pads, 5, 8)),
+        Dd=np.zeros((n_dmp, 2, 4)), pressure=np.zeros_like(W.pad_pressure),
+        dmp_pressure=np.zeros_like(W.dmp_pressure), row=np.zeros(nu),
         valid=np.zeros(1, dtype=np.int64))
 
 
 @njit
 def film_derivatives(om, S, W, J):
-    """Film derivatives at the film inputs left in ``W`` by the last :func:`.dynamics.rhs`
-    call (whose results ``W.pad_res`` / ``W.dmp_res`` are the base point)."""
+    """Exact film derivatives (for the cavitated sets) at the film inputs left in ``W`` by the
+    last :func:`.dynamics.rhs` call."""
     n_pads = S.pad_dyn.shape[0]
     n_dmp = S.damper_dyn.shape[0]
     if n_pads > 0:
-        J.pad_base[:, :] = W.pad_res
-        J.fixed[:] = W.pad_fixed
-        pad_velocity_derivatives(W.journal, W.pads, om, S.pad_params, S.pad_bearing,
-                                 S.pad_node_off, S.pad_trig, S.pad_weights, J.fixed, J.Dv,
-                                 J.pressure, W.pad_work)
+        pad_film_derivatives(W.journal, W.pads, om, S.pad_params, S.pad_bearing,
+                             S.pad_node_off, S.pad_trig, S.pad_weights, W.pad_fixed, J.Dv,
+                             J.pressure, W.pad_work)
         for k in range(n_pads):
             for o in range(5):
-                J.Dr[k, o, 2] = J.Dv[k, o, 0]
-                J.Dr[k, o, 3] = J.Dv[k, o, 1]
-                J.Ds[k, o, 2] = J.Dv[k, o, 2]
-                J.Ds[k, o, 3] = J.Dv[k, o, 3]
-        for kind in range(2):
-            for c in range(2):
-                J.journal[:, :] = W.journal
-                J.pads[:, :] = W.pads
-                if kind == 0:
-                    for b in range(J.journal.shape[0]):
-                        cp = S.pad_params[np.argmax(S.pad_bearing == b), 1]
-                        J.journal[b, c] += FD_RELATIVE_STEP * cp
-                else:
-                    for k in range(n_pads):
-                        step = FD_RELATIVE_STEP * S.pad_params[k, 1]
-                        if c == 0:
-                            step /= S.pad_params[k, 2]
-                        J.pads[k, c] += step
-                pad_films(J.journal, J.pads, om, S.pad_params, S.pad_bearing, S.pad_node_off,
-                          S.pad_trig, S.pad_weights, J.pad_pert, J.pressure, W.pad_work,
-                          J.fixed)
-                for k in range(n_pads):
-                    if kind == 0:
-                        b = S.pad_bearing[k]
-                        eps = J.journal[b, c] - W.journal[b, c]
-                    else:
-                        eps = J.pads[k, c] - W.pads[k, c]
-                    for o in range(5):
-                        d = (J.pad_pert[k, PAD_OUT[o]] - J.pad_base[k, PAD_OUT[o]]) / eps
-                        if kind == 0:
-                            J.Dr[k, o, c] = d
-                        else:
-                            J.Ds[k, o, c] = d
+                J.Dr[k, o, 0] = J.Dv[k, o, 0]
+                J.Dr[k, o, 1] = J.Dv[k, o, 1]
+                J.Ds[k, o, 0] = J.Dv[k, o, 2]
+                J.Ds[k, o, 1] = J.Dv[k, o, 3]
+                J.Dr[k, o, 2] = J.Dv[k, o, 4]
+                J.Dr[k, o, 3] = J.Dv[k, o, 5]
+                J.Ds[k, o, 2] = J.Dv[k, o, 6]
+                J.Ds[k, o, 3] = J.Dv[k, o, 7]
     if n_dmp > 0:
-        J.dmp_base[:, :] = W.dmp_res
-        J.dmp_fixed[:] = W.dmp_fixed
-        damper_velocity_derivatives(W.housing, S.dmp_params, S.dmp_node_off, S.dmp_trig,
-                                    S.dmp_weights, J.dmp_fixed, J.Ddv, J.dmp_pressure,
-                                    W.dmp_work)
-        for d in range(n_dmp):
-            for o in range(2):
-                J.Dd[d, o, 2] = J.Ddv[d, o, 0]
-                J.Dd[d, o, 3] = J.Ddv[d, o, 1]
-        for c in range(2):
-            J.housing[:, :] = W.housing
-            for d in range(n_dmp):
-                J.housing[d, c] += FD_RELATIVE_STEP * S.dmp_params[d, 0]
-            damper_films(J.housing, S.dmp_params, S.dmp_node_off, S.dmp_trig, S.dmp_weights,
-                         J.dmp_pert, J.dmp_pressure, W.dmp_work, J.dmp_fixed)
-            for d in range(n_dmp):
-                eps = J.housing[d, c] - W.housing[d, c]
-                for o in range(2):
-                    J.Dd[d, o, c] = (J.dmp_pert[d, o] - J.dmp_base[d, o]) / eps
+        damper_film_derivatives(W.housing, S.dmp_params, S.dmp_node_off, S.dmp_trig,
+                                S.dmp_weights, W.dmp_fixed, J.Dd, J.dmp_pressure, W.dmp_work)
 
 
 @njit

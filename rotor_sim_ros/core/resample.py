@@ -45,16 +45,16 @@ def lowpass_table(ratio: float) -> tuple[np.ndarray, int]:
 
 @njit
 def interpolate(buf, buf_first, pos, table, w, out):
-    """``out[c, m] = Σ_n buf[c, n − buf_first] h(pos[m] − n)`` for the 2W samples around
+    """``out[m, c] = Σ_n buf[n − buf_first, c] h(pos[m] − n)`` for the 2W samples around
     ``pos[m]`` (positions in input-sample units); indices before ``buf_first`` use the first
-    buffered sample (held history)."""
-    n_ch = buf.shape[0]
+    buffered sample (held history).  Time-major arrays, so the channel loop is contiguous."""
+    n_ch = buf.shape[1]
     os = OVERSAMPLING
     for m in range(pos.shape[0]):
         u = pos[m]
         n0 = int(math.floor(u))
         for c in range(n_ch):
-            out[c, m] = 0.0
+            out[m, c] = 0.0
         for n in range(n0 - w + 1, n0 + w + 1):
             d = abs(u - n) * os
             i = int(d)
@@ -66,7 +66,7 @@ def interpolate(buf, buf_first, pos, table, w, out):
             if j < 0:
                 j = 0
             for c in range(n_ch):
-                out[c, m] += hw * buf[c, j]
+                out[m, c] += hw * buf[j, c]
 
 
 class Resampler:
@@ -79,38 +79,39 @@ class Resampler:
     def __init__(self, n_channels: int, dt_in: float, rate_ratio: float):
         self.dt_in = float(dt_in)
         self.table, self.w = lowpass_table(rate_ratio)
-        self.buf = np.zeros((n_channels, 0))
+        self.buf = np.zeros((0, n_channels))      # time-major
         self.buf_first = 0
         self.started = False
 
     @property
     def available_until(self) -> float:
         """Latest time (s) whose output can be computed from the input received."""
-        last = self.buf_first + self.buf.shape[1] - 1
+        last = self.buf_first + self.buf.shape[0] - 1
         return (last - self.w) * self.dt_in
 
     def push(self, first_index: int, data: np.ndarray) -> None:
         """Append input samples ``data[c, n]`` starting at global index ``first_index``."""
+        block = np.ascontiguousarray(np.asarray(data, dtype=float).T)
         if not self.started:
-            self.buf = np.array(data, dtype=float)
+            self.buf = block
             self.buf_first = int(first_index)
             self.started = True
             return
-        if first_index != self.buf_first + self.buf.shape[1]:
+        if first_index != self.buf_first + self.buf.shape[0]:
             raise ValueError(f"input not contiguous: got index {first_index}, expected "
-                             f"{self.buf_first + self.buf.shape[1]}")
-        self.buf = np.concatenate([self.buf, data], axis=1)
+                             f"{self.buf_first + self.buf.shape[0]}")
+        self.buf = np.concatenate([self.buf, block], axis=0)
 
     def take(self, times: np.ndarray) -> np.ndarray:
-        """Outputs at ``times`` (s; all ``≤ available_until``); drops input no longer needed."""
+        """Outputs ``(channels, len(times))`` at ``times`` (s; all ``≤ available_until``);
+        drops input no longer needed."""
         pos = np.asarray(times, dtype=float) / self.dt_in
-        out = np.zeros((self.buf.shape[0], pos.shape[0]))
+        out = np.zeros((pos.shape[0], self.buf.shape[1]))
         if pos.size:
-            interpolate(np.ascontiguousarray(self.buf), self.buf_first, pos, self.table, self.w,
-                        out)
+            interpolate(self.buf, self.buf_first, pos, self.table, self.w, out)
             keep_from = int(math.floor(pos[-1])) - self.w
             drop = keep_from - self.buf_first
-            if drop > 0 and drop < self.buf.shape[1]:
-                self.buf = self.buf[:, drop:]
+            if 0 < drop < self.buf.shape[0]:
+                self.buf = self.buf[drop:]
                 self.buf_first += drop
-        return out
+        return out.T

@@ -23,7 +23,7 @@ import numpy as np
 
 from ._jit import njit
 from .film import CAVITATION_MODELS, assemble, assemble_load, axial_factors, element_weights, \
-    solve_film, solve_fixed_set
+    factor_fixed_set, solve_factored, solve_film
 
 # per-damper parameter table
 D_CD, D_DTH, D_B1, D_B2, D_AXIAL, D_CAV = range(6)
@@ -103,7 +103,7 @@ class DamperFilmKernel:
         self.weights = np.ascontiguousarray(np.concatenate(weights, axis=1)) if weights else \
             np.zeros((2, 0))
         max_nn = int(np.max(np.diff(self.node_off))) if rows else 1
-        self.work = np.zeros((16, max_nn))
+        self.work = np.zeros((18, max_nn))
         self.fixed = np.zeros(int(self.node_off[-1]) if rows else 1, dtype=np.bool_)
 
     def args(self) -> tuple:
@@ -182,13 +182,17 @@ def damper_films(housing, params, node_off, trig, weights, out, pressure, work, 
 
 
 @njit
-def damper_velocity_derivatives(housing, params, node_off, trig, weights, fixed, out, pressure,
-                                work):
-    """Exact derivatives of the damper force ``(F_x, F_y)`` with respect to the housing
-    velocity ``(ẋ, ẏ)`` for the cavitated set ``fixed`` of the last :func:`damper_films` call:
-    ``out[d, o, c]`` (unit-rate loads ``−cos θ/Cd``, ``−sin θ/Cd`` of eq (A6))."""
+def damper_film_derivatives(housing, params, node_off, trig, weights, fixed, out, pressure,
+                            work):
+    """Exact derivatives of the damper force ``(F_x, F_y)`` for the cavitated set ``fixed`` of
+    the last :func:`damper_films` call: ``out[d, o, c]`` for ``c = (x, y, ẋ, ẏ)`` — as
+    :func:`.tilting_pad.pad_film_derivatives` with eqs (A5)–(A7), laminar (``h̄³/12``)."""
     for k in range(params.shape[0]):
         cd = params[k, D_CD]
+        dth = params[k, D_DTH]
+        b1 = params[k, D_B1]
+        b2 = params[k, D_B2]
+        axial = params[k, D_AXIAL]
         o0 = node_off[k]
         nn = node_off[k + 1] - o0
         h = work[8, :nn]
@@ -196,17 +200,19 @@ def damper_velocity_derivatives(housing, params, node_off, trig, weights, fixed,
         ht = work[10, :nn]
         ik = work[11, :nn]
         hmin = 1e300
+        x = housing[k, 0] / cd
+        y = housing[k, 1] / cd
         for i in range(nn):
             c = trig[0, o0 + i]
             s = trig[1, o0 + i]
-            h[i] = 1.0 - housing[k, 0] / cd * c - housing[k, 1] / cd * s
-            dh[i] = 0.0
-            ht[i] = 0.0
+            h[i] = 1.0 - x * c - y * s
+            dh[i] = x * s - y * c
+            ht[i] = -housing[k, 2] / cd * c - housing[k, 3] / cd * s
             ik[i] = 1.0 / 12.0
             if h[i] < hmin:
                 hmin = h[i]
         for o in range(2):
-            for c in range(2):
+            for c in range(4):
                 out[k, o, c] = 0.0
         if hmin <= 0.0:
             continue
@@ -214,18 +220,37 @@ def damper_velocity_derivatives(housing, params, node_off, trig, weights, fixed,
         dia = work[13, :nn]
         sup = work[14, :nn]
         rhs = work[15, :nn]
-        assemble(h, dh, ht, 0.0, ik, ik, params[k, D_DTH], params[k, D_B1], params[k, D_B2],
-                 params[k, D_AXIAL], True, sub, dia, sup, rhs)
-        p = pressure[o0:o0 + nn]
-        for c in range(2):
+        dp = work[16, :nn]
+        s_h = work[17, :nn]
+        assemble(h, dh, ht, 0.0, ik, ik, dth, b1, b2, axial, True, sub, dia, sup, rhs)
+        fx_set = fixed[o0:o0 + nn]
+        fac = work[:5, :nn]
+        factor_fixed_set(sub, dia, sup, fx_set, True, fac)
+        p0 = pressure[o0:o0 + nn]
+        solve_factored(fac, rhs, fx_set, True, p0)
+        w6 = dth / 6.0
+        for c in range(4):
             for i in range(nn):
-                ht[i] = -trig[c, o0 + i] / cd
-            assemble_load(ht, params[k, D_DTH], params[k, D_B2], True, rhs)
-            solve_fixed_set(sub, dia, sup, rhs, fixed[o0:o0 + nn], True, p, work[:8, :nn])
+                s_h[i] = -trig[c % 2, o0 + i] / cd
+            if c < 2:
+                # ω = 0: no wedge load; only the matrix changes, d(h̄³/12)/dh̄ = h̄²/4
+                for i in range(nn):
+                    rhs[i] = 0.0
+                for e in range(nn):
+                    i = e
+                    jn = e + 1 if e + 1 < nn else 0
+                    da = b1 * 0.5 * (0.25 * h[i] ** 2 * s_h[i] + 0.25 * h[jn] ** 2 * s_h[jn]) / dth
+                    dc = axial * 0.5 * (0.25 * h[i] ** 2 * s_h[i] + 0.25 * h[jn] ** 2 * s_h[jn]) \
+                        * w6
+                    rhs[i] -= (da + 2.0 * dc) * p0[i] + (-da + dc) * p0[jn]
+                    rhs[jn] -= (-da + dc) * p0[i] + (da + 2.0 * dc) * p0[jn]
+            else:
+                assemble_load(s_h, dth, b2, True, rhs)
+            solve_factored(fac, rhs, fx_set, True, dp)
             fx = 0.0
             fy = 0.0
             for i in range(nn):
-                fx -= weights[0, o0 + i] * p[i]
-                fy -= weights[1, o0 + i] * p[i]
+                fx -= weights[0, o0 + i] * dp[i]
+                fy -= weights[1, o0 + i] * dp[i]
             out[k, 0, c] = fx
             out[k, 1, c] = fy

@@ -32,8 +32,8 @@ import numpy as np
 
 from ._jit import njit
 from .film import CAV_REYNOLDS, CAVITATION_MODELS, assemble, assemble_load, axial_factors, \
-    element_weights, solve_film, solve_fixed_set
-from .turbulence import inverse_kx_kz
+    element_weights, factor_fixed_set, solve_factored, solve_film
+from .turbulence import inverse_kx_kz, inverse_kx_kz_slope
 
 PIVOT_FORCE_MODELS = ("printed", "projected")
 STEEL_DENSITY = 7850.0
@@ -212,7 +212,7 @@ class PadFilmKernel:
         self.weights = np.ascontiguousarray(np.concatenate(weights, axis=1)) if weights else \
             np.zeros((5, 0))
         max_nn = int(np.max(np.diff(self.node_off))) if rows else 1
-        self.work = np.zeros((17, max_nn))
+        self.work = np.zeros((20, max_nn))
         self.fixed = np.zeros(int(self.node_off[-1]) if rows else 1, dtype=np.bool_)
 
     def args(self) -> tuple:
@@ -346,49 +346,104 @@ def pad_films(journal, pads, omega, params, pad_bearing, node_off, trig, weights
 
 
 @njit
-def pad_velocity_derivatives(journal, pads, omega, params, pad_bearing, node_off, trig,
-                             weights, fixed, out, pressure, work):
-    """Exact derivatives of the pad outputs ``(F_x, F_y, F_p, M_p, F_t)`` with respect to the
-    journal velocities ``(Ẋ, Ẏ)`` and the pad's ``(δ̇, γ̇)``: ``out[k, o, c]`` for
-    ``c = (Ẋ, Ẏ, δ̇, γ̇)``.
+def _unit_sensitivity(c, trig, o0, nn, cp, r, s_h, s_dh):
+    """Nodal change of ``h̄`` and ``∂h̄/∂θ`` (eqs (7), (9)) per unit input ``c`` of
+    ``(X, Y, δ, γ)``, or of ``∂h̄/∂t`` (eq (8)) per unit rate ``c − 4`` of ``(Ẋ, Ẏ, δ̇, γ̇)``."""
+    k = c % 4
+    for i in range(nn):
+        j = o0 + i
+        if k == 0:
+            s_h[i] = -trig[0, j] / cp
+            s_dh[i] = trig[1, j] / cp
+        elif k == 1:
+            s_h[i] = -trig[1, j] / cp
+            s_dh[i] = -trig[0, j] / cp
+        elif k == 2:
+            s_h[i] = -r / cp * trig[3, j]
+            s_dh[i] = -r / cp * trig[2, j]
+        else:
+            s_h[i] = trig[2, j] / cp
+            s_dh[i] = -trig[3, j] / cp
 
-    The pressure of eq (5) is linear in the rates of eq (8) for a given cavitated set, so each
-    column is one solve with the final set ``fixed`` of the last :func:`pad_films` call and the
-    load of a unit rate: ``∂h̄/∂t = −cos θ/Cp`` (Ẋ), ``−sin θ/Cp`` (Ẏ),
-    ``−(R/Cp) sin(θ − θp)`` (δ̇), ``cos(θ − θp)/Cp`` (γ̇).
+
+@njit
+def pad_film_derivatives(journal, pads, omega, params, pad_bearing, node_off, trig, weights,
+                         fixed, out, pressure, work):
+    """Exact derivatives of the pad outputs ``(F_x, F_y, F_p, M_p, F_t)`` for the cavitated set
+    ``fixed`` of the last :func:`pad_films` call: ``out[k, o, c]`` for the inputs
+    ``c = (X, Y, δ, γ, Ẋ, Ẏ, δ̇, γ̇)``.
+
+    With the set fixed, eq (5) on the free nodes is ``A(h) p = b(h', ḣ)``, so
+    ``∂p/∂x = A⁻¹ (∂b/∂x − (∂A/∂x) p)``: a position changes ``h̄`` and ``∂h̄/∂θ`` by the nodal
+    sensitivities of eqs (7), (9) (``∂A/∂x`` through ``d(h̄³/k)/dh̄``, Ng–Pan–Elrod factors
+    included), a rate only the load through eq (8).  Each column is one solve with the factors
+    of the free set.
     """
     for k in range(params.shape[0]):
         o0 = node_off[k]
         nn = node_off[k + 1] - o0
         hmin = pad_film_state(k, journal, pads, omega, params, pad_bearing, node_off, trig, work)
         for o in range(5):
-            for c in range(4):
+            for c in range(8):
                 out[k, o, c] = 0.0
-        if hmin <= 0.0:
-            continue
+        fx_set = fixed[o0:o0 + nn]
+        wetted = False
+        for i in range(nn):
+            if not fx_set[i]:
+                wetted = True
+        if hmin <= 0.0 or not wetted:
+            continue  # a closed film (contact) or a fully cavitated pad: no derivatives
         cp = params[k, P_CP]
+        r = params[k, P_R]
+        dth = params[k, P_DTH]
+        b1 = params[k, P_B1]
+        b2 = params[k, P_B2]
+        axial = params[k, P_AXIAL]
+        h = work[8, :nn]
+        ikx = work[11, :nn]
+        ikz = work[12, :nn]
         sub = work[13, :nn]
         dia = work[14, :nn]
         sup = work[15, :nn]
         rhs = work[16, :nn]
-        assemble(work[8, :nn], work[9, :nn], work[10, :nn], omega, work[11, :nn], work[12, :nn],
-                 params[k, P_DTH], params[k, P_B1], params[k, P_B2], params[k, P_AXIAL], False,
+        du = work[17, :nn]
+        dv = work[18, :nn]
+        re_fac = params[k, P_RE] * abs(omega)
+        turbulent = params[k, P_TURB] > 0.0
+        for i in range(nn):
+            h2 = h[i] * h[i]
+            sx = 0.0
+            sz = 0.0
+            if turbulent:
+                sx, sz = inverse_kx_kz_slope(re_fac * h[i])
+            du[i] = 3.0 * h2 * ikx[i] + h2 * h[i] * sx * re_fac
+            dv[i] = 3.0 * h2 * ikz[i] + h2 * h[i] * sz * re_fac
+        assemble(h, work[9, :nn], work[10, :nn], omega, ikx, ikz, dth, b1, b2, axial, False,
                  sub, dia, sup, rhs)
-        ht = work[10, :nn]
-        p = pressure[o0:o0 + nn]
-        for c in range(4):
-            for i in range(nn):
-                j = o0 + i
-                if c == 0:
-                    ht[i] = -trig[0, j] / cp
-                elif c == 1:
-                    ht[i] = -trig[1, j] / cp
-                elif c == 2:
-                    ht[i] = -params[k, P_R] / cp * trig[3, j]
-                else:
-                    ht[i] = trig[2, j] / cp
-            assemble_load(ht, params[k, P_DTH], params[k, P_B2], False, rhs)
-            solve_fixed_set(sub, dia, sup, rhs, fixed[o0:o0 + nn], False, p, work[:8, :nn])
+        fac = work[:5, :nn]
+        factor_fixed_set(sub, dia, sup, fx_set, False, fac)
+        p0 = pressure[o0:o0 + nn]
+        solve_factored(fac, rhs, fx_set, False, p0)
+        dp = work[9, :nn]       # ∂h̄/∂θ is not needed any more: reuse as the column
+        s_h = work[10, :nn]     # sensitivity of h̄ (positions) or of ∂h̄/∂t (rates)
+        tmp = work[19, :nn]     # sensitivity of ∂h̄/∂θ (positions)
+        w6 = dth / 6.0
+        for c in range(8):
+            _unit_sensitivity(c, trig, o0, nn, cp, r, s_h, tmp)
+            if c < 4:
+                # load of ½ ω δ(∂h̄/∂θ), minus the matrix change times the pressure
+                for i in range(nn):
+                    tmp[i] *= 0.5 * omega
+                assemble_load(tmp, dth, b2, False, rhs)
+                for e in range(nn - 1):
+                    jn = e + 1
+                    da = b1 * 0.5 * (du[e] * s_h[e] + du[jn] * s_h[jn]) / dth
+                    dc = axial * 0.5 * (dv[e] * s_h[e] + dv[jn] * s_h[jn]) * w6
+                    rhs[e] -= (da + 2.0 * dc) * p0[e] + (-da + dc) * p0[jn]
+                    rhs[jn] -= (-da + dc) * p0[e] + (da + 2.0 * dc) * p0[jn]
+            else:
+                assemble_load(s_h, dth, b2, False, rhs)
+            solve_factored(fac, rhs, fx_set, False, dp)
             fx = 0.0
             fy = 0.0
             fp = 0.0
@@ -396,11 +451,11 @@ def pad_velocity_derivatives(journal, pads, omega, params, pad_bearing, node_off
             ft = 0.0
             for i in range(nn):
                 j = o0 + i
-                fx -= weights[W_COS, j] * p[i]
-                fy -= weights[W_SIN, j] * p[i]
-                fp += weights[W_FP, j] * p[i]
-                mp += weights[W_MP, j] * p[i]
-                ft += weights[W_FT, j] * p[i]
+                fx -= weights[W_COS, j] * dp[i]
+                fy -= weights[W_SIN, j] * dp[i]
+                fp += weights[W_FP, j] * dp[i]
+                mp += weights[W_MP, j] * dp[i]
+                ft += weights[W_FT, j] * dp[i]
             out[k, 0, c] = fx
             out[k, 1, c] = fy
             out[k, 2, c] = fp
@@ -409,5 +464,5 @@ def pad_velocity_derivatives(journal, pads, omega, params, pad_bearing, node_off
 
 
 __all__ = ["Pad", "TiltingPadBearing", "BearingForces", "PadFilmKernel", "pad_films",
-           "pad_film_state", "pad_velocity_derivatives",
+           "pad_film_state", "pad_film_derivatives",
            "pad_mass_properties", "PIVOT_FORCE_MODELS", "CAV_REYNOLDS"]

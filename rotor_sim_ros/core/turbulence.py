@@ -36,3 +36,17 @@ def inverse_kx_kz(re: float) -> tuple[float, float]:
         iz = B[0] + lg * (B[1] + lg * (B[2] + lg * (B[3] + lg * B[4])))
         return ix, iz
     return HIGH_X[0] + HIGH_X[1] * (lg - 4.0), HIGH_Z[0] + HIGH_Z[1] * (lg - 4.0)
+
+
+@njit
+def inverse_kx_kz_slope(re: float) -> tuple[float, float]:
+    """``(d(1/kx)/dRe_h, d(1/kz)/dRe_h)`` of :func:`inverse_kx_kz` (zero when laminar)."""
+    if re < RE_LAMINAR:
+        return 0.0, 0.0
+    lg = math.log10(re)
+    scale = 1.0 / (re * math.log(10.0))
+    if re < RE_TURBULENT:
+        dx = A[1] + lg * (2.0 * A[2] + lg * (3.0 * A[3] + lg * 4.0 * A[4]))
+        dz = B[1] + lg * (2.0 * B[2] + lg * (3.0 * B[3] + lg * 4.0 * B[4]))
+        return dx * scale, dz * scale
+    return HIGH_X[1] * scale, HIGH_Z[1] * scale

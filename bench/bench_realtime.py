@@ -1,0 +1,163 @@
+"""Real-time factor of the simulation core: reference RK4 against the fast method.
+
+Prints, side by side,
+
+* the real-time factor (simulated s per wall-clock s, one core) of (a) the Jeffcott rotor,
+  (b) the compressor on tilting-pad bearings, (c) the compressor on tilting-pad bearings in
+  squeeze-film dampers, for the paper's RK4 on the full model and for the fast method
+  (Craig–Bampton + Rosenbrock-W), for the integration alone and for the node's pipeline
+  (integration + anti-alias resampling to 25.6 kHz + message packing);
+* the time of one force evaluation (all pads and dampers) and of one full right-hand side;
+* the accuracy of the fast method: probe displacements and pad forces over 0.2 s after a
+  sudden 4× API unbalance (films stay open) against RK4 on the full model at a step shown
+  converged by halving (error = max |x − x_ref| / max |x_ref| over each group's channels);
+
+and ends with one summary line ``rtf_compressor_tpb_sfd=… err=…``.
+
+Usage: ``python bench/bench_realtime.py [--quick]`` (``--quick`` skips the accuracy runs).
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import numba
+import numpy as np
+
+from rotor_sim_ros.core.dynamics import rhs
+from rotor_sim_ros.core.modelfile import Event, Scenario, load_model
+from rotor_sim_ros.core.output import OutputStage
+from rotor_sim_ros.core.simulation import Simulation, unbalance_scaled
+from rotor_sim_ros.core.squeeze_film import damper_films
+from rotor_sim_ros.core.tilting_pad import pad_films
+from rotor_sim_ros.messages.streams import OutputStreams
+from rotor_sim_ros.paths import resolve_model
+
+MODELS = (("a) jeffcott", "jeffcott"), ("b) compressor TPB", "compressor8_tpb"),
+          ("c) compressor TPB+SFD", "compressor8_tpb_sfd"))
+
+
+def rtf(model, method, sim_seconds, pipeline, chunk=0.05, repeats=3):
+    """Real-time factor of ``sim_seconds`` of simulation after a warm-up chunk: the best of
+    ``repeats`` consecutive stretches (the machine's other load only slows a stretch down)."""
+    sim = Simulation(model, method=method)
+    stage = OutputStage(sim, 25600.0) if pipeline else None
+    streams = OutputStreams(stage) if pipeline else None
+    n_chunk = max(1, int(round(min(chunk, sim_seconds) / sim.dt)))
+    warm = sim.advance(n_chunk)
+    if pipeline:
+        streams.pack(stage.process(warm))
+    n = max(1, int(round(sim_seconds / (n_chunk * sim.dt))))
+    best = 0.0
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        for _ in range(n):
+            c = sim.advance(n_chunk)
+            if pipeline:
+                streams.pack(stage.process(c))
+        best = max(best, n * n_chunk * sim.dt / (time.perf_counter() - t0))
+    return best
+
+
+@numba.njit(nogil=True)
+def _loop_rhs(n, y, dy, S, W, ctrl, unb):
+    for _ in range(n):
+        rhs(0.0, y, dy, S, W, ctrl, unb)
+
+
+@numba.njit(nogil=True)
+def _loop_films(n, S, W, om):
+    for _ in range(n):
+        if S.pad_dyn.shape[0]:
+            pad_films(W.journal, W.pads, om, S.pad_params, S.pad_bearing, S.pad_node_off,
+                      S.pad_trig, S.pad_weights, W.pad_res, W.pad_pressure, W.pad_work,
+                      W.pad_fixed)
+        if S.damper_dyn.shape[0]:
+            damper_films(W.housing, S.dmp_params, S.dmp_node_off, S.dmp_trig, S.dmp_weights,
+                         W.dmp_res, W.dmp_pressure, W.dmp_work, W.dmp_fixed)
+
+
+def eval_times(model, method, n=2000, repeats=5):
+    """(force evaluation, full right-hand side) in µs at a state 0.02 s into a run, best of
+    ``repeats``."""
+    sim = Simulation(model, method=method)
+    sim.advance(int(round(0.02 / sim.dt)))
+    it = sim.integrator
+    dy = np.zeros_like(it.y)
+    om = float(it.ctrl[2])
+    _loop_rhs(1, it.y, dy, it.S, it.W, it.ctrl, it.unbalance)
+    _loop_films(1, it.S, it.W, om)
+    t_rhs = t_film = np.inf
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        _loop_rhs(n, it.y, dy, it.S, it.W, it.ctrl, it.unbalance)
+        t_rhs = min(t_rhs, (time.perf_counter() - t0) / n)
+        t0 = time.perf_counter()
+        _loop_films(n, it.S, it.W, om)
+        t_film = min(t_film, (time.perf_counter() - t0) / n)
+    return t_film * 1e6, t_rhs * 1e6
+
+
+def accuracy(model, t_event=0.05, window=0.2, ref_dt=2e-6):
+    """Fast-method error after a 4× unbalance step, and the reference's own convergence
+    (RK4 at ``ref_dt`` against ``2·ref_dt``)."""
+    big = unbalance_scaled(model.unbalance, 4.0)
+    scn = Scenario("x4", "", None, 1.0, None, (Event(t_event, "x4", big),))
+    t_end = t_event + window
+
+    def run(method, dt=None, basis=None):
+        sim = Simulation(model, scn, method=method, dt=dt, basis=basis)
+        c = sim.advance(int(round(t_end / sim.dt)))
+        k0 = int(round(t_event / sim.dt))
+        return c.times[k0:], c.data["probes"][:, k0:], c.data["pads"][2::5, k0:]
+
+    def err(a, ref):
+        t, p, f = a
+        tr, pr, fr = ref
+        pi = np.array([np.interp(t, tr, r) for r in pr])
+        fi = np.array([np.interp(t, tr, r) for r in fr])
+        return (np.abs(p - pi).max() / np.abs(pi).max(), np.abs(f - fi).max() / np.abs(fi).max())
+
+    ref = run("rk4", ref_dt, "full")
+    coarse = run("rk4", 2 * ref_dt, "full")
+    paper = run("rk4", 8e-6, "full")
+    fast = run("rosw")
+    return {"fast": err(fast, ref), "ref_halving": err(coarse, ref), "paper_dt": err(paper, ref)}
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--quick", action="store_true", help="skip the accuracy runs")
+    args = ap.parse_args()
+    models = {label: load_model(resolve_model(name)) for label, name in MODELS}
+    print(f"{'model':24s} {'method':6s} {'dt (s)':>10s} {'RTF core':>9s} {'RTF node':>9s} "
+          f"{'films µs':>9s} {'rhs µs':>8s}")
+    summary = {}
+    for label, model in models.items():
+        for method, seconds in (("rk4", 0.02), ("rosw", 0.5)):
+            core = rtf(model, method, seconds, pipeline=False)
+            node = rtf(model, method, seconds, pipeline=True)
+            t_film, t_rhs = eval_times(model, method)
+            dt = Simulation(model, method=method).dt
+            print(f"{label:24s} {method:6s} {dt:10.3e} {core:9.3f} {node:9.3f} {t_film:9.1f} "
+                  f"{t_rhs:8.1f}", flush=True)
+            summary[(label, method)] = node
+    err_line = ""
+    if not args.quick:
+        print("\naccuracy: 0.2 s after a 4x API unbalance step, vs RK4 full model at 2 µs")
+        print(f"{'model':24s} {'fast probes':>12s} {'fast pads':>10s} {'RK4 4µs probes':>15s} "
+              f"{'RK4 4µs pads':>13s} {'RK4 8µs pads':>13s}")
+        for label in ("b) compressor TPB", "c) compressor TPB+SFD"):
+            a = accuracy(models[label])
+            print(f"{label:24s} {a['fast'][0]:12.2e} {a['fast'][1]:10.2e} "
+                  f"{a['ref_halving'][0]:15.2e} {a['ref_halving'][1]:13.2e} "
+                  f"{a['paper_dt'][1]:13.2e}", flush=True)
+            if label.startswith("c)"):
+                err_line = f" err={max(a['fast']):.4f}"
+    print(f"rtf_compressor_tpb_sfd={summary[('c) compressor TPB+SFD', 'rosw')]:.2f}{err_line}")
+
+
+if __name__ == "__main__":
+    main()
+
