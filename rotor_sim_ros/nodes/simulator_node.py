@@ -1,0 +1,813 @@
+"""Simulator node: the rotor model integrated live and streamed as waveform chunks.
+
+Wiring only (``docs/topics.md``): parameters → :class:`~rotor_sim_ros.core.simulation.Simulation`
++ :class:`~rotor_sim_ros.core.output.OutputStage` + :class:`~rotor_sim_ros.messages.streams.
+OutputStreams` → publishers. A worker thread owns the simulation: it integrates one chunk, resamples
+it, publishes every stream and ``/clock``, and paces itself to the wall clock. Services and
+parameter changes reach it as commands that it runs between chunks, so the stream stays gap-free
+and in order whatever is changed live. Data topics are relative (remappable); ``/clock`` and
+``/diagnostics`` are absolute.
+"""
+
+from __future__ import annotations
+
+import cmath
+import math
+import threading
+import time
+import traceback
+from collections import deque
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, replace
+
+import rclpy
+from diagnostic_msgs.msg import DiagnosticArray
+from rcl_interfaces.msg import (
+    FloatingPointRange,
+    IntegerRange,
+    ParameterDescriptor,
+    SetParametersResult,
+)
+from rclpy.clock import Clock, ClockType
+from rclpy.exceptions import (
+    InvalidParameterTypeException,
+    InvalidParameterValueException,
+    ParameterException,
+)
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rosgraph_msgs.msg import Clock as ClockMsg
+from std_msgs.msg import Float64MultiArray, String
+from std_srvs.srv import Trigger
+
+from ..core.failures import FailureEvent, SimulationFailure
+from ..core.model import Unbalance
+from ..core.modelfile import (
+    Event,
+    ModelFileError,
+    Scenario,
+    check_scenario,
+    load_model,
+    load_scenario,
+)
+from ..core.output import OutputStage
+from ..core.simulation import METHODS, Chunk, Simulation
+from ..messages.diagnostics import (
+    ERROR,
+    OK,
+    WARN,
+    clock_message,
+    diagnostic_array,
+    simulator_status,
+)
+from ..messages.streams import OutputStreams
+from ..paths import resolve_model, resolve_scenario
+
+DEFAULT_MODEL = "compressor8_tpb_sfd"
+MAX_SPEED = 1.0e4  # rad/s
+MAX_SPEED_RATE = 1.0e5  # rad/s²
+RTF_WINDOW = 20  # chunks over which the achieved real-time factor is measured
+MAX_LAG = 0.5  # s of wall time the pacing may catch up after slow chunks (in bursts)
+RTF_WARN, RTF_OK = 0.95, 0.98  # WARN below 95 % of the target factor, OK again from 98 %
+COMMAND_TIMEOUT = 60.0  # s a service waits for the worker (at most one chunk in progress)
+
+#: Data topics: reliable, keep last ``qos_depth``, volatile (sensor-data subscribers match too).
+LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                     durability=DurabilityPolicy.TRANSIENT_LOCAL)
+#: ``/clock``: reliable keep-last-1, matched by the ROS time source's best-effort subscription
+#: and by reliable recorders alike.
+CLOCK_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                       durability=DurabilityPolicy.VOLATILE, history=HistoryPolicy.KEEP_LAST)
+
+
+def _float_range(lo: float, hi: float) -> list[FloatingPointRange]:
+    return [FloatingPointRange(from_value=lo, to_value=hi, step=0.0)]
+
+
+def _int_range(lo: int, hi: int) -> list[IntegerRange]:
+    return [IntegerRange(from_value=lo, to_value=hi, step=1)]
+
+
+PARAMETERS = {
+    "model": (DEFAULT_MODEL, ParameterDescriptor(
+        description="model name in <config>/models or path to a model file; while left at its "
+                    f"default ({DEFAULT_MODEL}) the scenario's model is used if it names one",
+        read_only=True)),
+    "scenario": ("api_baseline", ParameterDescriptor(
+        description="scenario name in <config>/scenarios or path; '' = none (no events)",
+        read_only=True)),
+    "method": ("rosw", ParameterDescriptor(
+        description="integration method: rosw (fast: Craig-Bampton + Rosenbrock-W) | rk4 "
+                    "(the paper's: full model, RK4 at the model's dt)", read_only=True)),
+    "dt": (0.0, ParameterDescriptor(
+        description="integrator step, s; 0 = the method's default (rosw 1/6400 s, rk4 the "
+                    "model's)", read_only=True, floating_point_range=_float_range(0.0, 1.0e-3))),
+    "sample_rate": (25600.0, ParameterDescriptor(
+        description="output sample rate, Hz (uniform sampling)", read_only=True,
+        floating_point_range=_float_range(1.0, 1.0e6))),
+    "samples_per_rev": (0, ParameterDescriptor(
+        description="synchronous sampling: samples per revolution (>= 4); 0 = uniform at "
+                    "sample_rate", read_only=True, integer_range=_int_range(0, 4096))),
+    "chunk_duration": (0.05, ParameterDescriptor(
+        description="sim time per published chunk, s (rounded to whole integrator steps)",
+        read_only=True, floating_point_range=_float_range(0.005, 1.0))),
+    "real_time_factor": (1.0, ParameterDescriptor(
+        description="target sim time per wall time; 0 = as fast as possible",
+        floating_point_range=_float_range(0.0, 100.0))),
+    "qos_depth": (50, ParameterDescriptor(
+        description="history depth of the reliable data publishers", read_only=True,
+        integer_range=_int_range(1, 10000))),
+    "seed": (0, ParameterDescriptor(
+        description="seed of the probe noise", read_only=True,
+        integer_range=_int_range(0, 2**31 - 1))),
+    "speed_rate": (100.0, ParameterDescriptor(
+        description="ramp rate of speed changes made with the speed parameter, rad/s² (> 0)",
+        floating_point_range=_float_range(0.0, MAX_SPEED_RATE))),
+}
+"""Parameters known before the model is loaded: name → (default, descriptor)."""
+
+CONTROL_DESCRIPTIONS = {
+    "unbalance_nodes": "shaft nodes of the unbalance table (0-based; the model's and the "
+                       "scenario's), reported",
+    "unbalance_magnitudes": "unbalance per node of unbalance_nodes, kg·m (each >= 0)",
+    "unbalance_phases_deg": "unbalance phase per node of unbalance_nodes, degrees",
+    "speed": f"target shaft speed, rad/s (0, {MAX_SPEED:g}]; reached at speed_rate",
+}
+
+
+def _fmt(value: float | None, spec: str) -> str:
+    """Format a measurement for a diagnostic value (``n/a`` when unknown)."""
+    return "n/a" if value is None or math.isnan(value) else format(value, spec)
+
+
+class ConfigurationError(Exception):
+    """A model, scenario or parameter value that prevents the node from starting."""
+
+
+@dataclass(frozen=True)
+class Controls:
+    """The live controls in parameter units: unbalance per node and the target speed."""
+
+    magnitudes: tuple[float, ...]
+    phases_deg: tuple[float, ...]
+    speed: float
+
+    def unbalance(self, nodes: Sequence[int]) -> tuple[Unbalance, ...]:
+        """Return the unbalance table for :meth:`Simulation.set_unbalance`."""
+        return tuple(Unbalance(n, m, math.radians(p))
+                     for n, m, p in zip(nodes, self.magnitudes, self.phases_deg, strict=True))
+
+
+def per_node(unbalance: Sequence[Unbalance], nodes: Sequence[int]) -> tuple[tuple[float, ...],
+                                                                          tuple[float, ...]]:
+    """Return the magnitudes (kg·m) and phases (deg) of an unbalance table per node of ``nodes``.
+
+    Several entries at one node add as phasors (their forces add); a node without an entry has 0.
+    """
+    mags, phases = [], []
+    for n in nodes:
+        here = [u for u in unbalance if u.node == n]
+        if len(here) == 1:
+            mags.append(float(here[0].magnitude))
+            phases.append(math.degrees(here[0].phase))
+            continue
+        total = sum((u.magnitude * cmath.exp(1j * u.phase) for u in here), 0j)
+        mags.append(abs(total))
+        phases.append(math.degrees(cmath.phase(total)) if total else 0.0)
+    return tuple(mags), tuple(phases)
+
+
+def format_unbalance(nodes: Sequence[int], controls: Controls) -> str:
+    """Human-readable unbalance table, e.g. ``node 13: 0.00205 kg·m at 0°``."""
+    if not nodes:
+        return "none"
+    return "; ".join(f"node {n}: {m:.4g} kg·m at {p:.4g}°"
+                     for n, m, p in zip(nodes, controls.magnitudes, controls.phases_deg,
+                                        strict=True))
+
+
+class Pacer:
+    """Wall-clock pacing of the chunks and the achieved real-time factor.
+
+    A chunk may start when the wall clock has caught up with the sim time already computed,
+    scaled by the target factor (0: at once). After slow chunks the following ones start at
+    once until the schedule is met again; falling more than ``MAX_LAG`` s (or one chunk) behind
+    moves the reference to now instead of catching up further.
+    """
+
+    def __init__(self, target: float, chunk_duration: float):
+        self.target = target
+        self.chunk_duration = chunk_duration
+        self.history: deque[tuple[float, float]] = deque(maxlen=RTF_WINDOW + 1)
+        self.compute: deque[float] = deque(maxlen=RTF_WINDOW)
+        self.behind = False
+        self.restart(time.monotonic(), 0.0)
+
+    def restart(self, now: float, sim_t: float) -> None:
+        """Take a new reference (start, resume, reset, target change) and forget the history."""
+        self.anchor = (now, sim_t)
+        self.sim_t = sim_t
+        self.history.clear()
+        self.history.append((now, sim_t))
+        self.behind = False
+
+    def set_target(self, target: float, now: float) -> None:
+        """Change the target factor from now on."""
+        self.target = target
+        self.restart(now, self.sim_t)
+
+    def delay(self, now: float) -> float:
+        """Seconds to wait before the next chunk may start (<= 0: start now)."""
+        if self.target <= 0:
+            return 0.0
+        return self.anchor[0] + (self.sim_t - self.anchor[1]) / self.target - now
+
+    def record(self, now: float, sim_t: float, compute_time: float) -> None:
+        """Note a published chunk: it ends at ``sim_t`` and took ``compute_time`` s."""
+        self.sim_t = sim_t
+        self.history.append((now, sim_t))
+        self.compute.append(compute_time)
+        if self.target > 0 and -self.delay(now) > max(MAX_LAG, self.chunk_duration / self.target):
+            self.anchor = (now, sim_t)
+        achieved = self.achieved()
+        if self.target > 0 and achieved is not None and self.intervals >= 5:
+            limit = RTF_OK if self.behind else RTF_WARN
+            self.behind = achieved < limit * self.target
+        else:
+            self.behind = False
+
+    @property
+    def intervals(self) -> int:
+        """Number of chunk intervals in the measurement window."""
+        return len(self.history) - 1
+
+    def achieved(self) -> float | None:
+        """Sim time over wall time across the window (``None`` before two chunks)."""
+        (w0, s0), (w1, s1) = self.history[0], self.history[-1]
+        if self.intervals < 1 or w1 <= w0:
+            return None
+        return (s1 - s0) / (w1 - w0)
+
+    def mean_compute_time(self) -> float:
+        """Mean compute time of the chunks in the window, s (NaN before the first)."""
+        return sum(self.compute) / len(self.compute) if self.compute else math.nan
+
+    def capacity(self) -> float:
+        """Real-time factor the computation alone allows (chunk duration / mean compute)."""
+        mean = self.mean_compute_time()
+        return self.chunk_duration / mean if mean > 0 else math.nan
+
+
+class _Command:
+    """A function run by the worker between chunks; the caller may wait for its result."""
+
+    def __init__(self, fn: Callable[[], object]):
+        self.fn = fn
+        self.done = threading.Event()
+        self.result: object = None
+        self.error: BaseException | None = None
+
+    def run(self) -> None:
+        try:
+            self.result = self.fn()
+        except Exception as exc:  # handed back to the waiting caller
+            self.error = exc
+        self.done.set()
+
+
+class SimulatorNode(Node):
+    """Live simulation of one machine model (node ``simulator``, ``docs/topics.md``)."""
+
+    def __init__(self, **kwargs) -> None:
+        self._started = time.monotonic()
+        super().__init__("simulator", **kwargs)
+        try:
+            self._configure()
+        except ConfigurationError:
+            self.destroy_node()
+            raise
+        self._worker.start()
+
+    # -- configuration --------------------------------------------------------------------------
+    def _configure(self) -> None:
+        for name, (default, descriptor) in PARAMETERS.items():
+            self._declare(name, default, descriptor)
+        p = {name: self.get_parameter(name).value for name in PARAMETERS}
+        if p["method"] not in METHODS:
+            raise ConfigurationError(f"parameter method = {p['method']!r}: allowed "
+                                     f"{' | '.join(sorted(METHODS))}")
+        self.scenario, model_path, self.model_origin = self._load_scenario(p["model"],
+                                                                           p["scenario"])
+        try:
+            model = load_model(model_path)
+            if self.scenario is not None:
+                check_scenario(self.scenario, model, f"scenario {p['scenario']!r}")
+        except ModelFileError as exc:
+            raise ConfigurationError(str(exc)) from None
+        try:
+            self.sim = Simulation(model, self.scenario, method=p["method"],
+                                  dt=p["dt"] or None, seed=p["seed"])
+        except ValueError as exc:
+            raise ConfigurationError(f"parameter dt or model {model.name!r}: {exc}") from None
+        try:
+            if p["samples_per_rev"] > 0:
+                self.stage = OutputStage(self.sim, None, samples_per_rev=p["samples_per_rev"])
+            else:
+                self.stage = OutputStage(self.sim, p["sample_rate"])
+        except ValueError as exc:
+            raise ConfigurationError(f"parameter samples_per_rev/sample_rate: {exc}") from None
+        self.streams = OutputStreams(self.stage)
+        self.nodes = tuple(int(n) for n in self.sim.system.unbalance_nodes)
+        self.n_steps = max(1, round(p["chunk_duration"] / self.sim.dt))
+        self._initial, self._overrides = self._declare_controls()
+        self._controls = self._initial
+
+        depth = p["qos_depth"]
+        data_qos = QoSProfile(depth=depth, reliability=ReliabilityPolicy.RELIABLE,
+                              durability=DurabilityPolicy.VOLATILE,
+                              history=HistoryPolicy.KEEP_LAST)
+        self._data_pub = {s.topic: self.create_publisher(Float64MultiArray, s.topic, data_qos)
+                          for s in self.streams.streams}
+        for topic, msg in self.streams.info_messages():
+            self.create_publisher(String, topic, LATCHED).publish(msg)
+        self._clock_pub = self.create_publisher(ClockMsg, "/clock", CLOCK_QOS)
+        self._diag_pub = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
+        for name, handler in (("pause", self._on_pause), ("resume", self._on_resume),
+                              ("reset", self._on_reset), ("trigger_event", self._on_trigger)):
+            self.create_service(Trigger, f"~/{name}", handler)
+        self.add_on_set_parameters_callback(self._check_parameters)
+        self.add_post_set_parameters_callback(self._apply_parameters)
+        self.create_timer(1.0, self._publish_diagnostics,
+                          clock=Clock(clock_type=ClockType.STEADY_TIME))
+        self._sync_guard = self.create_guard_condition(self._sync_parameters)
+
+        # worker state (touched by the worker thread only, except where noted)
+        self._cond = threading.Condition()  # guards _commands, _stopping, _param_changes
+        self._commands: list[_Command] = []
+        self._stopping = False
+        self._param_changes = 0  # queued parameter commands not yet applied
+        self._syncing = False  # executor thread: a parameter update made by the node itself
+        self._paused = False
+        self._failure: FailureEvent | None = None
+        self._error: str | None = None
+        self._last_event = "none"
+        self._last_sample_time = 0.0
+        self._chunk_sim_time = self.n_steps * self.sim.dt
+        self._chunks = 0
+        self._first_latency: float | None = None
+        self.pacer = Pacer(p["real_time_factor"], self._chunk_sim_time)
+        self._status = simulator_status(model.name, OK, "starting", {})
+        self._apply_overrides()
+        self._update_status()
+        self._worker = threading.Thread(target=self._run, name="simulator-worker", daemon=True)
+        self._log_start(p)
+
+    def _declare(self, name: str, default: object, descriptor: ParameterDescriptor,
+                 ignore_override: bool = False) -> None:
+        try:
+            self.declare_parameter(name, default, descriptor, ignore_override)
+        except (InvalidParameterValueException, InvalidParameterTypeException,
+                ParameterException) as exc:
+            raise ConfigurationError(f"parameter {name}: {exc}") from None
+
+    def _load_scenario(self, model: str, scenario: str) -> tuple[Scenario | None, str, str]:
+        """Return the scenario, the model file to run and where that choice came from."""
+        loaded = None
+        if scenario:
+            try:
+                loaded = load_scenario(resolve_scenario(scenario))
+            except FileNotFoundError as exc:
+                raise ConfigurationError(f"parameter scenario: {exc}") from None
+            except ModelFileError as exc:
+                raise ConfigurationError(str(exc)) from None
+        if loaded is not None and loaded.model is not None and model == DEFAULT_MODEL:
+            return loaded, loaded.model, f"scenario {loaded.name}"
+        try:
+            return loaded, str(resolve_model(model)), "parameter model"
+        except FileNotFoundError as exc:
+            raise ConfigurationError(f"parameter model: {exc}") from None
+
+    def _declare_controls(self) -> tuple[Controls, dict[str, object]]:
+        """Declare the model-dependent parameters.
+
+        Returns the initial controls and the start-up values that differ from the model's or
+        scenario's (applied again after every reset).
+        """
+        mags, phases = per_node(self.sim.unbalance, self.nodes)
+        initial = Controls(mags, phases, float(self.sim.model.speed))
+        defaults = {"unbalance_nodes": list(self.nodes), "unbalance_magnitudes": list(mags),
+                    "unbalance_phases_deg": list(phases), "speed": initial.speed}
+        kinds = {"unbalance_nodes": Parameter.Type.INTEGER_ARRAY,
+                 "unbalance_magnitudes": Parameter.Type.DOUBLE_ARRAY,
+                 "unbalance_phases_deg": Parameter.Type.DOUBLE_ARRAY}
+        for name, default in defaults.items():
+            descriptor = ParameterDescriptor(description=CONTROL_DESCRIPTIONS[name],
+                                             read_only=name == "unbalance_nodes")
+            if name == "speed":
+                descriptor.floating_point_range = _float_range(0.0, MAX_SPEED)
+            # rclpy cannot infer the type of an empty list: declare it typed and unset
+            value = default if default != [] else kinds[name]
+            self._declare(name, value, descriptor, ignore_override=name == "unbalance_nodes")
+        values = {n: self._value(n) for n in defaults if n != "unbalance_nodes"}
+        problem = self._control_problem(values, self.get_parameter("speed_rate").value)
+        if problem:
+            raise ConfigurationError(problem)
+        overrides = {n: v for n, v in values.items() if v != defaults[n]}
+        started = Controls(tuple(values["unbalance_magnitudes"]),
+                           tuple(values["unbalance_phases_deg"]), values["speed"])
+        return started, overrides
+
+    def _value(self, name: str) -> object:
+        value = self.get_parameter(name).value
+        return list(value) if name.startswith("unbalance_") else value
+
+    def _control_problem(self, values: dict[str, object], speed_rate: float) -> str | None:
+        """Why live control values are not acceptable (``None``: they are)."""
+        n = len(self.nodes)
+        for name in ("unbalance_magnitudes", "unbalance_phases_deg"):
+            if name not in values:
+                continue
+            v = list(values[name] or [])
+            if len(v) != n:
+                return (f"{name} has {len(v)} values: must have one per unbalance node "
+                        f"{list(self.nodes)} ({n} values, see unbalance_nodes)")
+            for i, x in enumerate(v):
+                if not math.isfinite(x) or (name == "unbalance_magnitudes" and x < 0):
+                    allowed = ">= 0 kg·m, finite" if name == "unbalance_magnitudes" else \
+                        "a finite angle in degrees"
+                    return f"{name}[{i}] = {x}: must be {allowed}"
+        if not speed_rate > 0:
+            return f"speed_rate = {speed_rate}: must be in (0, {MAX_SPEED_RATE:g}] rad/s²"
+        if "speed" in values:
+            speed = values["speed"]
+            if not 0 < speed <= MAX_SPEED:
+                return f"speed = {speed}: must be in (0, {MAX_SPEED:g}] rad/s"
+            probe = Scenario("speed", "", None, 1.0, None,
+                             (Event(0.0, "speed", None, (speed, speed_rate)),))
+            try:
+                check_scenario(probe, self.sim.model, "parameter speed")
+            except ModelFileError as exc:
+                return f"speed = {speed} rad/s: {exc}"
+        return None
+
+    def _log_start(self, p: dict[str, object]) -> None:
+        sim, stage = self.sim, self.stage
+        sampling = (f"{p['samples_per_rev']} samples/rev" if p["samples_per_rev"]
+                    else f"{stage.sample_rate:g} Hz")
+        rtf = p["real_time_factor"]
+        self.get_logger().info(
+            f"model {sim.model.name} (from the {self.model_origin}), scenario "
+            f"{self.scenario.name if self.scenario else 'none'}, method {sim.method}, "
+            f"dt {sim.dt:.6g} s, output {sampling}, chunk {self._chunk_sim_time:.6g} s "
+            f"({self.n_steps} steps), real-time factor {rtf:g}"
+            f"{' (as fast as possible)' if rtf == 0 else ''}; streams: "
+            + ", ".join(f"{s.topic} ({len(s.info.channels)})" for s in self.streams.streams))
+
+    # -- commands: executor thread → worker ------------------------------------------------------
+    def _submit(self, fn: Callable[[], object], parameter: bool = False) -> _Command:
+        command = _Command(fn)
+        with self._cond:
+            self._commands.append(command)
+            if parameter:
+                self._param_changes += 1
+            self._cond.notify_all()
+        return command
+
+    def _call(self, fn: Callable[[], tuple[bool, str]]) -> tuple[bool, str]:
+        command = self._submit(fn)
+        if not command.done.wait(COMMAND_TIMEOUT):
+            return False, f"the simulator did not answer within {COMMAND_TIMEOUT:g} s"
+        if command.error is not None:
+            return False, f"failed: {command.error}"
+        return command.result
+
+    # -- parameters --------------------------------------------------------------------------
+    def _check_parameters(self, params: list[Parameter]) -> SetParametersResult:
+        values = {p.name: (list(p.value) if p.name.startswith("unbalance_") else p.value)
+                  for p in params if p.name in CONTROL_DESCRIPTIONS}
+        rate = next((p.value for p in params if p.name == "speed_rate"),
+                    self.get_parameter("speed_rate").value)
+        problem = self._control_problem(values, rate)
+        if problem:
+            return SetParametersResult(successful=False, reason=problem)
+        return SetParametersResult(successful=True)
+
+    def _apply_parameters(self, params: list[Parameter]) -> None:
+        if self._syncing:
+            return
+        names = {p.name for p in params}
+        rtf = self.get_parameter("real_time_factor").value
+        controls = Controls(tuple(self._value("unbalance_magnitudes") or ()),
+                            tuple(self._value("unbalance_phases_deg") or ()),
+                            self.get_parameter("speed").value)
+        rate = self.get_parameter("speed_rate").value
+
+        def apply() -> None:
+            if "real_time_factor" in names:
+                self.pacer.set_target(rtf, time.monotonic())
+            if names & {"unbalance_magnitudes", "unbalance_phases_deg"}:
+                self.sim.set_unbalance(controls.unbalance(self.nodes))
+            if names & {"speed", "speed_rate"}:
+                self.sim.set_speed(controls.speed, rate)
+            self._controls = controls
+            with self._cond:
+                self._param_changes -= 1
+            changed = ", ".join(f"{p.name} = {p.value}" for p in params)
+            self.get_logger().info(f"applied at t = {self.sim.t:.6f} s: {changed}")
+            self._state_changed()
+
+        self._submit(apply, parameter=True)
+
+    def _sync_parameters(self) -> None:
+        """Executor thread: make the parameters show what events and resets changed."""
+        with self._cond:
+            if self._param_changes:
+                return  # a user change is still queued; the worker signals again after it
+        c = self._controls
+        current = {"unbalance_magnitudes": tuple(self._value("unbalance_magnitudes") or ()),
+                   "unbalance_phases_deg": tuple(self._value("unbalance_phases_deg") or ()),
+                   "speed": self.get_parameter("speed").value}
+        wanted = {"unbalance_magnitudes": c.magnitudes, "unbalance_phases_deg": c.phases_deg,
+                  "speed": c.speed}
+        changes = [Parameter(n, value=list(v) if isinstance(v, tuple) else v)
+                   for n, v in wanted.items() if v != current[n] and v != ()]
+        if changes:
+            self._syncing = True
+            try:
+                self.set_parameters(changes)
+            finally:
+                self._syncing = False
+
+    # -- services ---------------------------------------------------------------------------
+    def _respond(self, response: Trigger.Response, fn: Callable[[], tuple[bool, str]]
+                 ) -> Trigger.Response:
+        response.success, response.message = self._call(fn)
+        return response
+
+    def _on_pause(self, _request: Trigger.Request, response: Trigger.Response
+                  ) -> Trigger.Response:
+        def pause() -> tuple[bool, str]:
+            was = self._paused
+            self._paused = True
+            self._state_changed()
+            return True, (f"{'already ' if was else ''}paused at t = {self.sim.t:.6f} s "
+                          f"(last sample published: {self._last_sample_time:.6f} s)")
+        return self._respond(response, pause)
+
+    def _on_resume(self, _request: Trigger.Request, response: Trigger.Response
+                   ) -> Trigger.Response:
+        def resume() -> tuple[bool, str]:
+            if self._failed():
+                return False, f"cannot resume: {self._failure_text()}; call ~/reset"
+            was = self._paused
+            self._paused = False
+            self.pacer.restart(time.monotonic(), self.sim.t)
+            self._state_changed()
+            return True, f"{'resumed' if was else 'already running'} at t = {self.sim.t:.6f} s"
+        return self._respond(response, resume)
+
+    def _on_reset(self, _request: Trigger.Request, response: Trigger.Response
+                  ) -> Trigger.Response:
+        def reset() -> tuple[bool, str]:
+            t = self.sim.t
+            self.sim.reset()
+            self.stage.reset()
+            self._failure, self._error, self._last_event = None, None, "none"
+            self._controls = self._initial
+            self._apply_overrides()
+            self._last_sample_time = 0.0
+            self.pacer.restart(time.monotonic(), 0.0)
+            self._clock_pub.publish(clock_message(0.0))
+            self.get_logger().info(f"reset at t = {t:.6f} s: back to the static equilibrium at "
+                                   "t = 0 (the data restarts at sample 0, /clock jumps back)")
+            self._state_changed()
+            return True, (f"reset at t = {t:.6f} s to t = 0"
+                          f"{' (still paused: call ~/resume)' if self._paused else ''}")
+        return self._respond(response, reset)
+
+    def _on_trigger(self, _request: Trigger.Request, response: Trigger.Response
+                    ) -> Trigger.Response:
+        def trigger() -> tuple[bool, str]:
+            if self._failed():
+                return False, f"cannot apply an event: {self._failure_text()}; call ~/reset"
+            event = self.sim.trigger_next_event()
+            if event is None:
+                what = f"scenario {self.scenario.name}" if self.scenario else "no scenario"
+                return False, f"no pending scenario event ({what})"
+            self._event_applied(event, self.sim.t, "triggered")
+            return True, (f"applied {event.name} (scheduled for t = {event.time:g} s) at "
+                          f"t = {self.sim.t:.6f} s")
+        return self._respond(response, trigger)
+
+    # -- worker ------------------------------------------------------------------------------
+    def _failed(self) -> bool:
+        return self._failure is not None or self._error is not None
+
+    def _failure_text(self) -> str:
+        if self._failure is not None:
+            return f"simulation failed: {self._failure.describe()}"
+        return f"internal error: {self._error}"
+
+    def _apply_overrides(self) -> None:
+        """Apply the start-up parameter values that differ from the model's/scenario's."""
+        if {"unbalance_magnitudes", "unbalance_phases_deg"} & set(self._overrides):
+            self.sim.set_unbalance(self._initial.unbalance(self.nodes))
+        if "speed" in self._overrides:
+            self.sim.set_speed(self._initial.speed, self.get_parameter("speed_rate").value)
+
+    def _event_applied(self, event: Event, t: float, how: str) -> None:
+        c = self._controls
+        if event.set_unbalance is not None:
+            mags, phases = per_node(event.set_unbalance, self.nodes)
+            c = replace(c, magnitudes=mags, phases_deg=phases)
+        if event.set_speed is not None:
+            c = replace(c, speed=float(event.set_speed[0]))
+        self._controls = c
+        self._last_event = f"{event.name} at t = {t:.6f} s ({how})"
+        self.get_logger().info(f"event {self._last_event}")
+        self._state_changed()
+
+    def _state_changed(self) -> None:
+        self._update_status()
+        self._publish_diagnostics()
+        self._sync_guard.trigger()
+
+    def _run(self) -> None:
+        while True:
+            with self._cond:
+                commands, self._commands = self._commands, []
+            for command in commands:
+                command.run()
+            with self._cond:
+                if self._stopping:
+                    return
+                if self._commands:
+                    continue
+                if self._paused or self._failed():
+                    self._cond.wait()
+                    continue
+                delay = self.pacer.delay(time.monotonic())
+                if delay > 0:
+                    self._cond.wait(delay)
+                    continue
+            try:
+                self._step()
+            except Exception as exc:  # keep the node alive and report it
+                if self._stopping or not self.context.ok():
+                    return
+                self._error = f"{type(exc).__name__}: {exc}"
+                self.get_logger().error(f"simulation stopped by an internal error:\n"
+                                        f"{traceback.format_exc()}")
+                self._state_changed()
+
+    def _step(self) -> None:
+        """Integrate, resample and publish one chunk."""
+        sim = self.sim
+        pending = list(sim.pending_events)
+        start = time.perf_counter()
+        failure = None
+        try:
+            chunk: Chunk | None = sim.advance(self.n_steps)
+        except SimulationFailure as exc:
+            failure, chunk = exc.event, exc.partial
+        out = self.stage.process(chunk) if chunk is not None and chunk.n else None
+        messages = self.streams.pack(out) if out is not None else []
+        compute_time = time.perf_counter() - start
+        if self._stopping:
+            return
+        for topic, msg in messages:
+            self._data_pub[topic].publish(msg)
+        if messages:
+            self._last_sample_time = self._sample_time(out)
+            self._clock_pub.publish(clock_message(self._last_sample_time))
+            self._chunks += 1
+        now = time.monotonic()
+        if self._first_latency is None and messages:
+            # the first chunk includes loading the compiled kernels: measure pacing after it
+            self._first_latency = now - self._started
+            self.pacer.restart(now, sim.t)
+            self.get_logger().info(
+                f"first chunk published {self._first_latency:.3f} s after the node was created "
+                f"({out.n} samples to t = {self._last_sample_time:.6f} s, computed in "
+                f"{compute_time:.3f} s)")
+        else:
+            behind = self.pacer.behind
+            self.pacer.record(now, sim.t, compute_time)
+            if self.pacer.behind != behind and failure is None:
+                self._state_changed()
+        by_name = {e.name: e for e in pending}  # event names are unique within a scenario
+        for t, name in chunk.events if chunk is not None else ():
+            self._event_applied(by_name[name], t, "scheduled")
+        if failure is not None:
+            self._failure = failure
+            self.get_logger().error(f"simulation stopped: {failure.describe()}; the node keeps "
+                                    "running, call ~/reset to restart")
+            self._state_changed()
+        else:
+            self._update_status()
+
+    def _sample_time(self, out: Chunk) -> float:
+        """Sim time of the last sample of an output chunk."""
+        if self.stage.samples_per_rev is None:
+            return (out.first_index + out.n - 1) * out.dt
+        names = [c.name for c in self.stage.channels["keyphasor"]]
+        return float(out.data["keyphasor"][names.index("sample_time"), -1])
+
+    # -- diagnostics ---------------------------------------------------------------------------
+    def _update_status(self) -> None:
+        """Worker: rebuild the status published by :meth:`_publish_diagnostics`."""
+        sim, pacer = self.sim, self.pacer
+        achieved = pacer.achieved()
+        speed = sim.speed
+        state = "failed" if self._failed() else "paused" if self._paused else "running"
+        values = {
+            "state": state,
+            "sim_time": f"{self._last_sample_time:.6f}",
+            "integrator_time": f"{sim.t:.6f}",
+            "real_time_factor": _fmt(achieved, ".3f"),
+            "target_real_time_factor": f"{pacer.target:g}",
+            "chunk_compute_time": _fmt(pacer.compute[-1] if pacer.compute else math.nan, ".4f"),
+            "chunk_compute_time_mean": _fmt(pacer.mean_compute_time(), ".4f"),
+            "capacity_real_time_factor": _fmt(pacer.capacity(), ".3f"),
+            "chunk_duration": f"{self._chunk_sim_time:.6g}",
+            "chunks_published": self._chunks,
+            "sequence": self.streams.sequence,
+            "first_chunk_latency": _fmt(self._first_latency, ".3f"),
+            "model": sim.model.name,
+            "scenario": self.scenario.name if self.scenario else "none",
+            "method": sim.method,
+            "dt": f"{sim.dt:.6g}",
+            "speed": f"{speed:.4f}",
+            "speed_rpm": f"{speed * 30.0 / math.pi:.1f}",
+            "target_speed": f"{self._controls.speed:.4f}",
+            "unbalance": format_unbalance(self.nodes, self._controls),
+            "pending_events": ", ".join(f"{e.name} at {e.time:g} s"
+                                        for e in sim.pending_events) or "none",
+            "last_event": self._last_event,
+        }
+        if self._failure is not None:
+            f = self._failure
+            values.update(failure=f.kind, failure_time=f"{f.time:.6f}",
+                          failure_location=f.location, failure_min_film=f"{f.min_film:.6g}")
+            level, message = ERROR, f"simulation failed: {f.describe()}"
+        elif self._error is not None:
+            level, message = ERROR, f"internal error: {self._error}"
+        elif self._paused:
+            level, message = OK, f"paused at t = {self._last_sample_time:.3f} s"
+        elif pacer.behind:
+            level, message = WARN, (
+                f"cannot keep up: real-time factor {achieved:.2f} of target {pacer.target:g} "
+                f"(chunks of {self._chunk_sim_time:g} s computed in "
+                f"{pacer.mean_compute_time():.3f} s on average)")
+        elif self._chunks == 0:
+            level, message = OK, "computing the first chunk"
+        else:
+            level, message = OK, (f"running at t = {self._last_sample_time:.3f} s, real-time "
+                                  f"factor {_fmt(achieved, '.2f')}")
+        if level == WARN and self._status.level != WARN:
+            self.get_logger().warning(message)
+        self._status = simulator_status(sim.model.name, level, message, values,
+                                        self.get_fully_qualified_name())
+
+    def _publish_diagnostics(self) -> None:
+        stamp = self.get_clock().now().nanoseconds * 1e-9
+        self._diag_pub.publish(diagnostic_array(stamp, [self._status]))
+
+    # -- lifecycle ----------------------------------------------------------------------------
+    def destroy_node(self) -> None:
+        """Stop the worker after the chunk in progress, then destroy the node."""
+        worker = getattr(self, "_worker", None)
+        if worker is not None:
+            with self._cond:
+                self._stopping = True
+                self._cond.notify_all()
+            if worker.is_alive():
+                worker.join(timeout=COMMAND_TIMEOUT)
+        super().destroy_node()
+
+
+def main(args: list[str] | None = None) -> None:
+    """Run the simulator node until shutdown; exit status 1 if it cannot start."""
+    rclpy.init(args=args)
+    node = None
+    status = 0
+    try:
+        node = SimulatorNode()
+        rclpy.spin(node)
+    except ConfigurationError as exc:
+        rclpy.logging.get_logger("simulator").error(f"cannot start: {exc}")
+        status = 1
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+    if status:
+        raise SystemExit(status)
+
+
+if __name__ == "__main__":
+    main()
