@@ -1,0 +1,289 @@
+"""Status node: a one-line terminal summary of the running simulation, once per second.
+
+Subscribes to ``probes`` (+ ``probes/info``), ``/diagnostics`` and, if the FFT node runs,
+``vectors`` (+ ``vectors/info``). Each line shows the simulator's sim time, achieved and target
+real-time factor and state, then the overall (direct) amplitude of every probe in µm
+peak-to-peak over the last whole revolutions spanning at least ``window`` s, and the FFT's
+1X amplitude in µm peak-to-peak. µm are display units only; the topics carry metres. On a
+terminal the line is rewritten in place; otherwise one line is printed per period.
+"""
+
+from __future__ import annotations
+
+import math
+import shutil
+import sys
+import threading
+from collections import deque
+from typing import TextIO
+
+import numpy as np
+import rclpy
+from diagnostic_msgs.msg import DiagnosticArray
+from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor
+from rclpy.clock import Clock, ClockType
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
+from std_msgs.msg import Float64MultiArray, String
+
+from ..messages.diagnostics import ERROR, LEVEL_NAMES, OK, find_simulator_status, status_values
+from ..messages.spectrum import TableInfo, unpack_result
+from ..messages.waveform import ChannelInfo, LayoutError, unpack_waveform
+
+MAX_WINDOW = 2.0  # s of probe samples kept
+LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                     durability=DurabilityPolicy.TRANSIENT_LOCAL)
+TO_PEAK_TO_PEAK = {"peak": 2.0, "peak_to_peak": 1.0, "rms": 2.0 * math.sqrt(2.0)}
+"""Factor from a vector scaling to peak-to-peak (sinusoidal components)."""
+
+
+def amplitude_window(window: float, speed: float | None) -> tuple[float, int]:
+    """Return the span (s) to evaluate the overall amplitude over, and its whole revolutions.
+
+    The span is the fewest whole revolutions lasting at least ``window`` s (at least one), or
+    ``window`` itself (0 revolutions) when the speed (rad/s) is unknown or not positive; it is
+    capped at :data:`MAX_WINDOW`.
+    """
+    if speed is None or not speed > 0:
+        return window, 0
+    period = 2.0 * math.pi / speed
+    revolutions = max(1, math.ceil(window / period - 1e-9))
+    span = revolutions * period
+    if span > MAX_WINDOW:
+        revolutions = max(1, int(MAX_WINDOW // period))
+        span = min(revolutions * period, MAX_WINDOW)
+    return span, revolutions
+
+
+def overall_pk_pk(samples: np.ndarray) -> np.ndarray:
+    """Return the peak-to-peak value of every row of ``samples`` (channels × samples)."""
+    if samples.shape[1] == 0:
+        return np.full(samples.shape[0], math.nan)
+    return samples.max(axis=1) - samples.min(axis=1)
+
+
+def _um(values: dict[str, float]) -> str:
+    return "  ".join(f"{name} {v * 1e6:.1f}" for name, v in values.items())
+
+
+def format_status(simulator: dict[str, str] | None, pk_pk: dict[str, float] | None,
+                  window: tuple[float, int], one_x: dict[str, float] | None) -> str:
+    """Compose one status line.
+
+    Parameters
+    ----------
+    simulator : dict or None
+        The simulator's status: its key/values plus ``level`` and ``message``; ``None`` if no
+        diagnostics arrived yet.
+    pk_pk : dict or None
+        Probe name → overall amplitude, m pk-pk; ``None`` while waiting for probe data.
+    window : (float, int)
+        The span (s) and whole revolutions the amplitudes were computed over.
+    one_x : dict or None
+        Probe name → 1X amplitude, m pk-pk, from the FFT node (``None``: not available).
+
+    Returns
+    -------
+    str
+        The line, amplitudes in µm pk-pk (display units).
+
+    """
+    parts = []
+    if simulator is None:
+        parts.append("waiting for the simulator's /diagnostics")
+    else:
+        parts.append(f"t {float(simulator.get('sim_time', 'nan')):.3f} s")
+        parts.append(f"RTF {simulator.get('real_time_factor', 'n/a')} "
+                     f"(target {simulator.get('target_real_time_factor', '?')})")
+        state, level = simulator.get("state", "?"), simulator.get("level", "?")
+        if level == LEVEL_NAMES[ERROR]:
+            state += f" ({simulator.get('message', '')})"
+        elif level != LEVEL_NAMES[OK]:
+            state += f" ({level})"
+        parts.append(state)
+    if pk_pk is None:
+        parts.append("waiting for probes")
+    else:
+        span, revolutions = window
+        over = f"{revolutions} rev" if revolutions else f"{span:.2f} s"
+        parts.append(f"overall µm pk-pk (last {over}): {_um(pk_pk)}")
+    if one_x:
+        parts.append(f"1X µm pk-pk: {_um(one_x)}")
+    return " | ".join(parts)
+
+
+class Display:
+    """Writes status lines: rewritten in place on a terminal, one per line otherwise.
+
+    :meth:`message` prints other text (e.g. child process output) above the status line.
+    Thread-safe.
+    """
+
+    def __init__(self, stream: TextIO | None = None):
+        self.stream = stream or sys.stdout
+        self.tty = self.stream.isatty()
+        self._line = ""
+        self._lock = threading.Lock()
+
+    def status(self, line: str) -> None:
+        """Show a new status line."""
+        with self._lock:
+            if self.tty:
+                width = shutil.get_terminal_size().columns
+                self._line = line if len(line) < width else line[:max(width - 2, 1)] + "…"
+                self.stream.write("\r" + self._line + "\x1b[K")
+            else:
+                self.stream.write(line + "\n")
+            self.stream.flush()
+
+    def message(self, text: str) -> None:
+        """Print a line of other output without garbling the status line."""
+        with self._lock:
+            if self.tty and self._line:
+                self.stream.write("\r\x1b[K" + text + "\n" + self._line)
+            else:
+                self.stream.write(text + "\n")
+            self.stream.flush()
+
+    def close(self) -> None:
+        """End the status line on a terminal."""
+        with self._lock:
+            if self.tty and self._line:
+                self.stream.write("\n")
+                self.stream.flush()
+            self._line = ""
+
+
+class StatusNode(Node):
+    """Prints the state of the simulation once per ``period`` (node ``status``)."""
+
+    def __init__(self, display: Display | None = None, **kwargs) -> None:
+        super().__init__("status", **kwargs)
+        self.declare_parameter("period", 1.0, ParameterDescriptor(
+            description="seconds (wall clock) between status lines", read_only=True,
+            floating_point_range=[FloatingPointRange(from_value=0.1, to_value=60.0)]))
+        self.declare_parameter("window", 0.1, ParameterDescriptor(
+            description="minimum span of the overall amplitude, s (whole revolutions)",
+            read_only=True,
+            floating_point_range=[FloatingPointRange(from_value=0.001, to_value=MAX_WINDOW)]))
+        self.display = display or Display()
+        self._window = self.get_parameter("window").value
+        self._probe_info: ChannelInfo | None = None
+        self._chunks: deque[np.ndarray] = deque()
+        self._samples = 0
+        self._next_index: int | None = None
+        self._simulator: dict[str, str] | None = None
+        self._vectors_info: TableInfo | None = None
+        self._one_x: dict[str, float] | None = None
+        # a display may drop chunks: sensor-data QoS never holds the simulator back
+        self.create_subscription(Float64MultiArray, "probes", self._on_probes,
+                                 qos_profile_sensor_data)
+        self.create_subscription(String, "probes/info", self._on_probes_info, LATCHED)
+        self.create_subscription(DiagnosticArray, "/diagnostics", self._on_diagnostics, 10)
+        self.create_subscription(Float64MultiArray, "vectors", self._on_vectors,
+                                 QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
+        self.create_subscription(String, "vectors/info", self._on_vectors_info, LATCHED)
+        self.create_timer(self.get_parameter("period").value, self._show,
+                          clock=Clock(clock_type=ClockType.STEADY_TIME))
+
+    def _on_probes_info(self, msg: String) -> None:
+        try:
+            info = ChannelInfo.from_msg(msg)
+        except LayoutError as exc:
+            self.get_logger().warning(f"probes/info: {exc}", throttle_duration_sec=10.0)
+            return
+        if info != self._probe_info:
+            self._probe_info = info
+            self._chunks.clear()
+            self._samples, self._next_index = 0, None
+
+    def _on_probes(self, msg: Float64MultiArray) -> None:
+        if self._probe_info is None:
+            return
+        try:
+            chunk = unpack_waveform(msg, self._probe_info)
+        except LayoutError as exc:
+            self.get_logger().warning(f"probes: {exc}", throttle_duration_sec=10.0)
+            return
+        if chunk.first_index != self._next_index:  # start, lost chunk or reset: start over
+            self._chunks.clear()
+            self._samples = 0
+        self._next_index = chunk.first_index + chunk.data.shape[1]
+        self._chunks.append(chunk.data.copy())
+        self._samples += chunk.data.shape[1]
+        keep = MAX_WINDOW / chunk.dt
+        while self._chunks and self._samples - self._chunks[0].shape[1] >= keep:
+            self._samples -= self._chunks.popleft().shape[1]
+
+    def _on_diagnostics(self, msg: DiagnosticArray) -> None:
+        status = find_simulator_status(msg)
+        if status is not None:
+            values = status_values(status)
+            values.update(level=LEVEL_NAMES.get(status.level, "?"), message=status.message)
+            self._simulator = values
+
+    def _on_vectors_info(self, msg: String) -> None:
+        try:
+            self._vectors_info = TableInfo.from_msg(msg)
+        except LayoutError as exc:
+            self.get_logger().warning(f"vectors/info: {exc}", throttle_duration_sec=10.0)
+
+    def _on_vectors(self, msg: Float64MultiArray) -> None:
+        info = self._vectors_info
+        if info is None or "1X_amplitude" not in info.fields:
+            return
+        try:
+            frame = unpack_result("vectors", msg, info)
+        except LayoutError:
+            return
+        if frame.info_id != info.info_id:
+            return
+        column = info.fields.index("1X_amplitude")
+        factor = TO_PEAK_TO_PEAK.get(info.scaling, math.nan)
+        self._one_x = {name: float(frame.values[r, column]) * factor
+                       for r, name in enumerate(info.channels)}
+
+    def pk_pk(self) -> tuple[dict[str, float] | None, tuple[float, int]]:
+        """Overall amplitude per probe (m pk-pk) over the recent samples, and the span used."""
+        speed = None
+        if self._simulator is not None:
+            try:
+                speed = float(self._simulator.get("speed", "nan"))
+            except ValueError:
+                speed = None
+        window = amplitude_window(self._window, speed)
+        if self._probe_info is None or not self._chunks:
+            return None, window
+        data = np.concatenate(list(self._chunks), axis=1)
+        n = max(1, min(data.shape[1], round(window[0] / self._probe_info.sample_interval)))
+        values = overall_pk_pk(data[:, -n:])
+        return dict(zip(self._probe_info.channels, values.tolist(), strict=True)), window
+
+    def _show(self) -> None:
+        pk_pk, window = self.pk_pk()
+        self.display.status(format_status(self._simulator, pk_pk, window, self._one_x))
+
+    def destroy_node(self) -> None:
+        """End the status line, then destroy the node."""
+        self.display.close()
+        super().destroy_node()
+
+
+def main(args: list[str] | None = None) -> None:
+    """Run the status node until Ctrl-C."""
+    rclpy.init(args=args)
+    node = None
+    try:
+        node = StatusNode()
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,165 @@
+"""Start the simulator and the FFT node, show a live status line, stop everything on Ctrl-C.
+
+``python -m rotor_sim_ros.tools.bringup [--model M] [--scenario S] [--method rosw|rk4]
+[--duration T]`` (what ``make run`` starts): the ``simulator`` and ``fft`` nodes run as child
+processes with ``--ros-args --params-file <config>/simulator.yaml`` plus the overrides given,
+their log lines are printed above the status line with a ``[simulator]`` / ``[fft]`` prefix,
+and the status node runs in this process. Ctrl-C (SIGINT) or SIGTERM stops the children
+(SIGINT, then SIGTERM and SIGKILL if they hang) and exits with status 0; a child that exits by
+itself ends the bring-up with status 1. ``ROS_AUTOMATIC_DISCOVERY_RANGE`` defaults to
+``LOCALHOST``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import signal
+import subprocess
+import sys
+import threading
+import time
+from collections.abc import Sequence
+from pathlib import Path
+
+import rclpy
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.signals import SignalHandlerOptions
+
+from ..nodes.status_node import Display, StatusNode
+from ..paths import config_dir
+
+CHILDREN = {"simulator": "rotor_sim_ros.nodes.simulator_node",
+            "fft": "rotor_sim_ros.nodes.fft_node"}
+STOP_TIMEOUT = 10.0  # s a child gets after SIGINT (the simulator finishes its chunk first)
+
+
+class TerminatedError(Exception):
+    """Raised in the main thread when SIGTERM arrives."""
+
+
+def parse_args(argv: Sequence[str] | None = None) -> argparse.Namespace:
+    """Parse the command line."""
+    parser = argparse.ArgumentParser(
+        prog="python -m rotor_sim_ros.tools.bringup",
+        description="Run the simulator and the FFT node with a live status line (Ctrl-C stops).")
+    parser.add_argument("--model", help="model name or file (default: the scenario's, else "
+                                        "compressor8_tpb_sfd)")
+    parser.add_argument("--scenario", help="scenario name or file ('' for none; default "
+                                           "api_baseline)")
+    parser.add_argument("--method", choices=("rosw", "rk4"), help="integration method")
+    parser.add_argument("--duration", type=float, metavar="T",
+                        help="stop after T seconds of wall-clock time (default: run until "
+                             "Ctrl-C)")
+    parser.add_argument("--params-file", type=Path, default=None,
+                        help="parameter file of both nodes (default <config>/simulator.yaml)")
+    args = parser.parse_args(argv)
+    if args.duration is not None and not args.duration > 0:
+        parser.error(f"--duration {args.duration}: must be > 0 s")
+    return args
+
+
+def child_command(module: str, params_file: Path, overrides: dict[str, str]) -> list[str]:
+    """Command line of a child node: ``python -m <module> --ros-args --params-file … -p …``."""
+    argv = [sys.executable, "-m", module, "--ros-args", "--params-file", str(params_file)]
+    for name, value in overrides.items():
+        argv += ["-p", f"{name}:={value if value else repr('')}"]
+    return argv
+
+
+class Child:
+    """A child node whose output lines are printed with a ``[name]`` prefix."""
+
+    def __init__(self, name: str, argv: list[str], display: Display):
+        self.name = name
+        env = dict(os.environ, PYTHONUNBUFFERED="1")
+        # own session: a terminal's Ctrl-C reaches only the bring-up, which then stops the
+        # children in order
+        self.proc = subprocess.Popen(argv, env=env, stdout=subprocess.PIPE,
+                                     stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+                                     text=True, bufsize=1, start_new_session=True)
+        self._reader = threading.Thread(target=self._forward, args=(display,), daemon=True)
+        self._reader.start()
+
+    def _forward(self, display: Display) -> None:
+        for line in self.proc.stdout:
+            display.message(f"[{self.name}] {line.rstrip()}")
+
+    def stop(self) -> int:
+        """Stop the child (SIGINT, then SIGTERM, then SIGKILL); returns its exit status."""
+        for sig, timeout in ((signal.SIGINT, STOP_TIMEOUT), (signal.SIGTERM, 5.0),
+                             (signal.SIGKILL, 5.0)):
+            if self.proc.poll() is not None:
+                break
+            self.proc.send_signal(sig)
+            try:
+                self.proc.wait(timeout=timeout)
+            except subprocess.TimeoutExpired:
+                continue
+        self._reader.join(timeout=2.0)
+        return self.proc.wait()
+
+
+def _raise_terminate(_signum: int, _frame: object) -> None:
+    raise TerminatedError
+
+
+def run(args: argparse.Namespace, display: Display) -> int:
+    """Run the bring-up until Ctrl-C, SIGTERM, the duration or a child's exit."""
+    params_file = args.params_file or config_dir() / "simulator.yaml"
+    if not params_file.is_file():
+        display.message(f"bringup: parameter file {params_file} not found")
+        return 1
+    overrides = {k: v for k, v in (("model", args.model), ("scenario", args.scenario),
+                                   ("method", args.method)) if v is not None}
+    os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    children: list[Child] = []
+    status = 0
+    rclpy.init(signal_handler_options=SignalHandlerOptions.NO)
+    node = None
+    try:
+        for name, module in CHILDREN.items():
+            argv = child_command(module, params_file, overrides if name == "simulator" else {})
+            children.append(Child(name, argv, display))
+        started = ", ".join(f"{c.name} (pid {c.proc.pid})" for c in children)
+        display.message(f"bringup: started {started} with {params_file}; Ctrl-C stops")
+        node = StatusNode(display=display)
+        executor = SingleThreadedExecutor()
+        executor.add_node(node)
+        deadline = None if args.duration is None else time.monotonic() + args.duration
+        while deadline is None or time.monotonic() < deadline:
+            executor.spin_once(timeout_sec=0.2)
+            exited = [c for c in children if c.proc.poll() is not None]
+            if exited:
+                display.message("bringup: " + ", ".join(
+                    f"{c.name} exited with status {c.proc.returncode}" for c in exited))
+                status = 1
+                break
+    except (KeyboardInterrupt, TerminatedError):
+        pass
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+        codes = {}
+        for child in reversed(children):
+            try:
+                codes[child.name] = child.stop()
+            except KeyboardInterrupt:  # a second Ctrl-C: do not wait any longer
+                child.proc.kill()
+                codes[child.name] = child.proc.wait()
+        if codes:
+            display.message("bringup: stopped " + ", ".join(
+                f"{name} (status {code})" for name, code in codes.items()))
+    return status
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of ``python -m rotor_sim_ros.tools.bringup``."""
+    args = parse_args(argv)
+    signal.signal(signal.SIGTERM, _raise_terminate)
+    return run(args, Display())
+
+
+if __name__ == "__main__":
+    sys.exit(main())
