@@ -420,8 +420,9 @@ class SimulatorNode(Node):
         return started, overrides
 
     def _value(self, name: str) -> object:
+        """Return a control parameter's value (the unbalance arrays as lists, unset: empty)."""
         value = self.get_parameter(name).value
-        return list(value) if name.startswith("unbalance_") else value
+        return list(value or ()) if name.startswith("unbalance_") else value
 
     def _control_problem(self, values: dict[str, object], speed_rate: float) -> str | None:
         """Why live control values are not acceptable (``None``: they are)."""
@@ -485,7 +486,7 @@ class SimulatorNode(Node):
 
     # -- parameters --------------------------------------------------------------------------
     def _check_parameters(self, params: list[Parameter]) -> SetParametersResult:
-        values = {p.name: (list(p.value) if p.name.startswith("unbalance_") else p.value)
+        values = {p.name: (list(p.value or ()) if p.name.startswith("unbalance_") else p.value)
                   for p in params if p.name in CONTROL_DESCRIPTIONS}
         rate = next((p.value for p in params if p.name == "speed_rate"),
                     self.get_parameter("speed_rate").value)
@@ -499,8 +500,8 @@ class SimulatorNode(Node):
             return
         names = {p.name for p in params}
         rtf = self.get_parameter("real_time_factor").value
-        controls = Controls(tuple(self._value("unbalance_magnitudes") or ()),
-                            tuple(self._value("unbalance_phases_deg") or ()),
+        controls = Controls(tuple(self._value("unbalance_magnitudes")),
+                            tuple(self._value("unbalance_phases_deg")),
                             self.get_parameter("speed").value)
         rate = self.get_parameter("speed_rate").value
 
@@ -526,8 +527,8 @@ class SimulatorNode(Node):
             if self._param_changes:
                 return  # a user change is still queued; the worker signals again after it
         c = self._controls
-        current = {"unbalance_magnitudes": tuple(self._value("unbalance_magnitudes") or ()),
-                   "unbalance_phases_deg": tuple(self._value("unbalance_phases_deg") or ()),
+        current = {"unbalance_magnitudes": tuple(self._value("unbalance_magnitudes")),
+                   "unbalance_phases_deg": tuple(self._value("unbalance_phases_deg")),
                    "speed": self.get_parameter("speed").value}
         wanted = {"unbalance_magnitudes": c.magnitudes, "unbalance_phases_deg": c.phases_deg,
                   "speed": c.speed}

@@ -1,0 +1,36 @@
+"""Launch the simulator and the FFT node with the package's ``config/simulator.yaml``.
+
+``ros2 launch rotor_sim_ros rotor_sim.launch.py [model:=M] [scenario:=S] [method:=rosw|rk4]``.
+The arguments override the parameter file; their defaults are the file's values (a ``model``
+left at ``compressor8_tpb_sfd`` lets the scenario choose its own model, see docs/topics.md).
+"""
+
+# ruff takes the bare ``launch`` for this repository's launch/ folder (first party): I001 off
+from launch import LaunchDescription  # noqa: I001
+from launch.actions import DeclareLaunchArgument
+from launch.substitutions import LaunchConfiguration, PathJoinSubstitution
+from launch_ros.actions import Node
+from launch_ros.parameter_descriptions import ParameterValue
+from launch_ros.substitutions import FindPackageShare
+
+PACKAGE = "rotor_sim_ros"
+ARGUMENTS = {
+    "model": ("compressor8_tpb_sfd", "model name in config/models or path to a model file"),
+    "scenario": ("api_baseline", "scenario name in config/scenarios or path; '' for none"),
+    "method": ("rosw", "integration method: rosw (fast) or rk4 (the paper's)"),
+}
+
+
+def generate_launch_description() -> LaunchDescription:
+    """Return the simulator and FFT nodes with their launch arguments."""
+    config = PathJoinSubstitution([FindPackageShare(PACKAGE), "config", "simulator.yaml"])
+    arguments = [DeclareLaunchArgument(name, default_value=default, description=description)
+                 for name, (default, description) in ARGUMENTS.items()]
+    # value_type=str: no YAML type guessing ('' stays an empty string, not null)
+    overrides = {name: ParameterValue(LaunchConfiguration(name), value_type=str)
+                 for name in ARGUMENTS}
+    simulator = Node(package=PACKAGE, executable="simulator", name="simulator",
+                     parameters=[config, overrides], output="screen", emulate_tty=True)
+    fft = Node(package=PACKAGE, executable="fft", name="fft", parameters=[config],
+               output="screen", emulate_tty=True)
+    return LaunchDescription([*arguments, simulator, fft])
