@@ -10,7 +10,8 @@ Prints, side by side,
 * the time of one force evaluation (all pads and dampers) and of one full right-hand side;
 * the accuracy of the fast method: probe displacements and pad forces over 0.2 s after a
   sudden 4× API unbalance (films stay open) against RK4 on the full model at a step shown
-  converged by halving (error = max |x − x_ref| / max |x_ref| over each group's channels);
+  converged by halving (RK4 at 1 µs; the table shows RK4 at 2 µs and at the paper's 8 µs
+  against it), error = max |x − x_ref| / max |x_ref| over each group's channels;
 
 and ends with one summary line ``rtf_compressor_tpb_sfd=… err=…``.
 
@@ -99,7 +100,7 @@ def eval_times(model, method, n=2000, repeats=5):
     return t_film * 1e6, t_rhs * 1e6
 
 
-def accuracy(model, t_event=0.05, window=0.2, ref_dt=2e-6):
+def accuracy(model, t_event=0.05, window=0.2, ref_dt=1e-6):
     """Fast-method error after a 4× unbalance step, and the reference's own convergence
     (RK4 at ``ref_dt`` against ``2·ref_dt``)."""
     big = unbalance_scaled(model.unbalance, 4.0)
@@ -145,9 +146,9 @@ def main() -> None:
             summary[(label, method)] = node
     err_line = ""
     if not args.quick:
-        print("\naccuracy: 0.2 s after a 4x API unbalance step, vs RK4 full model at 2 µs")
-        print(f"{'model':24s} {'fast probes':>12s} {'fast pads':>10s} {'RK4 4µs probes':>15s} "
-              f"{'RK4 4µs pads':>13s} {'RK4 8µs pads':>13s}")
+        print("\naccuracy: 0.2 s after a 4x API unbalance step, vs RK4 full model at 1 µs")
+        print(f"{'model':24s} {'fast probes':>12s} {'fast pads':>10s} {'RK4 2µs probes':>15s} "
+              f"{'RK4 2µs pads':>13s} {'RK4 8µs pads':>13s}")
         for label in ("b) compressor TPB", "c) compressor TPB+SFD"):
             a = accuracy(models[label])
             print(f"{label:24s} {a['fast'][0]:12.2e} {a['fast'][1]:10.2e} "

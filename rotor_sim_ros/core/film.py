@@ -207,21 +207,37 @@ def _solve_masked(sub, dia, sup, rhs, fixed, periodic, p, w_sub, w_dia, w_sup, w
                   z, u, dmod):
     """Solve the system with the rows of ``fixed`` nodes replaced by ``p = 0``."""
     n = dia.shape[0]
+    # a periodic film with a node held at zero is an open chain starting after that node:
+    # rotate it and solve one tridiagonal system instead of the cyclic one
+    start = 0
+    if periodic:
+        for i in range(n):
+            if fixed[i]:
+                start = i
+                break
+        else:
+            start = -1
     for i in range(n):
-        if fixed[i]:
+        j = i + start if i + start < n else i + start - n
+        if start < 0:
+            j = i
+        if fixed[j]:
             w_sub[i] = 0.0
             w_dia[i] = 1.0
             w_sup[i] = 0.0
             w_rhs[i] = 0.0
         else:
-            w_sub[i] = sub[i]
-            w_dia[i] = dia[i]
-            w_sup[i] = sup[i]
-            w_rhs[i] = rhs[i]
-    if periodic:
+            w_sub[i] = sub[j]
+            w_dia[i] = dia[j]
+            w_sup[i] = sup[j]
+            w_rhs[i] = rhs[j]
+    if start < 0:
         solve_cyclic(w_sub, w_dia, w_sup, w_rhs, p, work, z, u, dmod)
     else:
-        solve_tridiagonal(w_sub, w_dia, w_sup, w_rhs, p, work)
+        solve_tridiagonal(w_sub, w_dia, w_sup, w_rhs, z, work)
+        for i in range(n):
+            j = i + start if i + start < n else i + start - n
+            p[j] = z[i]
     for i in range(n):
         if fixed[i]:
             p[i] = 0.0

@@ -199,6 +199,33 @@ def system_jacobian(system: RotorSystem, state: np.ndarray, speed: float) -> np.
     return full
 
 
+def _whirl_energy(shape: np.ndarray) -> tuple[float, float]:
+    """Forward and backward parts of a mode's shaft orbits: with ``e^{jωt}``, the orbit
+    ``z = x + jy`` of a node is ``(x + jy) e^{jωt} + conj(x − jy) e^{−jωt}`` (halved)."""
+    x, y = shape[0::4], shape[1::4]
+    return float(np.sum(np.abs(x + 1j * y) ** 2)), float(np.sum(np.abs(x - 1j * y) ** 2))
+
+
+def _split_degenerate_pairs(lam: np.ndarray, shapes: np.ndarray, rel: float = 1e-6) -> None:
+    """Rotate each pair of (numerically) equal eigenvalues — an isotropic mode without
+    gyroscopic split — into its forward and backward circular members, in place."""
+    j = 0
+    while j + 1 < len(lam):
+        if abs(lam[j + 1] - lam[j]) <= rel * abs(lam[j]):
+            V = shapes[:, j:j + 2]
+            x, y = V[0::4], V[1::4]
+            Pf, Pb = x + 1j * y, x - 1j * y
+            F = Pf.conj().T @ Pf
+            B = Pb.conj().T @ Pb
+            # maximise the forward fraction c*Fc / c*(F + B)c over the pair's span
+            w, c = np.linalg.eig(np.linalg.solve(F + B, F))
+            order = np.argsort(-w.real)
+            shapes[:, j:j + 2] = V @ c[:, order]
+            j += 2
+        else:
+            j += 1
+
+
 def modal_analysis(system: RotorSystem, speed: float | None = None, n_modes: int = 12,
                    min_frequency: float = 1.0, max_damping_ratio: float = 0.9) -> Modes:
     """Damped natural frequencies, log decrements and whirl directions at ``speed``.
@@ -220,12 +247,11 @@ def modal_analysis(system: RotorSystem, speed: float | None = None, n_modes: int
     order = np.argsort(lam.imag)[:n_modes]
     lam, vec = lam[order], vec[:, order]
     shapes = system.basis.T @ vec[:system.n_q]
+    _split_degenerate_pairs(lam, shapes)
     whirl = []
     for j in range(shapes.shape[1]):
-        x, y = shapes[0::4, j], shapes[1::4, j]
-        fwd = np.abs(x + 1j * y) ** 2   # z = x + jy ∝ (x + jy) e^{jωt} + (x − jy)* e^{−jωt}
-        bwd = np.abs(x - 1j * y) ** 2
-        whirl.append("forward" if fwd.sum() >= bwd.sum() else "backward")
+        fwd, bwd = _whirl_energy(shapes[:, j])
+        whirl.append("forward" if fwd >= bwd else "backward")
     wd = lam.imag
     logdec = -2 * np.pi * lam.real / wd
     zeta = -lam.real / np.abs(lam)

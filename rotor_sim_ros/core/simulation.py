@@ -134,7 +134,7 @@ class Simulation:
     """
 
     def __init__(self, model: Model, scenario=None, method: str = "rk4", dt: float | None = None,
-                 basis: str | None = None, seed: int = 0, max_frequency: float = 2.0 * np.pi * 1500):
+                 basis: str | None = None, seed: int = 0, max_frequency: float = 2.0 * np.pi * 2000):
         if method not in METHODS:
             raise ValueError(f"method {method!r}: allowed {sorted(METHODS)}")
         self.model = model

@@ -31,9 +31,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._jit import njit
-from .film import CAV_REYNOLDS, CAVITATION_MODELS, assemble, assemble_load, axial_factors, \
+from .film import CAV_NONE, CAV_REYNOLDS, CAVITATION_MODELS, assemble, assemble_load, axial_factors, \
     element_weights, factor_fixed_set, solve_factored, solve_film
-from .turbulence import inverse_kx_kz, inverse_kx_kz_slope
+from .turbulence import RE_MAX, inverse_kx_kz, inverse_kx_kz_slope
 
 PIVOT_FORCE_MODELS = ("printed", "projected")
 STEEL_DENSITY = 7850.0
@@ -136,6 +136,18 @@ class TiltingPadBearing:
                              np.asarray(pads, float).reshape(-1, 4), speed)
 
 
+def m_matrix(axial: float, dth: float, b1: float, turbulent: bool) -> bool:
+    """Whether the film matrix of eq (5) is an M-matrix for every film shape: its off-diagonal
+    ``−a + c`` is negative when ``axial Δθ²/6 · max(1/kz)/min(1/kx) < B1`` over the admitted
+    Reynolds range (then ``A⁻¹ ≥ 0`` and a film with no positive load carries no pressure)."""
+    if turbulent:
+        ix_min = inverse_kx_kz(RE_MAX)[0]
+        ratio = (1.0 / 12.0) / ix_min
+    else:
+        ratio = 1.0
+    return axial * dth * dth / 6.0 * ratio < b1
+
+
 @dataclass(frozen=True)
 class BearingForces:
     """Result of a pad-film evaluation, arrays over pads (SI).
@@ -162,8 +174,9 @@ class BearingForces:
 
 
 # indices of the per-pad parameter table
-P_PRELOAD, P_CP, P_R, P_DTH, P_B1, P_B2, P_AXIAL, P_RE, P_SCALE, P_TURB, P_CAV = range(11)
-N_PAD_PARAMS = 11
+P_PRELOAD, P_CP, P_R, P_DTH, P_B1, P_B2, P_AXIAL, P_RE, P_SCALE, P_TURB, P_CAV, P_MMATRIX = \
+    range(12)
+N_PAD_PARAMS = 12
 # rows of the weight table
 W_COS, W_SIN, W_FP, W_MP, W_FT = range(5)
 # columns of the per-pad result table
@@ -190,9 +203,11 @@ class PadFilmKernel:
                 dth = th[1] - th[0]
                 cp = brg.pad_clearance
                 scale = r * brg.length * ax_frac * brg.viscosity * r * r / (cp * cp)
-                rows.append([pad.preload, cp, r, dth, b1, b2, 3.0 * (brg.diameter / brg.length) ** 2,
+                axial = 3.0 * (brg.diameter / brg.length) ** 2
+                rows.append([pad.preload, cp, r, dth, b1, b2, axial,
                              brg.density * r * cp / brg.viscosity, scale,
-                             1.0 if brg.turbulence else 0.0, CAVITATION_MODELS[brg.cavitation]])
+                             1.0 if brg.turbulence else 0.0, CAVITATION_MODELS[brg.cavitation],
+                             1.0 if m_matrix(axial, dth, b1, brg.turbulence) else 0.0])
                 fp = (lambda t: np.ones_like(t)) if brg.pivot_force == "printed" else \
                     (lambda t, tp=tp: np.cos(t - tp))
                 w = element_weights(th, [np.cos, np.sin, fp,
@@ -246,9 +261,9 @@ class PadFilmKernel:
 
 
 @njit
-def pad_film_state(k, journal, pads, omega, params, pad_bearing, node_off, trig, work):
-    """Film of pad ``k``: ``h̄``, ``∂h̄/∂θ``, ``∂h̄/∂t`` (eqs (7)–(9)) and ``1/kx``, ``1/kz``
-    (eqs (1a)–(1.3)) at its nodes, in ``work[8:13, :nn]``; returns the smallest ``h̄``."""
+def pad_film_geometry(k, journal, pads, params, pad_bearing, node_off, trig, work):
+    """Film of pad ``k``: ``h̄``, ``∂h̄/∂θ``, ``∂h̄/∂t`` (eqs (7)–(9)) at its nodes, in
+    ``work[8:11, :nn]``; returns the smallest ``h̄``."""
     b = pad_bearing[k]
     m = params[k, P_PRELOAD]
     cp = params[k, P_CP]
@@ -266,8 +281,6 @@ def pad_film_state(k, journal, pads, omega, params, pad_bearing, node_off, trig,
     h = work[8, :nn]
     dh = work[9, :nn]
     ht = work[10, :nn]
-    ikx = work[11, :nn]
-    ikz = work[12, :nn]
     hmin = 1e300
     for i in range(nn):
         c = trig[0, o0 + i]
@@ -277,20 +290,35 @@ def pad_film_state(k, journal, pads, omega, params, pad_bearing, node_off, trig,
         h[i] = 1.0 - x * c - y * s - (m - gm) * cpv - dl * spv
         dh[i] = x * s - y * c + (m - gm) * spv - dl * cpv
         ht[i] = -xd * c - yd * s + gmd * cpv - dld * spv
-        if h[i] < hmin:
-            hmin = h[i]
-    if hmin <= 0.0:
-        return hmin
-    re_fac = params[k, P_RE] * abs(omega)
-    turbulent = params[k, P_TURB] > 0.0
-    for i in range(nn):
-        if turbulent:
-            ix, iz = inverse_kx_kz(re_fac * h[i])
-        else:
-            ix = 1.0 / 12.0
-            iz = 1.0 / 12.0
-        ikx[i] = ix
-        ikz[i] = iz
+        hmin = min(hmin, h[i])
+    return hmin
+
+
+@njit
+def pad_film_turbulence(k, omega, params, node_off, work):
+    """``1/kx``, ``1/kz`` (eqs (1a)–(1.3), laminar if turbulence is off) at the nodes of pad
+    ``k`` from ``h̄`` in ``work[8]``, into ``work[11:13, :nn]``."""
+    nn = node_off[k + 1] - node_off[k]
+    h = work[8, :nn]
+    ikx = work[11, :nn]
+    ikz = work[12, :nn]
+    if params[k, P_TURB] > 0.0:
+        re_fac = params[k, P_RE] * abs(omega)
+        for i in range(nn):
+            ikx[i], ikz[i] = inverse_kx_kz(re_fac * h[i])
+    else:
+        for i in range(nn):
+            ikx[i] = 1.0 / 12.0
+            ikz[i] = 1.0 / 12.0
+
+
+@njit
+def pad_film_state(k, journal, pads, omega, params, pad_bearing, node_off, trig, work):
+    """:func:`pad_film_geometry` and, for an open film, :func:`pad_film_turbulence`; returns
+    the smallest ``h̄``."""
+    hmin = pad_film_geometry(k, journal, pads, params, pad_bearing, node_off, trig, work)
+    if hmin > 0.0:
+        pad_film_turbulence(k, omega, params, node_off, work)
     return hmin
 
 
@@ -307,19 +335,38 @@ def pad_films(journal, pads, omega, params, pad_bearing, node_off, trig, weights
     for k in range(params.shape[0]):
         o0 = node_off[k]
         nn = node_off[k + 1] - o0
-        hmin = pad_film_state(k, journal, pads, omega, params, pad_bearing, node_off, trig, work)
+        hmin = pad_film_geometry(k, journal, pads, params, pad_bearing, node_off, trig, work)
         out[k, R_HMIN] = hmin * params[k, P_CP]
         p = pressure[o0:o0 + nn]
-        if hmin <= 0.0:
+        sub = work[13, :nn]
+        dia = work[14, :nn]
+        sup = work[15, :nn]
+        rhs = work[16, :nn]
+        cav = int(params[k, P_CAV])
+        unloaded = hmin <= 0.0
+        if not unloaded and cav != CAV_NONE and params[k, P_MMATRIX] > 0.0:
+            # a film without positive load carries no pressure (M-matrix): no need for the
+            # turbulence factors, the matrix or a solve
+            f = work[19, :nn]
+            for i in range(nn):
+                f[i] = 0.5 * omega * work[9, i] + work[10, i]
+            assemble_load(f, params[k, P_DTH], params[k, P_B2], False, rhs)
+            unloaded = True
+            for i in range(1, nn - 1):
+                if rhs[i] > 0.0:
+                    unloaded = False
+                    break
+            if unloaded:
+                fx_set = fixed[o0:o0 + nn]
+                for i in range(nn):
+                    fx_set[i] = rhs[i] < 0.0 or i == 0 or i == nn - 1
+        if unloaded:
             for i in range(nn):
                 p[i] = 0.0
             for o in (R_FX, R_FY, R_FP, R_MP, R_FT, R_ITER):
                 out[k, o] = 0.0
             continue
-        sub = work[13, :nn]
-        dia = work[14, :nn]
-        sup = work[15, :nn]
-        rhs = work[16, :nn]
+        pad_film_turbulence(k, omega, params, node_off, work)
         assemble(work[8, :nn], work[9, :nn], work[10, :nn], omega, work[11, :nn], work[12, :nn],
                  params[k, P_DTH], params[k, P_B1], params[k, P_B2], params[k, P_AXIAL], False,
                  sub, dia, sup, rhs)
