@@ -233,18 +233,26 @@ class BagWriter:
     def write(self, topic: str, msg: object, log_time: int,
               publish_time: int | None = None) -> None:
         """Serialize and write ``msg`` on a registered topic at ``log_time`` (ns)."""
-        if self.closed:
-            raise BagError(f"{self.path}: bag already closed")
         if topic not in self._channels:
             self.add_topic(topic, type(msg))
-        channel, msg_type = self._channels[topic]
+        msg_type = self._channels[topic][1]
         if not isinstance(msg, msg_type):
             raise BagError(f"topic {topic!r} carries {type_name(msg_type)}, "
                            f"not {type_name(type(msg))}")
+        self.write_serialized(topic, serialize_message(msg), log_time, publish_time)
+
+    def write_serialized(self, topic: str, data: bytes, log_time: int,
+                         publish_time: int | None = None) -> None:
+        """Write CDR bytes (e.g. of a ``raw=True`` subscription) on a registered topic."""
+        if self.closed:
+            raise BagError(f"{self.path}: bag already closed")
+        if topic not in self._channels:
+            raise BagError(f"topic {topic!r} is not registered (add_topic first)")
+        channel = self._channels[topic][0]
         self._writer.add_message(channel_id=channel, log_time=int(log_time),
                                  publish_time=int(log_time if publish_time is None
                                                   else publish_time),
-                                 data=serialize_message(msg), sequence=self._sequence[topic])
+                                 data=bytes(data), sequence=self._sequence[topic])
         self._sequence[topic] += 1
         self.counts[topic] += 1
 
