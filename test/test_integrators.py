@@ -28,7 +28,8 @@ def exact_linear_response(sim, t_end):
     ys = -np.linalg.solve(A, g)
     Y = np.linalg.solve(1j * om * np.eye(len(A)) - A, G)
     y0 = sim.equilibrium.state
-    return scipy.linalg.expm(A * t_end) @ (y0 - ys - Y.real) + ys + (Y * np.exp(1j * om * t_end)).real
+    decay = scipy.linalg.expm(A * t_end) @ (y0 - ys - Y.real)
+    return decay + ys + (Y * np.exp(1j * om * t_end)).real
 
 
 @pytest.mark.parametrize(("method", "order", "dts"),

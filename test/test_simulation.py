@@ -11,7 +11,7 @@ import pytest
 
 from rotor_sim_ros.core.failures import SimulationFailure
 from rotor_sim_ros.core.linearize import bearing_coefficients, system_jacobian
-from rotor_sim_ros.core.model import LinearBearing, Support, Unbalance
+from rotor_sim_ros.core.model import LinearBearing, Support
 from rotor_sim_ros.core.modelfile import Event, Scenario, load_model
 from rotor_sim_ros.core.output import OutputStage
 from rotor_sim_ros.core.resample import Resampler

@@ -89,8 +89,11 @@ class Workspace(NamedTuple):
 
 @njit
 def speed_at(t, ctrl):
-    """Rotor angle φ, speed Ω and acceleration Ω̇ at time ``t`` of a (possibly ramping) speed
-    segment ``ctrl``: from ``t0`` the speed ramps at ``accel`` until ``t_end``, then holds."""
+    """Rotor angle, speed and acceleration at time ``t``.
+
+    Rotor angle φ, speed Ω and acceleration Ω̇ at time ``t`` of a (possibly ramping) speed
+    segment ``ctrl``: from ``t0`` the speed ramps at ``accel`` until ``t_end``, then holds.
+    """
     dt = t - ctrl[C_T0]
     tr = ctrl[C_TEND] - ctrl[C_T0]
     if dt <= tr:
@@ -103,7 +106,9 @@ def speed_at(t, ctrl):
 
 @njit
 def rhs(t, y, dy, S, W, ctrl, unb):
-    """Evaluate ``dy = f(t, y)`` of eq (23); returns the smallest film thickness over all pads
+    """Evaluate ``dy = f(t, y)`` of eq (23).
+
+    Evaluate ``dy = f(t, y)`` of eq (23); returns the smallest film thickness over all pads
     and dampers as a fraction of its clearance (``≤ 0``: a film has closed).
 
     ``ctrl`` is the speed segment (:func:`speed_at`); ``unb[k] = (U, φ_k)`` of each unbalance.

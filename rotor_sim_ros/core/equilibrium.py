@@ -26,8 +26,11 @@ from .system import RotorSystem
 
 @dataclass(frozen=True)
 class Equilibrium:
-    """A static equilibrium: physical shaft DOFs, pad ``(δ, γ)`` per pad, housing ``(x, y)`` per
-    damper, the full state vector and the final residual (N)."""
+    """A static equilibrium of the rotor on its supports.
+
+    A static equilibrium: physical shaft DOFs, pad ``(δ, γ)`` per pad, housing ``(x, y)`` per
+    damper, the full state vector and the final residual (N).
+    """
 
     shaft: np.ndarray
     pads: np.ndarray
@@ -70,7 +73,7 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
     radius = S.pad_params[:, 2] if n_p else np.zeros(0)
     c_ref = float(cp.min()) if n_p else 1e-4
     dmp_cd = S.dmp_params[:, 0] if n_d else np.zeros(0)
-    pk, dk = system.pad_kernel, system.damper_kernel
+    pk = system.pad_kernel
 
     def unpack(z):
         us = z[:2 * n_s] * c_ref

@@ -50,7 +50,7 @@ class FailureEvent:
                 f"{self.min_film * 1e6:.3f} µm")
 
 
-class SimulationFailure(RuntimeError):
+class SimulationFailure(RuntimeError):  # noqa: N818 - an event, raised
     """Raised by :meth:`~.simulation.Simulation.advance` when the integration stops.
 
     ``event`` is the :class:`FailureEvent`; ``partial`` the chunk of valid samples computed

@@ -80,8 +80,11 @@ def assemble(h, dh, ht, omega, ikx, ikz, dth, b1, b2, axial, periodic, sub, dia,
 
 @njit
 def assemble_load(ht, dth, b2, periodic, rhs):
-    """Load vector of eq (5) for a film-thickness rate ``ht`` alone (``ω = 0``): the part of
-    :func:`assemble`'s ``rhs`` that is linear in the velocities of eq (8)."""
+    """Assemble the load vector of eq (5) for a film-thickness rate alone.
+
+    Load vector of eq (5) for a film-thickness rate ``ht`` alone (``ω = 0``): the part of
+    :func:`assemble`'s ``rhs`` that is linear in the velocities of eq (8).
+    """
     nn = ht.shape[0]
     n_el = nn if periodic else nn - 1
     w6 = dth / 6.0
@@ -95,7 +98,9 @@ def assemble_load(ht, dth, b2, periodic, rhs):
 
 @njit
 def factor_fixed_set(sub, dia, sup, fixed, periodic, fac):
-    """Factor the film system with the nodes of ``fixed`` held at ``p̃ = 0`` for repeated
+    """Factor the film system with the nodes of ``fixed`` held at zero.
+
+    Factor the film system with the nodes of ``fixed`` held at ``p̃ = 0`` for repeated
     solves (:func:`solve_factored`); ``fac`` is ``(5, nn)``.
 
     Rows: masked sub-diagonal, Thomas pivots ``1/(d_i − a_i c'_{i−1})``, ``c'_i``, and for a
@@ -141,9 +146,12 @@ def factor_fixed_set(sub, dia, sup, fixed, periodic, fac):
 
 @njit
 def solve_factored(fac, rhs, fixed, periodic, x):
-    """Solve with the factors of :func:`factor_fixed_set` (``rhs`` of fixed nodes ignored):
+    """Solve with the factors of :func:`factor_fixed_set`.
+
+    Solve with the factors of :func:`factor_fixed_set` (``rhs`` of fixed nodes ignored):
     with the final set of :func:`solve_film` this is the exact derivative of its solution
-    along a change of the system."""
+    along a change of the system.
+    """
     n = rhs.shape[0]
     a = fac[0]
     m = fac[1]
@@ -245,8 +253,11 @@ def _solve_masked(sub, dia, sup, rhs, fixed, periodic, p, w_sub, w_dia, w_sup, w
 
 @njit
 def _no_pressure(sup, rhs, periodic):
-    """True when no free node is loaded towards positive pressure and the system is an
-    M-matrix (non-positive off-diagonals), i.e. the film carries no pressure at all."""
+    """Tell whether the film carries no pressure at all.
+
+    True when no free node is loaded towards positive pressure and the system is an
+    M-matrix (non-positive off-diagonals), i.e. the film carries no pressure at all.
+    """
     n = rhs.shape[0]
     lo = 0 if periodic else 1
     hi = n if periodic else n - 1

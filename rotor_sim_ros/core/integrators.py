@@ -30,9 +30,12 @@ DIVERGENCE_LIMIT = 1.0e3
 
 @dataclass(frozen=True)
 class StepFailure:
-    """Why and where an integrator stopped: ``code`` (``CONTACT``, ``NON_FINITE``,
+    """Why and where an integrator stopped.
+
+    Why and where an integrator stopped: ``code`` (``CONTACT``, ``NON_FINITE``,
     ``DIVERGED``), the time ``t`` of the offending state or stage and the smallest relative
-    film thickness met in that evaluation."""
+    film thickness met in that evaluation.
+    """
 
     code: int
     t: float
@@ -107,8 +110,11 @@ def rk4_advance(n_steps, i0, t_origin, dt, y, S, W, ctrl, unb, threshold, o_ptr,
 
 @dataclass
 class Records:
-    """Per-step records of an :meth:`Integrator.advance` call: ``lin[n]`` = ``O y_n``,
-    ``pads[n, k]`` and ``dampers[n, d]`` the film result tables at ``y_n``."""
+    """Per-step records of an :meth:`Integrator.advance` call.
+
+    Per-step records of an :meth:`Integrator.advance` call: ``lin[n]`` = ``O y_n``,
+    ``pads[n, k]`` and ``dampers[n, d]`` the film result tables at ``y_n``.
+    """
 
     lin: np.ndarray
     pads: np.ndarray
@@ -130,6 +136,7 @@ class Integrator(ABC):
         CSR triple ``(indptr, indices, data)`` of the recorded linear outputs ``O``.
     contact_threshold
         Relative film thickness at or below which a film counts as closed.
+
     """
 
     name = "base"
@@ -168,8 +175,11 @@ class Integrator(ABC):
         """Run the compiled loop; returns ``(steps_done, code, t_fail, h_min_relative)``."""
 
     def advance(self, n_steps: int) -> Records:
-        """Take up to ``n_steps`` steps; returns the records of the steps taken (fewer if the
-        integrator failed, see :attr:`failure`)."""
+        """Take up to ``n_steps`` steps.
+
+        Take up to ``n_steps`` steps; returns the records of the steps taken (fewer if the
+        integrator failed, see :attr:`failure`).
+        """
         if self.status != "running":
             raise RuntimeError(f"integrator is {self.status}: {self.message}")
         n_lin = len(self.obs[0]) - 1
@@ -384,8 +394,11 @@ class ROSW(Integrator):
         self._scale = self._error_scale()
 
     def _error_scale(self) -> np.ndarray:
-        """Error scale of the film-relevant DOFs: tolerance × the film clearance (support
-        ``x, y`` rows, pad ``δ`` in rad via ``Cp/R``, pad ``γ``, housing ``x, y``)."""
+        """Error scale of the film-relevant DOFs.
+
+        Error scale of the film-relevant DOFs: tolerance × the film clearance (support
+        ``x, y`` rows, pad ``δ`` in rad via ``Cp/R``, pad ``γ``, housing ``x, y``).
+        """
         S = self.S
         n_sup = S.Tj.shape[0] // 2
         cp_of = np.full(n_sup, np.inf)

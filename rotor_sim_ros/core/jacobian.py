@@ -21,8 +21,22 @@ from typing import NamedTuple
 import numpy as np
 
 from ._jit import njit
-from .dynamics import (DD_C, DD_K, DD_MASS, PD_COS, PD_CPIV, PD_CROT, PD_I, PD_KPIV, PD_KROT,
-                       PD_M, PD_SIN, SystemArrays, Workspace, speed_at)
+from .dynamics import (
+    DD_C,
+    DD_K,
+    DD_MASS,
+    PD_COS,
+    PD_CPIV,
+    PD_CROT,
+    PD_I,
+    PD_KPIV,
+    PD_KROT,
+    PD_M,
+    PD_SIN,
+    SystemArrays,
+    Workspace,
+    speed_at,
+)
 from .squeeze_film import damper_film_derivatives
 from .tilting_pad import pad_film_derivatives
 
@@ -63,8 +77,11 @@ def make_jacobian_work(S: SystemArrays, W: Workspace) -> JacobianWork:
 
 @njit
 def film_derivatives(om, S, W, J):
-    """Exact film derivatives (for the cavitated sets) at the film inputs left in ``W`` by the
-    last :func:`.dynamics.rhs` call."""
+    """Compute the exact film derivatives for the cavitated sets.
+
+    Exact film derivatives (for the cavitated sets) at the film inputs left in ``W`` by the
+    last :func:`.dynamics.rhs` call.
+    """
     n_pads = S.pad_dyn.shape[0]
     n_dmp = S.damper_dyn.shape[0]
     if n_pads > 0:
@@ -88,8 +105,11 @@ def film_derivatives(om, S, W, J):
 
 @njit
 def assemble_jacobian(t, S, W, J, ctrl, hg):
-    """Fill ``J.Jp``, ``J.Jv`` at the state of the last ``rhs`` call and ``J.Sinv`` for the
-    stage equations with ``hg = h γ``."""
+    """Assemble the Jacobian and the stage matrix inverse.
+
+    Fill ``J.Jp``, ``J.Jv`` at the state of the last ``rhs`` call and ``J.Sinv`` for the
+    stage equations with ``hg = h γ``.
+    """
     nq = S.n_q
     n_pads = S.pad_dyn.shape[0]
     n_dmp = S.damper_dyn.shape[0]

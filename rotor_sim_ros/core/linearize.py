@@ -122,8 +122,11 @@ def film_derivatives(system: RotorSystem, journal: np.ndarray, pads: np.ndarray,
 
 def bearing_coefficients(system: RotorSystem, speed: float | None = None,
                          whirl_ratio: float = 1.0) -> list[BearingCoefficients]:
-    """Frequency-reduced coefficients of every tilting-pad bearing at the static equilibrium,
-    pad DOFs condensed at the whirl frequency ``whirl_ratio · Ω``."""
+    """Frequency-reduced coefficients of every tilting-pad bearing.
+
+    Frequency-reduced coefficients of every tilting-pad bearing at the static equilibrium,
+    pad DOFs condensed at the whirl frequency ``whirl_ratio · Ω``.
+    """
     model = system.model
     om = model.speed if speed is None else float(speed)
     eq = static_equilibrium(system, speed=om)
@@ -200,15 +203,21 @@ def system_jacobian(system: RotorSystem, state: np.ndarray, speed: float) -> np.
 
 
 def _whirl_energy(shape: np.ndarray) -> tuple[float, float]:
-    """Forward and backward parts of a mode's shaft orbits: with ``e^{jωt}``, the orbit
-    ``z = x + jy`` of a node is ``(x + jy) e^{jωt} + conj(x − jy) e^{−jωt}`` (halved)."""
+    """Forward and backward parts of a mode's shaft orbits.
+
+    Forward and backward parts of a mode's shaft orbits: with ``e^{jωt}``, the orbit
+    ``z = x + jy`` of a node is ``(x + jy) e^{jωt} + conj(x − jy) e^{−jωt}`` (halved).
+    """
     x, y = shape[0::4], shape[1::4]
     return float(np.sum(np.abs(x + 1j * y) ** 2)), float(np.sum(np.abs(x - 1j * y) ** 2))
 
 
 def _split_degenerate_pairs(lam: np.ndarray, shapes: np.ndarray, rel: float = 1e-6) -> None:
-    """Rotate each pair of (numerically) equal eigenvalues — an isotropic mode without
-    gyroscopic split — into its forward and backward circular members, in place."""
+    """Split degenerate eigenvalue pairs into forward and backward whirl.
+
+    Rotate each pair of (numerically) equal eigenvalues — an isotropic mode without
+    gyroscopic split — into its forward and backward circular members, in place.
+    """
     j = 0
     while j + 1 < len(lam):
         if abs(lam[j + 1] - lam[j]) <= rel * abs(lam[j]):

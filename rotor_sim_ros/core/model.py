@@ -17,9 +17,12 @@ from .tilting_pad import TiltingPadBearing
 
 @dataclass(frozen=True)
 class LinearBearing:
-    """Constant 8-coefficient support at ``node``: force on the journal
+    """A constant 8-coefficient support.
+
+    Constant 8-coefficient support at ``node``: force on the journal
     ``f = −K (x, y) − C (ẋ, ẏ)`` with ``K = [[kxx, kxy], [kyx, kyy]]`` (N/m), ``C`` likewise
-    (N·s/m)."""
+    (N·s/m).
+    """
 
     node: int
     kxx: float
@@ -44,8 +47,11 @@ class LinearBearing:
 
 @dataclass(frozen=True)
 class Support:
-    """A named support at a shaft node: a tilting-pad bearing (optionally inside a
-    squeeze-film damper) or a linear bearing."""
+    """A named support at a shaft node.
+
+    A named support at a shaft node: a tilting-pad bearing (optionally inside a
+    squeeze-film damper) or a linear bearing.
+    """
 
     name: str
     tilting_pad: TiltingPadBearing | None = None
@@ -69,8 +75,11 @@ class Unbalance:
 
 @dataclass(frozen=True)
 class Probe:
-    """A displacement probe reading ``x cos θ + y sin θ`` of the shaft at ``node`` relative to
-    the casing (``mount="casing"``) or to the bearing housing in a damper (``"housing"``)."""
+    """A displacement probe.
+
+    A displacement probe reading ``x cos θ + y sin θ`` of the shaft at ``node`` relative to
+    the casing (``mount="casing"``) or to the bearing housing in a damper (``"housing"``).
+    """
 
     name: str
     node: int

@@ -43,14 +43,17 @@ class Basis:
 
 
 def full_basis(n_dof: int) -> Basis:
-    """The identity basis: ``q`` are the physical shaft DOFs."""
+    """Build the identity basis (``q`` are the physical shaft DOFs)."""
     return Basis(np.eye(n_dof), tuple(f"dof{i}" for i in range(n_dof)))
 
 
 def craig_bampton(M: np.ndarray, K: np.ndarray, boundary: list[int], max_frequency: float,
                   loads: list[np.ndarray] = ()) -> Basis:
-    """Craig–Bampton basis with fixed-interface modes up to ``max_frequency`` (rad/s) and the
-    static vectors of ``loads`` (physical force vectors)."""
+    """Build a Craig–Bampton basis.
+
+    Craig–Bampton basis with fixed-interface modes up to ``max_frequency`` (rad/s) and the
+    static vectors of ``loads`` (physical force vectors).
+    """
     n = M.shape[0]
     b = np.asarray(boundary, dtype=int)
     o = np.setdiff1d(np.arange(n), b)

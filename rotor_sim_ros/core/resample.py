@@ -30,7 +30,9 @@ KAISER_BETA = 8.0
 
 
 def lowpass_table(ratio: float) -> tuple[np.ndarray, int]:
-    """Tabulated ``h`` for a cut-off of ``CUTOFF · ratio`` × the input Nyquist frequency
+    """Tabulate the Kaiser-windowed sinc lowpass.
+
+    Tabulated ``h`` for a cut-off of ``CUTOFF · ratio`` × the input Nyquist frequency
     (``ratio = min(1, f_out/f_in)``); returns ``(table, W)`` with ``table[i] = h(i/OVERSAMPLING)``.
     """
     fc_t = 0.5 * CUTOFF * min(1.0, ratio)
@@ -45,9 +47,12 @@ def lowpass_table(ratio: float) -> tuple[np.ndarray, int]:
 
 @njit
 def interpolate(buf, buf_first, pos, table, w, out):
-    """``out[m, c] = Σ_n buf[n − buf_first, c] h(pos[m] − n)`` for the 2W samples around
+    """Band-limited interpolation of buffered samples at positions ``pos``.
+
+    ``out[m, c] = Σ_n buf[n − buf_first, c] h(pos[m] − n)`` for the 2W samples around
     ``pos[m]`` (positions in input-sample units); indices before ``buf_first`` use the first
-    buffered sample (held history).  Time-major arrays, so the channel loop is contiguous."""
+    buffered sample (held history).  Time-major arrays, so the channel loop is contiguous.
+    """
     n_ch = buf.shape[1]
     os = OVERSAMPLING
     for m in range(pos.shape[0]):
@@ -103,8 +108,11 @@ class Resampler:
         self.buf = np.concatenate([self.buf, block], axis=0)
 
     def take(self, times: np.ndarray) -> np.ndarray:
-        """Outputs ``(channels, len(times))`` at ``times`` (s; all ``≤ available_until``);
-        drops input no longer needed."""
+        """Compute the outputs at ``times``.
+
+        Outputs ``(channels, len(times))`` at ``times`` (s; all ``≤ available_until``);
+        drops input no longer needed.
+        """
         pos = np.asarray(times, dtype=float) / self.dt_in
         out = np.zeros((pos.shape[0], self.buf.shape[1]))
         if pos.size:

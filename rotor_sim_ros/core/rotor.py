@@ -1,4 +1,6 @@
-"""Assembly of the linear flexible rotor: shaft elements and disks (the ``M_s, C_s, G, K_s``
+"""Assembly of the linear flexible rotor: shaft elements and disks.
+
+Assembly of the linear flexible rotor: shaft elements and disks (the ``M_s, C_s, G, K_s``
 blocks of eq (23)).
 
 The assembler owns the global DOF numbering: node ``i`` has DOFs ``4i … 4i+3`` =
@@ -22,8 +24,11 @@ DOF_NAMES = ("x", "y", "theta_x", "theta_y")
 
 @dataclass(frozen=True)
 class ShaftDamping:
-    """Shaft (material) damping ``C_s``: ``kind`` is ``none``, ``rayleigh`` (``alpha``,
-    ``beta``) or ``modal`` (``zeta`` on every flexible free–free mode)."""
+    """Shaft (material) damping ``C_s``.
+
+    Shaft (material) damping ``C_s``: ``kind`` is ``none``, ``rayleigh`` (``alpha``,
+    ``beta``) or ``modal`` (``zeta`` on every flexible free–free mode).
+    """
 
     kind: str = "none"
     alpha: float = 0.0

@@ -47,6 +47,7 @@ class ShaftElement:
         Young's modulus (Pa), shear modulus (Pa) and density (kg/m³).
     shear_coefficient : float or None
         κ; ``None`` uses Cowper's value for the section with ``ν = E/(2G) − 1``.
+
     """
 
     length: float
@@ -159,8 +160,11 @@ class ShaftElement:
 
 @dataclass(frozen=True)
 class Disk:
-    """Rigid disk lumped at a shaft node: mass ``m`` (kg), diametral ``Id`` and polar ``Ip``
-    moments of inertia (kg·m²)."""
+    """A rigid disk lumped at a shaft node.
+
+    Rigid disk lumped at a shaft node: mass ``m`` (kg), diametral ``Id`` and polar ``Ip``
+    moments of inertia (kg·m²).
+    """
 
     node: int
     m: float

@@ -42,9 +42,12 @@ GROUPS = ("probes", "journal", "bearing", "pads", "dampers", "nodes", "keyphasor
 
 @dataclass
 class Chunk:
-    """Recorded outputs of consecutive integrator steps ``first_index … first_index + n − 1``
+    """Recorded outputs of consecutive integrator steps.
+
+    Recorded outputs of consecutive integrator steps ``first_index … first_index + n − 1``
     (times ``index · dt``): ``data[group]`` is ``(channels, n)``; ``events`` lists
-    ``(time, name)`` of the events applied during the chunk."""
+    ``(time, name)`` of the events applied during the chunk.
+    """
 
     first_index: int
     dt: float
@@ -81,8 +84,11 @@ class Chunk:
 
 @dataclass(frozen=True)
 class SpeedSegment:
-    """Speed from ``t0``: ramps from ``omega0`` at ``accel`` until ``t_end``, then holds
-    ``omega_end``; ``phi0`` is the rotor angle at ``t0``."""
+    """A speed segment: a ramp then a constant speed.
+
+    Speed from ``t0``: ramps from ``omega0`` at ``accel`` until ``t_end``, then holds
+    ``omega_end``; ``phi0`` is the rotor angle at ``t0``.
+    """
 
     t0: float
     phi0: float
@@ -92,7 +98,7 @@ class SpeedSegment:
     omega_end: float
 
     def array(self) -> np.ndarray:
-        """The kernel's control array (:func:`.dynamics.speed_at`)."""
+        """Return the kernel's control array (:func:`.dynamics.speed_at`)."""
         a = np.zeros(6)
         a[C_T0], a[C_PHI0], a[C_OM0], a[C_ACC], a[C_TEND], a[C_OMEND] = (
             self.t0, self.phi0, self.omega0, self.accel, self.t_end, self.omega_end)
@@ -131,10 +137,12 @@ class Simulation:
         Structural basis (``"full"`` or ``"craig_bampton"``); default per method.
     seed : int
         Seed of the probe noise (``model.probe_noise`` m RMS).
+
     """
 
     def __init__(self, model: Model, scenario=None, method: str = "rk4", dt: float | None = None,
-                 basis: str | None = None, seed: int = 0, max_frequency: float = 2.0 * np.pi * 2000):
+                 basis: str | None = None, seed: int = 0,
+                 max_frequency: float = 2.0 * np.pi * 2000):
         if method not in METHODS:
             raise ValueError(f"method {method!r}: allowed {sorted(METHODS)}")
         self.model = model
@@ -187,7 +195,8 @@ class Simulation:
                               Channel(f"{s.name}_sfd_fy", "N", "dampers"),
                               Channel(f"{s.name}_sfd_h_min", "m", "dampers")]
         for n in self.system.record_nodes:
-            ch["nodes"] += [Channel(f"node{n}_x", "m", "nodes"), Channel(f"node{n}_y", "m", "nodes")]
+            ch["nodes"] += [Channel(f"node{n}_x", "m", "nodes"),
+                            Channel(f"node{n}_y", "m", "nodes")]
         ch["keyphasor"] = [Channel("shaft_angle", "rad", "keyphasor"),
                            Channel("shaft_speed", "rad/s", "keyphasor")]
         return {g: tuple(v) for g, v in ch.items()}
@@ -238,8 +247,11 @@ class Simulation:
 
     # -- control -----------------------------------------------------------------------------
     def reset(self) -> None:
-        """Back to the initial state: static equilibrium at ``t = 0``, initial speed and
-        unbalance, all scenario events pending."""
+        """Go back to the initial state.
+
+        Back to the initial state: static equilibrium at ``t = 0``, initial speed and
+        unbalance, all scenario events pending.
+        """
         self._speed = [SpeedSegment(0.0, 0.0, self.model.speed, 0.0, 0.0, self.model.speed)]
         self._ctrl = self._speed[-1].array()
         self._unb = self.system.unbalance_table(self.initial_unbalance)
@@ -273,8 +285,11 @@ class Simulation:
         return float(self._speed[-1].state(self.t)[1])
 
     def set_unbalance(self, unbalance) -> None:
-        """Replace the unbalance from the current step on (nodes must be known to the
-        system: the model's and the scenario's)."""
+        """Replace the unbalance from the current step on.
+
+        Replace the unbalance from the current step on (nodes must be known to the
+        system: the model's and the scenario's).
+        """
         self._unb[:] = self.system.unbalance_table(tuple(unbalance))
         self.unbalance = tuple(unbalance)
 
@@ -320,8 +335,11 @@ class Simulation:
         return phi, om
 
     def time_of_angle(self, angles: np.ndarray) -> np.ndarray:
-        """Times (s) at which the rotor angle reaches ``angles`` (rad, increasing, within the
-        speed history so far or its continuation at the current speed)."""
+        """Invert the rotor angle history: the times of given angles.
+
+        Times (s) at which the rotor angle reaches ``angles`` (rad, increasing, within the
+        speed history so far or its continuation at the current speed).
+        """
         angles = np.asarray(angles, dtype=float)
         out = np.zeros_like(angles)
         starts = np.array([s.phi0 for s in self._speed])
@@ -450,5 +468,5 @@ class Simulation:
 
 
 def unbalance_scaled(unbalance, factor: float) -> tuple[Unbalance, ...]:
-    """The unbalance list with every magnitude multiplied by ``factor``."""
+    """Return the unbalance list with every magnitude multiplied by ``factor``."""
     return tuple(Unbalance(u.node, u.magnitude * factor, u.phase) for u in unbalance)

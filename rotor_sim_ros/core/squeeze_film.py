@@ -4,7 +4,7 @@ The bearing housing inside the damper is a 2-DOF mass ``(x_sd, y_sd)``.  The 360
 not rotate (``ω = 0``) and is laminar; with ``h̄ = h/Cd`` and dimensional time,
 
     h̄ = 1 − X̄ cos θ − Ȳ sin θ                                    (A5)
-    ∂h̄/∂t = −Ẋ/Cd cos θ − Ẏ/Cd sin θ                               (A6, sign as fixed by CONVENTIONS)
+    ∂h̄/∂t = −Ẋ/Cd cos θ − Ẏ/Cd sin θ                 (A6, sign as fixed by CONVENTIONS)
     ∂h̄/∂θ = X̄ sin θ − Ȳ cos θ                                     (A7)
 
 and eq (A4) is solved by :mod:`.film` on ``n_elements`` periodic elements (eq (A2) as
@@ -22,8 +22,16 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._jit import njit
-from .film import CAVITATION_MODELS, assemble, assemble_load, axial_factors, element_weights, \
-    factor_fixed_set, solve_factored, solve_film
+from .film import (
+    CAVITATION_MODELS,
+    assemble,
+    assemble_load,
+    axial_factors,
+    element_weights,
+    factor_fixed_set,
+    solve_factored,
+    solve_film,
+)
 
 # per-damper parameter table
 D_CD, D_DTH, D_B1, D_B2, D_AXIAL, D_CAV = range(6)
@@ -59,18 +67,21 @@ class SqueezeFilmDamper:
         return 0.5 * self.diameter
 
     def node_angles(self) -> np.ndarray:
-        """The ``n_elements`` node angles ``0, Δθ, …`` of the periodic mesh."""
+        """Return the ``n_elements`` node angles ``0, Δθ, …`` of the periodic mesh."""
         return np.arange(self.n_elements) * (2.0 * np.pi / self.n_elements)
 
-    def forces(self, housing: np.ndarray) -> "DamperForces":
+    def forces(self, housing: np.ndarray) -> DamperForces:
         """Film force on the housing for ``housing = (x, y, ẋ, ẏ)`` (m, m/s)."""
         return DamperFilmKernel((self,)).evaluate(np.asarray(housing, float).reshape(1, 4))
 
 
 @dataclass(frozen=True)
 class DamperForces:
-    """Damper film result per damper: force on the housing (N), minimum film (m), nodal
-    pressure (Pa) and node angles."""
+    """Damper film result per damper.
+
+    Damper film result per damper: force on the housing (N), minimum film (m), nodal
+    pressure (Pa) and node angles.
+    """
 
     fx: np.ndarray
     fy: np.ndarray
@@ -107,7 +118,7 @@ class DamperFilmKernel:
         self.fixed = np.zeros(int(self.node_off[-1]) if rows else 1, dtype=np.bool_)
 
     def args(self) -> tuple:
-        """The constant arguments of :func:`damper_films`, in order."""
+        """Return the constant arguments of :func:`damper_films`, in order."""
         return (self.params, self.node_off, self.trig, self.weights)
 
     def evaluate(self, housing: np.ndarray) -> DamperForces:
@@ -184,9 +195,12 @@ def damper_films(housing, params, node_off, trig, weights, out, pressure, work, 
 @njit
 def damper_film_derivatives(housing, params, node_off, trig, weights, fixed, out, pressure,
                             work):
-    """Exact derivatives of the damper force ``(F_x, F_y)`` for the cavitated set ``fixed`` of
+    """Exact derivatives of the damper force for the cavitated set.
+
+    Exact derivatives of the damper force ``(F_x, F_y)`` for the cavitated set ``fixed`` of
     the last :func:`damper_films` call: ``out[d, o, c]`` for ``c = (x, y, ẋ, ẏ)`` — as
-    :func:`.tilting_pad.pad_film_derivatives` with eqs (A5)–(A7), laminar (``h̄³/12``)."""
+    :func:`.tilting_pad.pad_film_derivatives` with eqs (A5)–(A7), laminar (``h̄³/12``).
+    """
     for k in range(params.shape[0]):
         cd = params[k, D_CD]
         dth = params[k, D_DTH]

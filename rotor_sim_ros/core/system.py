@@ -41,6 +41,7 @@ class RotorSystem:
         Nodes that can carry unbalance (the model's plus any a scenario adds).
     record_nodes : sequence of int
         Extra shaft nodes whose ``x, y`` are recorded (disks, mid-span).
+
     """
 
     def __init__(self, model: Model, basis: str | Basis = "full", max_frequency: float = 2.0e4,
@@ -141,8 +142,11 @@ class RotorSystem:
 
     def state_from_physical(self, us: np.ndarray, pads: np.ndarray, housings: np.ndarray,
                             vs: np.ndarray | None = None) -> np.ndarray:
-        """State vector from physical shaft DOFs, pad ``(δ, γ)`` rows and housing ``(x, y)``
-        rows (velocities zero unless ``vs`` gives the shaft's)."""
+        """Build a state vector from physical DOFs.
+
+        State vector from physical shaft DOFs, pad ``(δ, γ)`` rows and housing ``(x, y)``
+        rows (velocities zero unless ``vs`` gives the shaft's).
+        """
         y = np.zeros(self.n_y)
         y[:self.n_q] = self.basis.to_reduced(self.M, us)
         if vs is not None:
@@ -153,8 +157,11 @@ class RotorSystem:
         return y
 
     def unbalance_table(self, unbalance) -> np.ndarray:
-        """``(n_slots, 2)`` table of ``(U, φ)`` for the kernel from a list of
-        :class:`~.model.Unbalance` (several at one node add as vectors)."""
+        """Build the kernel's unbalance table.
+
+        ``(n_slots, 2)`` table of ``(U, φ)`` for the kernel from a list of
+        :class:`~.model.Unbalance` (several at one node add as vectors).
+        """
         tab = np.zeros((len(self.unbalance_nodes), 2))
         for u in unbalance:
             if u.node not in self.unbalance_nodes:

@@ -31,8 +31,18 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._jit import njit
-from .film import CAV_NONE, CAV_REYNOLDS, CAVITATION_MODELS, assemble, assemble_load, axial_factors, \
-    element_weights, factor_fixed_set, solve_factored, solve_film
+from .film import (
+    CAV_NONE,
+    CAV_REYNOLDS,
+    CAVITATION_MODELS,
+    assemble,
+    assemble_load,
+    axial_factors,
+    element_weights,
+    factor_fixed_set,
+    solve_factored,
+    solve_film,
+)
 from .turbulence import RE_MAX, inverse_kx_kz, inverse_kx_kz_slope
 
 PIVOT_FORCE_MODELS = ("printed", "projected")
@@ -122,10 +132,10 @@ class TiltingPadBearing:
         return self.pad_clearance * (1.0 - self.pads[0].preload)
 
     def node_angles(self, pad: Pad) -> np.ndarray:
-        """The ``n_elements + 1`` node angles of a pad, leading to trailing edge."""
+        """Return the ``n_elements + 1`` node angles of a pad, leading to trailing edge."""
         return np.linspace(pad.leading_edge, pad.trailing_edge, self.n_elements + 1)
 
-    def forces(self, journal: np.ndarray, pads: np.ndarray, speed: float) -> "BearingForces":
+    def forces(self, journal: np.ndarray, pads: np.ndarray, speed: float) -> BearingForces:
         """Film forces for one journal/pad state (a convenience over :class:`PadFilmKernel`).
 
         ``journal = (X, Y, Ẋ, Ẏ)`` relative to the housing (m, m/s); ``pads`` is
@@ -137,9 +147,12 @@ class TiltingPadBearing:
 
 
 def m_matrix(axial: float, dth: float, b1: float, turbulent: bool) -> bool:
-    """Whether the film matrix of eq (5) is an M-matrix for every film shape: its off-diagonal
+    """Tell whether the film matrix of eq (5) is an M-matrix for every film shape.
+
+    Whether the film matrix of eq (5) is an M-matrix for every film shape: its off-diagonal
     ``−a + c`` is negative when ``axial Δθ²/6 · max(1/kz)/min(1/kx) < B1`` over the admitted
-    Reynolds range (then ``A⁻¹ ≥ 0`` and a film with no positive load carries no pressure)."""
+    Reynolds range (then ``A⁻¹ ≥ 0`` and a film with no positive load carries no pressure).
+    """
     if turbulent:
         ix_min = inverse_kx_kz(RE_MAX)[0]
         ratio = (1.0 / 12.0) / ix_min
@@ -231,14 +244,17 @@ class PadFilmKernel:
         self.fixed = np.zeros(int(self.node_off[-1]) if rows else 1, dtype=np.bool_)
 
     def args(self) -> tuple:
-        """The constant arguments of :func:`pad_films`, in order."""
+        """Return the constant arguments of :func:`pad_films`, in order."""
         return (self.params, self.pad_bearing, self.node_off, self.trig, self.weights)
 
     def evaluate(self, journal: np.ndarray, pads: np.ndarray, speed: float,
                  cavitation: str | None = None) -> BearingForces:
-        """Evaluate all pads for journal states ``(n_bearings, 4)`` and pad states
+        """Evaluate all pads for journal and pad states.
+
+        Evaluate all pads for journal states ``(n_bearings, 4)`` and pad states
         ``(n_pads, 4)``; returns a :class:`BearingForces` over all pads.  ``cavitation``
-        overrides the bearings' cavitation model for this evaluation."""
+        overrides the bearings' cavitation model for this evaluation.
+        """
         res = np.zeros((self.n_pads, N_PAD_RESULTS))
         pres = np.zeros(self.node_off[-1])
         args = self.args()
@@ -262,8 +278,11 @@ class PadFilmKernel:
 
 @njit
 def pad_film_geometry(k, journal, pads, params, pad_bearing, node_off, trig, work):
-    """Film of pad ``k``: ``h̄``, ``∂h̄/∂θ``, ``∂h̄/∂t`` (eqs (7)–(9)) at its nodes, in
-    ``work[8:11, :nn]``; returns the smallest ``h̄``."""
+    """Film thickness and its derivatives on pad ``k``.
+
+    Film of pad ``k``: ``h̄``, ``∂h̄/∂θ``, ``∂h̄/∂t`` (eqs (7)–(9)) at its nodes, in
+    ``work[8:11, :nn]``; returns the smallest ``h̄``.
+    """
     b = pad_bearing[k]
     m = params[k, P_PRELOAD]
     cp = params[k, P_CP]
@@ -296,8 +315,11 @@ def pad_film_geometry(k, journal, pads, params, pad_bearing, node_off, trig, wor
 
 @njit
 def pad_film_turbulence(k, omega, params, node_off, work):
-    """``1/kx``, ``1/kz`` (eqs (1a)–(1.3), laminar if turbulence is off) at the nodes of pad
-    ``k`` from ``h̄`` in ``work[8]``, into ``work[11:13, :nn]``."""
+    """Turbulence factors on pad ``k``.
+
+    ``1/kx``, ``1/kz`` (eqs (1a)–(1.3), laminar if turbulence is off) at the nodes of pad
+    ``k`` from ``h̄`` in ``work[8]``, into ``work[11:13, :nn]``.
+    """
     nn = node_off[k + 1] - node_off[k]
     h = work[8, :nn]
     ikx = work[11, :nn]
@@ -314,8 +336,11 @@ def pad_film_turbulence(k, omega, params, node_off, work):
 
 @njit
 def pad_film_state(k, journal, pads, omega, params, pad_bearing, node_off, trig, work):
-    """:func:`pad_film_geometry` and, for an open film, :func:`pad_film_turbulence`; returns
-    the smallest ``h̄``."""
+    """Film state of pad ``k``: geometry and turbulence.
+
+    :func:`pad_film_geometry` and, for an open film, :func:`pad_film_turbulence`; returns
+    the smallest ``h̄``.
+    """
     hmin = pad_film_geometry(k, journal, pads, params, pad_bearing, node_off, trig, work)
     if hmin > 0.0:
         pad_film_turbulence(k, omega, params, node_off, work)
@@ -394,8 +419,11 @@ def pad_films(journal, pads, omega, params, pad_bearing, node_off, trig, weights
 
 @njit
 def _unit_sensitivity(c, trig, o0, nn, cp, r, s_h, s_dh):
-    """Nodal change of ``h̄`` and ``∂h̄/∂θ`` (eqs (7), (9)) per unit input ``c`` of
-    ``(X, Y, δ, γ)``, or of ``∂h̄/∂t`` (eq (8)) per unit rate ``c − 4`` of ``(Ẋ, Ẏ, δ̇, γ̇)``."""
+    """Nodal film sensitivities of a unit input ``c``.
+
+    The change of ``h̄`` and ``∂h̄/∂θ`` (eqs (7), (9)) per unit input ``c`` of ``(X, Y, δ, γ)``,
+    or of ``∂h̄/∂t`` (eq (8)) per unit rate ``c − 4`` of ``(Ẋ, Ẏ, δ̇, γ̇)``.
+    """
     k = c % 4
     for i in range(nn):
         j = o0 + i
@@ -416,8 +444,10 @@ def _unit_sensitivity(c, trig, o0, nn, cp, r, s_h, s_dh):
 @njit
 def pad_film_derivatives(journal, pads, omega, params, pad_bearing, node_off, trig, weights,
                          fixed, out, pressure, work):
-    """Exact derivatives of the pad outputs ``(F_x, F_y, F_p, M_p, F_t)`` for the cavitated set
-    ``fixed`` of the last :func:`pad_films` call: ``out[k, o, c]`` for the inputs
+    """Exact derivatives of the pad outputs for the cavitated set.
+
+    Derivatives of ``(F_x, F_y, F_p, M_p, F_t)`` for the cavitated set ``fixed`` of the last
+    :func:`pad_films` call: ``out[k, o, c]`` for the inputs
     ``c = (X, Y, δ, γ, Ẋ, Ẏ, δ̇, γ̇)``.
 
     With the set fixed, eq (5) on the free nodes is ``A(h) p = b(h', ḣ)``, so

@@ -20,7 +20,7 @@ from .tilting_pad import Pad, TiltingPadBearing
 
 
 def tiny_model() -> Model:
-    """A 4-element rotor on one tilting-pad bearing in a damper and one linear bearing."""
+    """Build a tiny rotor exercising every kernel specialisation."""
     z = (0.0, 0.1, 0.2, 0.3, 0.4)
     els = tuple(ShaftElement(0.1, 0.05, 0.0, 2.1e11, 8.1e10, 7800.0) for _ in range(4))
     pads = tuple(Pad(np.pi / 4 + k * np.pi / 2, np.deg2rad(70), 0.5, 0.0, 0.3, 1e-4, 2e8, 100.0,

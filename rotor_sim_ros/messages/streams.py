@@ -58,8 +58,11 @@ class Stream:
 
 
 def probe_pairs(model) -> list[list[str]]:
-    """X/Y probe pairs: probes at the same node and mount whose angles differ by +90° (the Y
-    probe 90° from the X probe in the direction of rotation), X first."""
+    """Find the X/Y probe pairs of a model.
+
+    X/Y probe pairs: probes at the same node and mount whose angles differ by +90° (the Y
+    probe 90° from the X probe in the direction of rotation), X first.
+    """
     pairs = []
     for a in model.probes:
         for b in model.probes:

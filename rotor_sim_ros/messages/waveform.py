@@ -57,11 +57,11 @@ class ChannelInfo:
         return zlib.crc32(self.to_json().encode())
 
     def to_msg(self) -> String:
-        """The ``std_msgs/String`` for the latched info topic."""
+        """Return the ``std_msgs/String`` for the latched info topic."""
         return String(data=self.to_json())
 
     @classmethod
-    def from_json(cls, text: str) -> "ChannelInfo":
+    def from_json(cls, text: str) -> ChannelInfo:
         """Parse a description; raises :class:`LayoutError` if fields are missing."""
         try:
             d = json.loads(text)
@@ -76,7 +76,7 @@ class ChannelInfo:
         return cls(kind, ch, un, dt, tuple(sorted(d.items())))
 
     @classmethod
-    def from_msg(cls, msg: String) -> "ChannelInfo":
+    def from_msg(cls, msg: String) -> ChannelInfo:
         """Parse the ``std_msgs/String`` of an info topic."""
         return cls.from_json(msg.data)
 
@@ -103,8 +103,11 @@ class WaveformChunk:
 
 
 def fill_float64(values: np.ndarray) -> array.array:
-    """Fast path for ``msg.data``: an ``array.array('d')`` built from the buffer (assigning a
-    numpy array directly copies element by element)."""
+    """Pack a waveform chunk.
+
+    Fast path for ``msg.data``: an ``array.array('d')`` built from the buffer (assigning a
+    numpy array directly copies element by element).
+    """
     a = array.array("d")
     a.frombytes(memoryview(np.ascontiguousarray(values, dtype=np.float64)).cast("B"))
     return a
@@ -128,8 +131,11 @@ def pack_waveform(sequence: int, first_index: int, dt: float, data: np.ndarray,
 
 
 def unpack_waveform(msg: Float64MultiArray, info: ChannelInfo | None = None) -> WaveformChunk:
-    """Unpack and check a waveform chunk; raises :class:`LayoutError` on any mismatch
-    (layout, sizes, header, channel count against ``info``) or on non-finite samples."""
+    """Unpack and check a waveform chunk.
+
+    Unpack and check a waveform chunk; raises :class:`LayoutError` on any mismatch
+    (layout, sizes, header, channel count against ``info``) or on non-finite samples.
+    """
     dims = msg.layout.dim
     if len(dims) != 2 or dims[0].label != "channel" or dims[1].label != "sample":
         raise LayoutError("expected dims ('channel', 'sample')")
