@@ -28,13 +28,14 @@ from rcl_interfaces.msg import (
     ParameterDescriptor,
     SetParametersResult,
 )
+from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
 from rclpy.clock import Clock, ClockType
 from rclpy.exceptions import (
     InvalidParameterTypeException,
     InvalidParameterValueException,
     ParameterException,
 )
-from rclpy.executors import ExternalShutdownException
+from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
@@ -68,7 +69,7 @@ from ..paths import resolve_model, resolve_scenario
 DEFAULT_MODEL = "compressor8_tpb_sfd"
 MAX_SPEED = 1.0e4  # rad/s
 MAX_SPEED_RATE = 1.0e5  # rad/s²
-RTF_WINDOW = 20  # chunks over which the achieved real-time factor is measured
+RTF_WINDOW = 40  # chunks over which the achieved real-time factor is measured
 MAX_LAG = 0.5  # s of wall time the pacing may catch up after slow chunks (in bursts)
 RTF_WARN, RTF_OK = 0.95, 0.98  # WARN below 95 % of the target factor, OK again from 98 %
 COMMAND_TIMEOUT = 60.0  # s a service waits for the worker (at most one chunk in progress)
@@ -140,6 +141,11 @@ CONTROL_DESCRIPTIONS = {
 def _fmt(value: float | None, spec: str) -> str:
     """Format a measurement for a diagnostic value (``n/a`` when unknown)."""
     return "n/a" if value is None or math.isnan(value) else format(value, spec)
+
+
+def _plain(value: object) -> object:
+    """Return a parameter value for a log line (arrays as lists)."""
+    return value if isinstance(value, str | int | float | bool) else list(value)
 
 
 class ConfigurationError(Exception):
@@ -334,9 +340,12 @@ class SimulatorNode(Node):
             self.create_publisher(String, topic, LATCHED).publish(msg)
         self._clock_pub = self.create_publisher(ClockMsg, "/clock", CLOCK_QOS)
         self._diag_pub = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
+        # services wait for the worker (at most the chunk in progress): in their own group, a
+        # multi-threaded executor keeps diagnostics and parameters served meanwhile
+        services = MutuallyExclusiveCallbackGroup()
         for name, handler in (("pause", self._on_pause), ("resume", self._on_resume),
                               ("reset", self._on_reset), ("trigger_event", self._on_trigger)):
-            self.create_service(Trigger, f"~/{name}", handler)
+            self.create_service(Trigger, f"~/{name}", handler, callback_group=services)
         self.add_on_set_parameters_callback(self._check_parameters)
         self.add_post_set_parameters_callback(self._apply_parameters)
         self.create_timer(1.0, self._publish_diagnostics,
@@ -515,7 +524,7 @@ class SimulatorNode(Node):
             self._controls = controls
             with self._cond:
                 self._param_changes -= 1
-            changed = ", ".join(f"{p.name} = {p.value}" for p in params)
+            changed = ", ".join(f"{p.name} = {_plain(p.value)}" for p in params)
             self.get_logger().info(f"applied at t = {self.sim.t:.6f} s: {changed}")
             self._state_changed()
 
@@ -768,7 +777,7 @@ class SimulatorNode(Node):
             level, message = OK, (f"running at t = {self._last_sample_time:.3f} s, real-time "
                                   f"factor {_fmt(achieved, '.2f')}")
         if level == WARN and self._status.level != WARN:
-            self.get_logger().warning(message)
+            self.get_logger().warning(message, throttle_duration_sec=10.0)
         self._status = simulator_status(sim.model.name, level, message, values,
                                         self.get_fully_qualified_name())
 
@@ -796,7 +805,7 @@ def main(args: list[str] | None = None) -> None:
     status = 0
     try:
         node = SimulatorNode()
-        rclpy.spin(node)
+        rclpy.spin(node, executor=MultiThreadedExecutor(num_threads=2))
     except ConfigurationError as exc:
         rclpy.logging.get_logger("simulator").error(f"cannot start: {exc}")
         status = 1
