@@ -28,6 +28,9 @@ from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from std_srvs.srv import Trigger
 
 TIMEOUT = 20.0
+FIRST_CHUNK_TIMEOUT = 120.0
+"""Wait for a node's first data: it includes loading the numba kernels, or compiling them
+(15–60 s) when their cache is stale (fresh checkout without warm-up, edited core files)."""
 LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                      durability=DurabilityPolicy.TRANSIENT_LOCAL)
 RELIABLE = QoSProfile(depth=200, reliability=ReliabilityPolicy.RELIABLE)

@@ -17,7 +17,17 @@ import pytest
 
 rclpy = pytest.importorskip("rclpy")
 
-from rosutil import BIN, LATCHED, REPO, TIMEOUT, Domain, Listener, NodeProcess, wait_until  # noqa: E402
+from rosutil import (  # noqa: E402
+    BIN,
+    FIRST_CHUNK_TIMEOUT,
+    LATCHED,
+    REPO,
+    TIMEOUT,
+    Domain,
+    Listener,
+    NodeProcess,
+    wait_until,
+)
 from std_msgs.msg import Float64MultiArray, String  # noqa: E402
 
 from rotor_sim_ros.messages.waveform import ChannelInfo, unpack_waveform  # noqa: E402
@@ -95,7 +105,8 @@ def test_installed_simulator_starts_and_publishes_probes(workspace):
                 listener.subscribe("probes", Float64MultiArray)
                 listener.subscribe("probes/info", String, LATCHED)
                 wait_until("probes from the installed simulator", lambda: listener.count(
-                    "probes") >= 3 and listener.count("probes/info"), process=process)
+                    "probes") >= 3 and listener.count("probes/info"),
+                    timeout=FIRST_CHUNK_TIMEOUT, process=process)
                 info = ChannelInfo.from_msg(listener.get("probes/info")[-1])
                 chunk = unpack_waveform(listener.get("probes")[-1], info)
                 assert chunk.data.shape[0] == 4 and dict(info.extra)["model"] == "jeffcott"

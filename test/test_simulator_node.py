@@ -19,6 +19,7 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus  # noqa: E402
 from rosgraph_msgs.msg import Clock  # noqa: E402
 from rosutil import (  # noqa: E402
     DATA,
+    FIRST_CHUNK_TIMEOUT,
     LATCHED,
     RELIABLE,
     TIMEOUT,
@@ -189,11 +190,11 @@ def simulator_statuses(listener: Listener, since: int = 0) -> list[dict[str, str
 
 
 def wait_status(listener: Listener, what: str, predicate, process: NodeProcess,
-                since: int = 0) -> dict[str, str]:
+                since: int = 0, timeout: float = TIMEOUT) -> dict[str, str]:
     def found():
         return next((s for s in reversed(simulator_statuses(listener, since)) if predicate(s)),
                     None)
-    return wait_until(what, found, process=process)
+    return wait_until(what, found, timeout=timeout, process=process)
 
 
 def offline(scenario: str, n_chunks: int, trigger: bool = False) -> Chunk:
@@ -242,7 +243,7 @@ def jeffcott():
             listener = _listen(domain, JEFFCOTT_TOPICS)
             wait_until("probe chunks and every description", lambda: listener.count("probes") > 2
                        and all(listener.count(f"{t}/info") for t in JEFFCOTT_TOPICS),
-                       process=process)
+                       timeout=FIRST_CHUNK_TIMEOUT, process=process)
             yield Running(domain, process, listener)
         finally:
             if listener is not None:
@@ -387,7 +388,7 @@ def test_contact_gives_an_error_diagnostic_and_reset_restarts():
         listener = _listen(domain, ("probes", "keyphasor"))
         try:
             first = wait_status(listener, "an ERROR status", lambda s: s["level"] == ERROR,
-                                process)
+                                process, timeout=FIRST_CHUNK_TIMEOUT)
             assert first["state"] == "failed" and first["failure"] == "contact"
             t_fail = float(first["failure_time"])
             assert 0.3 < t_fail < 1.0 and "pad" in first["failure_location"]
@@ -437,7 +438,7 @@ def test_bad_model_file_or_parameter_exits_nonzero_naming_the_field():
         processes = [simulator(domain, *args) for args, _ in cases]
         try:
             for process, (_, text) in zip(processes, cases, strict=True):
-                assert process.wait(timeout=2 * TIMEOUT) != 0
+                assert process.wait(timeout=FIRST_CHUNK_TIMEOUT) != 0
                 output = process.output()
                 assert "cannot start" in output and text in output, output
                 assert "Traceback" not in output, output
@@ -454,7 +455,8 @@ def test_bringup_shows_status_lines_and_stops_cleanly_on_sigint():
         with NodeProcess(argv, domain.env) as bringup:
             wait_until("a status line with probe amplitudes and the sim time", lambda: any(
                 line.startswith("t ") and "overall µm pk-pk" in line
-                for line in bringup.output().splitlines()), timeout=2 * TIMEOUT, process=bringup)
+                for line in bringup.output().splitlines()), timeout=FIRST_CHUNK_TIMEOUT,
+                process=bringup)
             assert len(processes_in_domain(domain)) >= 3  # bringup, simulator, fft
             bringup.proc.send_signal(signal.SIGINT)
             assert bringup.wait(timeout=2 * TIMEOUT) == 0, bringup.output()
