@@ -515,15 +515,17 @@ class SimulatorNode(Node):
         rate = self.get_parameter("speed_rate").value
 
         def apply() -> None:
-            if "real_time_factor" in names:
-                self.pacer.set_target(rtf, time.monotonic())
-            if names & {"unbalance_magnitudes", "unbalance_phases_deg"}:
-                self.sim.set_unbalance(controls.unbalance(self.nodes))
-            if names & {"speed", "speed_rate"}:
-                self.sim.set_speed(controls.speed, rate)
-            self._controls = controls
-            with self._cond:
-                self._param_changes -= 1
+            try:
+                if "real_time_factor" in names:
+                    self.pacer.set_target(rtf, time.monotonic())
+                if names & {"unbalance_magnitudes", "unbalance_phases_deg"}:
+                    self.sim.set_unbalance(controls.unbalance(self.nodes))
+                if names & {"speed", "speed_rate"}:
+                    self.sim.set_speed(controls.speed, rate)
+                self._controls = controls
+            finally:
+                with self._cond:
+                    self._param_changes -= 1
             changed = ", ".join(f"{p.name} = {_plain(p.value)}" for p in params)
             self.get_logger().info(f"applied at t = {self.sim.t:.6f} s: {changed}")
             self._state_changed()
