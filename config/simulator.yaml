@@ -3,9 +3,10 @@
 # `ros2 run rotor_sim_ros simulator --ros-args --params-file config/simulator.yaml` works too.
 simulator:
   ros__parameters:
-    # Model: a name in config/models or a file path. While it stays at this default, a scenario
-    # that names a model runs on its own model (api_baseline: compressor8_tpb).
-    model: compressor8_tpb_sfd
+    # Model: a name in config/models or a file path; '' = the scenario's model if it names one,
+    # else compressor8_tpb_sfd (the paper's compressor on tilting-pad bearings in dampers).
+    model: ''
+
     scenario: api_baseline       # name in config/scenarios or a file path; '' = no scenario
     method: rosw                 # rosw (fast: Craig-Bampton + Rosenbrock-W) | rk4 (paper, slow)
     dt: 0.0                      # integrator step, s; 0 = the method's default (rosw 1/6400 s)

@@ -1,8 +1,8 @@
 """Launch the simulator and the FFT node with the package's ``config/simulator.yaml``.
 
 ``ros2 launch rotor_sim_ros rotor_sim.launch.py [model:=M] [scenario:=S] [method:=rosw|rk4]``.
-The arguments override the parameter file; their defaults are the file's values (a ``model``
-left at ``compressor8_tpb_sfd`` lets the scenario choose its own model, see docs/topics.md).
+The arguments override the parameter file; their defaults are the file's values (``model``
+'' runs the scenario's model, else compressor8_tpb_sfd; see docs/topics.md).
 """
 
 # ruff takes the bare ``launch`` for this repository's launch/ folder (first party): I001 off
@@ -15,7 +15,8 @@ from launch_ros.substitutions import FindPackageShare
 
 PACKAGE = "rotor_sim_ros"
 ARGUMENTS = {
-    "model": ("compressor8_tpb_sfd", "model name in config/models or path to a model file"),
+    "model": ("", "model name in config/models or path; '' = the scenario's, else "
+                  "compressor8_tpb_sfd"),
     "scenario": ("api_baseline", "scenario name in config/scenarios or path; '' for none"),
     "method": ("rosw", "integration method: rosw (fast) or rk4 (the paper's)"),
 }

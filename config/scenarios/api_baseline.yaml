@@ -1,11 +1,12 @@
-# api_baseline: the compressor at the API 617 unbalance, no events.
+# api_baseline: the model's own (API 617) unbalance, no events; runs on any model.
 format: rotor_sim_ros/scenario/1
 name: api_baseline
 description: >-
-  compressor8_tpb (tilting-pad bearings, no dampers) at 837.76 rad/s with the model's
-  Table 4 unbalance, 2.05e-3 kg·m at each of disks #4 and #5 (nodes 13 and 17), in phase,
-  starting from the static equilibrium under gravity. The paper's Table 4 lists a final
-  time of 0.1 s for this run; we run 1.0 s so that the start-up transient decays.
-model: compressor8_tpb
+  The model at its own speed and unbalance (for the compressors: 837.76 rad/s and the
+  Table 4 unbalance, 2.05e-3 kg·m at each of disks #4 and #5, nodes 13 and 17, in phase),
+  starting from the static equilibrium under gravity, no events. It names no model, so it
+  runs on whichever model is chosen (the simulator's default: compressor8_tpb_sfd). The
+  paper's Table 4 lists a final time of 0.1 s; we run 1.0 s so that the start-up transient
+  decays.
 duration: 1.0
 events: []

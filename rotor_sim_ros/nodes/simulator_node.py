@@ -66,7 +66,7 @@ from ..messages.diagnostics import (
 from ..messages.streams import OutputStreams
 from ..paths import resolve_model, resolve_scenario
 
-DEFAULT_MODEL = "compressor8_tpb_sfd"
+DEFAULT_MODEL = "compressor8_tpb_sfd"  # when neither the parameter nor the scenario names one
 MAX_SPEED = 1.0e4  # rad/s
 MAX_SPEED_RATE = 1.0e5  # rad/s²
 RTF_WINDOW = 40  # chunks over which the achieved real-time factor is measured
@@ -92,9 +92,9 @@ def _int_range(lo: int, hi: int) -> list[IntegerRange]:
 
 
 PARAMETERS = {
-    "model": (DEFAULT_MODEL, ParameterDescriptor(
-        description="model name in <config>/models or path to a model file; while left at its "
-                    f"default ({DEFAULT_MODEL}) the scenario's model is used if it names one",
+    "model": ("", ParameterDescriptor(
+        description="model name in <config>/models or path to a model file; '' = the "
+                    f"scenario's model if it names one, else {DEFAULT_MODEL}",
         read_only=True)),
     "scenario": ("api_baseline", ParameterDescriptor(
         description="scenario name in <config>/scenarios or path; '' = none (no events)",
@@ -391,8 +391,10 @@ class SimulatorNode(Node):
                 raise ConfigurationError(f"parameter scenario: {exc}") from None
             except ModelFileError as exc:
                 raise ConfigurationError(str(exc)) from None
-        if loaded is not None and loaded.model is not None and model == DEFAULT_MODEL:
-            return loaded, loaded.model, f"scenario {loaded.name}"
+        if not model:
+            if loaded is not None and loaded.model is not None:
+                return loaded, loaded.model, f"scenario {loaded.name}"
+            model = DEFAULT_MODEL
         try:
             return loaded, str(resolve_model(model)), "parameter model"
         except FileNotFoundError as exc:
