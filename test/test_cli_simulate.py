@@ -388,21 +388,33 @@ def test_help_and_method_names(capsys):
 def test_record_of_the_live_node_equals_the_offline_bag(tmp_path):
     """The running simulator node, recorded with ``rotor-sim record``, gives the same topics,
     descriptions, chunks (every sample), clock values and status keys as ``simulate``."""
-    from rosutil import Domain, NodeProcess, simulator, wait_until
+    from rosgraph_msgs.msg import Clock
+    from rosutil import Domain, Listener, NodeProcess, simulator, wait_until
 
     offline = tmp_path / "offline.mcap"
-    assert cli.main(["simulate", "jeffcott", "--duration", "1.5", "--out", str(offline),
+    assert cli.main(["simulate", "jeffcott", "--duration", "3.0", "--out", str(offline),
                      "--no-progress"]) == 0
     live = tmp_path / "live.mcap"
     with Domain() as domain:
         with NodeProcess([str(ROTOR_SIM), "record", "--out", str(live)], domain.env) as rec:
             wait_until("the recorder", lambda: "recording" in rec.output(), process=rec)
             time.sleep(2.0)  # its subscriptions are announced before the node starts
-            with simulator(domain, "-p", "model:=jeffcott", "-p", "scenario:=''",
-                           "-p", "real_time_factor:=1.0") as node:
-                wait_until("the first chunk", lambda: "first chunk published" in
-                           node.output(), timeout=60, process=node)
-                time.sleep(2.0)  # past the 1.5 s of the offline bag
+            listener = Listener(domain)
+            try:
+                listener.subscribe("/clock", Clock)
+
+                def past_offline_end():
+                    clocks = listener.get("/clock")
+                    return clocks and clocks[-1].clock.sec * NS + clocks[-1].clock.nanosec > \
+                        3.5 * NS
+
+                with simulator(domain, "-p", "model:=jeffcott", "-p", "scenario:=''",
+                               "-p", "real_time_factor:=1.0") as node:
+                    wait_until("sim time past the offline bag's 3 s", past_offline_end,
+                               timeout=90, process=node)
+                    time.sleep(1.0)  # the recorder is not behind the listener by more
+            finally:
+                listener.close()
             assert rec.stop() == 0, rec.output()
     got, want = read_streams(live), read_streams(offline)
     assert set(got.streams) == set(want.streams)
@@ -410,10 +422,11 @@ def test_record_of_the_live_node_equals_the_offline_bag(tmp_path):
     for topic, stream in want.streams.items():
         live_stream = got.streams[topic]
         assert live_stream.info == stream.info and live_stream.gaps == 0
-        # the chunks published before DDS matched the recorder are not in the live bag
+        # the chunks published before DDS matched the recorder (discovery can take ~3 s) are
+        # not in the live bag
         common, at_live, at_offline = np.intersect1d(live_stream.index, stream.index,
                                                      assume_unique=True, return_indices=True)
-        assert common.size > 10_000 and common[-1] == stream.index[-1]
+        assert common.size > 5_000 and common[-1] == stream.index[-1]
         np.testing.assert_array_equal(live_stream.data[:, at_live], stream.data[:, at_offline])
 
     def clocks_and_keys(path):
