@@ -5,8 +5,7 @@ The arguments override the parameter file; their defaults are the file's values 
 '' runs the scenario's model, else compressor8_tpb_sfd; see docs/topics.md).
 """
 
-# ruff takes the bare ``launch`` for this repository's launch/ folder (first party): I001 off
-from launch import LaunchDescription  # noqa: I001
+from launch import LaunchDescription
 from launch.actions import DeclareLaunchArgument
 from launch.substitutions import LaunchConfiguration, PathJoinSubstitution
 from launch_ros.actions import Node
