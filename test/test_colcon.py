@@ -68,11 +68,17 @@ def installed_env(install: Path, domain: Domain) -> dict[str, str]:
 
 
 def test_colcon_identifies_an_ament_python_package(workspace):
-    """What ``colcon list`` prints (the ``list`` verb itself is not among the PyPI plugins)."""
+    """``colcon list`` reports a ROS ament_python package (an invalid package.xml would make
+    colcon fall back to plain Python silently)."""
     from colcon_core.package_identification import get_package_identification_extensions, identify
 
     desc = identify(get_package_identification_extensions(), str(workspace / "src" / PACKAGE))
     assert desc is not None and (desc.name, desc.type) == (PACKAGE, "ros.ament_python")
+    listed = subprocess.run([str(COLCON), "list", "--base-paths", str(workspace / "src")],
+                            cwd=workspace, capture_output=True, text=True, timeout=120)
+    assert listed.returncode == 0, listed.stderr
+    assert listed.stdout.split() == [PACKAGE, str(workspace / "src" / PACKAGE),
+                                     "(ros.ament_python)"]
 
 
 def test_colcon_build_installs_executables_and_share_files(workspace):
