@@ -4,7 +4,7 @@
 simulator:
   ros__parameters:
     # Model: a name in config/models or a file path; '' = the scenario's model if it names one,
-    # else compressor8_tpb_sfd (the paper's compressor on tilting-pad bearings in dampers).
+    # else compressor8_tpb (the paper's compressor on its tilting-pad bearings).
     model: ''
 
     scenario: api_baseline       # name in config/scenarios or a file path; '' = no scenario

@@ -2,7 +2,7 @@
 
 ``ros2 launch rotor_sim_ros rotor_sim.launch.py [model:=M] [scenario:=S] [method:=rosw|rk4]``.
 The arguments override the parameter file; their defaults are the file's values (``model``
-'' runs the scenario's model, else compressor8_tpb_sfd; see docs/topics.md).
+'' runs the scenario's model, else compressor8_tpb; see docs/topics.md).
 """
 
 from launch import LaunchDescription
@@ -15,7 +15,7 @@ from launch_ros.substitutions import FindPackageShare
 PACKAGE = "rotor_sim_ros"
 ARGUMENTS = {
     "model": ("", "model name in config/models or path; '' = the scenario's, else "
-                  "compressor8_tpb_sfd"),
+                  "compressor8_tpb"),
     "scenario": ("api_baseline", "scenario name in config/scenarios or path; '' for none"),
     "method": ("rosw", "integration method: rosw (fast) or rk4 (the paper's)"),
 }

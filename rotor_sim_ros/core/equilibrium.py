@@ -9,8 +9,9 @@ damper with a centering spring, the housing balance ``k_c x_sd = Σ pivot forces
 A damper without a centering spring has no static load capacity (the squeeze film carries load
 only while the housing moves, eq (A4) with ``∂h/∂t = 0`` gives ``p = 0``): its housing is held
 at the damper centre for the equilibrium and released at ``t = 0``.  The film model is only
-piecewise smooth (cavitation as complementarity); if Newton's method fails from the centred
-start, it restarts from the equilibrium computed with Gümbel cavitation.
+piecewise smooth (cavitation as complementarity; pads load and unload): if Newton's method on
+all unknowns fails from the centred start, each pad's balance is solved robustly (bisection on
+its tilt) inside a Newton iteration on the support DOFs, and the result is polished.
 """
 
 from __future__ import annotations
@@ -41,6 +42,49 @@ class Equilibrium:
 
 class EquilibriumError(RuntimeError):
     """The static equilibrium could not be found."""
+
+
+def _pads_in_equilibrium(pk, S, journal: np.ndarray, om: float,
+                         iterations: int = 60) -> tuple[np.ndarray, np.ndarray]:
+    """Tilt and pivot displacement of every pad in equilibrium for given journal positions.
+
+    The pads are independent once the journals are fixed.  ``γ`` follows from the fixed point
+    ``γ = F_p / k_piv`` (the pivot is much stiffer than the film); ``δ`` from
+    ``G(δ) = M_p − k_rot δ = 0``, decreasing in ``δ``, by bracketing and bisection, all pads
+    at once (an unloaded pad stays at ``δ = 0``; a closed film counts as too far).
+    """
+    n = S.pad_dyn.shape[0]
+    kpiv = S.pad_dyn[:, PD_KPIV]
+    krot = S.pad_dyn[:, PD_KROT]
+    step = 0.05 * S.pad_params[:, 1] / S.pad_params[:, 2]
+    gm = np.zeros(n)
+
+    def tilt_moment(dl):
+        nonlocal gm
+        res = pk.evaluate(journal, np.column_stack([dl, gm, 0 * dl, 0 * gm]), om)
+        closed = res.h_min <= 0.0
+        gm = np.where(closed, gm, res.fp / kpiv)
+        return res.mp - krot * dl, closed
+
+    for _ in range(8):
+        g0, _ = tilt_moment(np.zeros(n))
+    sign = np.sign(g0)
+    lo = np.zeros(n)
+    hi = sign * step
+    for _ in range(30):
+        g, closed = tilt_moment(hi)
+        found = closed | (np.sign(g) != sign) | (sign == 0)
+        if np.all(found):
+            break
+        lo = np.where(found, lo, hi)
+        hi = np.where(found, hi, 2.0 * hi)
+    for _ in range(iterations):
+        mid = 0.5 * (lo + hi)
+        g, closed = tilt_moment(mid)
+        beyond = closed | (np.sign(g) != sign)
+        lo = np.where(beyond, lo, mid)
+        hi = np.where(beyond, mid, hi)
+    return np.where(sign == 0, 0.0, 0.5 * (lo + hi)), gm
 
 
 def static_equilibrium(system: RotorSystem, speed: float | None = None,
@@ -119,18 +163,38 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
         r_s = (Kc @ us - Fc - f) / weight
         return np.concatenate([r_s, r_pad, r_h])
 
+    def journals(us, hs):
+        journal = np.zeros((len(S.brg_support), 4))
+        for b, s in enumerate(S.brg_support):
+            d = S.brg_damper[b]
+            journal[b, :2] = us[2 * s:2 * s + 2] - (hs[d] if d >= 0 else 0.0)
+        return journal
+
+    def nested(zs):
+        """Residual of the support DOFs with every pad in its own equilibrium."""
+        z = np.concatenate([zs[:2 * n_s], np.zeros(2 * n_p), zs[2 * n_s:]])
+        us, _, _, hs = unpack(z)
+        if n_p:
+            dl, gm = _pads_in_equilibrium(pk, S, journals(us, hs), om)
+            z[2 * n_s:2 * n_s + n_p] = dl * radius / cp
+            z[2 * n_s + n_p:2 * n_s + 2 * n_p] = gm / cp
+        r = residual(z)
+        return np.concatenate([r[:2 * n_s], r[2 * n_s + 2 * n_p:]]), z
+
     z0 = np.zeros(2 * n_s + 2 * n_p + 2 * len(spring))
     sol = scipy.optimize.root(residual, z0, method="hybr", tol=tol)
     r = residual(sol.x)
     if not sol.success and np.max(np.abs(r)) > 1e-8:
-        # the complementarity (Reynolds) film is only piecewise smooth: start again from the
-        # equilibrium with Gümbel cavitation, which is smoother and lies close to it
-        start = scipy.optimize.root(lambda z: residual(z, "gumbel"), z0, method="hybr", tol=tol)
-        for method in ("hybr", "lm"):
-            sol = scipy.optimize.root(residual, start.x, method=method, tol=tol)
-            r = residual(sol.x)
-            if np.max(np.abs(r)) <= 1e-8:
-                break
+        # the complementarity film is only piecewise smooth (a pad loads or unloads where its
+        # film starts or stops converging) and Newton on all unknowns can stall at such a kink:
+        # solve each pad's balance robustly inside a Newton on the supports, then polish
+        zs0 = np.concatenate([z0[:2 * n_s], z0[2 * n_s + 2 * n_p:]])
+        outer = scipy.optimize.root(lambda zs: nested(zs)[0], zs0, method="hybr", tol=tol)
+        start = nested(outer.x)[1]
+        sol = scipy.optimize.root(residual, start, method="hybr", tol=tol)
+        r = residual(sol.x)
+        if np.max(np.abs(r)) > np.max(np.abs(residual(start))):
+            sol.x, r = start, residual(start)
     if np.max(np.abs(r)) > 1e-6:
         raise EquilibriumError(f"static equilibrium did not converge: {sol.message} "
                                f"(max residual {np.max(np.abs(r)) * weight:.3g} N)")

@@ -66,7 +66,7 @@ from ..messages.diagnostics import (
 from ..messages.streams import OutputStreams
 from ..paths import resolve_model, resolve_scenario
 
-DEFAULT_MODEL = "compressor8_tpb_sfd"  # when neither the parameter nor the scenario names one
+DEFAULT_MODEL = "compressor8_tpb"  # when neither the parameter nor the scenario names one
 MAX_SPEED = 1.0e4  # rad/s
 MAX_SPEED_RATE = 1.0e5  # rad/s²
 RTF_WINDOW = 40  # chunks over which the achieved real-time factor is measured

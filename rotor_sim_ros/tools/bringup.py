@@ -44,7 +44,7 @@ def parse_args(argv: Sequence[str] | None = None) -> argparse.Namespace:
         prog="python -m rotor_sim_ros.tools.bringup",
         description="Run the simulator and the FFT node with a live status line (Ctrl-C stops).")
     parser.add_argument("--model", help="model name or file (default: the scenario's, else "
-                                        "compressor8_tpb_sfd)")
+                                        "compressor8_tpb)")
     parser.add_argument("--scenario", help="scenario name or file ('' for none; default "
                                            "api_baseline)")
     parser.add_argument("--method", choices=("rosw", "rk4"), help="integration method")
