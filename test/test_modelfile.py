@@ -81,9 +81,12 @@ def test_shipped_scenario_loads(name):
     assert s.name == name
     assert s.description
     assert s.duration > 0
-    assert Path(s.model).is_file() and Path(s.model).is_absolute()
     times = [e.time for e in s.events]
     assert times == sorted(times)
+    if s.model is None:  # a scenario for any model (api_baseline)
+        assert not s.events
+        return
+    assert Path(s.model).is_file() and Path(s.model).is_absolute()
     model = load_model(s.model)
     for e in s.events:
         for u in e.set_unbalance or ():
