@@ -55,6 +55,8 @@ def test_fft_1x_equals_the_waveform_orbit_and_alarm_gives_warn():
 
             wait_until("a vectors message after the transient", late_vectors,
                        timeout=FIRST_CHUNK_TIMEOUT, process=sim)
+            wait_until("the latched descriptions", lambda: ears.count("vectors/info") and
+                       ears.count("probes/info"), process=fft)
             vinfo = TableInfo.from_msg(ears.get("vectors/info")[-1])
             pinfo = ChannelInfo.from_msg(ears.get("probes/info")[-1])
             frame = unpack_result("vectors", late_vectors()[0], vinfo)

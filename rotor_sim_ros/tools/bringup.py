@@ -72,7 +72,8 @@ class Child:
 
     def __init__(self, name: str, argv: list[str], display: Display):
         self.name = name
-        env = dict(os.environ, PYTHONUNBUFFERED="1")
+        # line-buffered ROS console output, so the child's log lines arrive as they are written
+        env = dict(os.environ, PYTHONUNBUFFERED="1", RCUTILS_LOGGING_BUFFERED_STREAM="1")
         # own session: a terminal's Ctrl-C reaches only the bring-up, which then stops the
         # children in order
         self.proc = subprocess.Popen(argv, env=env, stdout=subprocess.PIPE,
