@@ -46,6 +46,7 @@ from rotor_sim_ros.messages.diagnostics import (  # noqa: E402
     status_values,
     time_message,
 )
+from rotor_sim_ros.messages.status import Controls, Pacer, per_node  # noqa: E402
 from rotor_sim_ros.messages.streams import GROUP_TOPICS  # noqa: E402
 from rotor_sim_ros.messages.waveform import (  # noqa: E402
     H_DT,
@@ -56,7 +57,6 @@ from rotor_sim_ros.messages.waveform import (  # noqa: E402
     ChannelInfo,
     unpack_waveform,
 )
-from rotor_sim_ros.nodes.simulator_node import Controls, Pacer, per_node  # noqa: E402
 from rotor_sim_ros.nodes.status_node import (  # noqa: E402
     amplitude_window,
     format_status,

@@ -11,14 +11,12 @@ and in order whatever is changed live. Data topics are relative (remappable); ``
 
 from __future__ import annotations
 
-import cmath
 import math
 import threading
 import time
 import traceback
-from collections import deque
-from collections.abc import Callable, Sequence
-from dataclasses import dataclass, replace
+from collections.abc import Callable
+from dataclasses import replace
 
 import rclpy
 from diagnostic_msgs.msg import DiagnosticArray
@@ -44,7 +42,6 @@ from std_msgs.msg import Float64MultiArray, String
 from std_srvs.srv import Trigger
 
 from ..core.failures import FailureEvent, SimulationFailure
-from ..core.model import Unbalance
 from ..core.modelfile import (
     Event,
     ModelFileError,
@@ -63,15 +60,13 @@ from ..messages.diagnostics import (
     diagnostic_array,
     simulator_status,
 )
+from ..messages.status import Controls, Pacer, fmt_measure, per_node, simulator_values
 from ..messages.streams import OutputStreams
 from ..paths import resolve_model, resolve_scenario
 
 DEFAULT_MODEL = "compressor8_tpb"  # when neither the parameter nor the scenario names one
 MAX_SPEED = 1.0e4  # rad/s
 MAX_SPEED_RATE = 1.0e5  # rad/s²
-RTF_WINDOW = 40  # chunks over which the achieved real-time factor is measured
-MAX_LAG = 0.5  # s of wall time the pacing may catch up after slow chunks (in bursts)
-RTF_WARN, RTF_OK = 0.95, 0.98  # WARN below 95 % of the target factor, OK again from 98 %
 COMMAND_TIMEOUT = 60.0  # s a service waits for the worker (at most one chunk in progress)
 
 #: Data topics: reliable, keep last ``qos_depth``, volatile (sensor-data subscribers match too).
@@ -138,11 +133,6 @@ CONTROL_DESCRIPTIONS = {
 }
 
 
-def _fmt(value: float | None, spec: str) -> str:
-    """Format a measurement for a diagnostic value (``n/a`` when unknown)."""
-    return "n/a" if value is None or math.isnan(value) else format(value, spec)
-
-
 def _plain(value: object) -> object:
     """Return a parameter value for a log line (arrays as lists)."""
     return value if isinstance(value, str | int | float | bool) else list(value)
@@ -150,120 +140,6 @@ def _plain(value: object) -> object:
 
 class ConfigurationError(Exception):
     """A model, scenario or parameter value that prevents the node from starting."""
-
-
-@dataclass(frozen=True)
-class Controls:
-    """The live controls in parameter units: unbalance per node and the target speed."""
-
-    magnitudes: tuple[float, ...]
-    phases_deg: tuple[float, ...]
-    speed: float
-
-    def unbalance(self, nodes: Sequence[int]) -> tuple[Unbalance, ...]:
-        """Return the unbalance table for :meth:`Simulation.set_unbalance`."""
-        return tuple(Unbalance(n, m, math.radians(p))
-                     for n, m, p in zip(nodes, self.magnitudes, self.phases_deg, strict=True))
-
-
-def per_node(unbalance: Sequence[Unbalance], nodes: Sequence[int]) -> tuple[tuple[float, ...],
-                                                                          tuple[float, ...]]:
-    """Return the magnitudes (kg·m) and phases (deg) of an unbalance table per node of ``nodes``.
-
-    Several entries at one node add as phasors (their forces add); a node without an entry has 0.
-    """
-    mags, phases = [], []
-    for n in nodes:
-        here = [u for u in unbalance if u.node == n]
-        if len(here) == 1:
-            mags.append(float(here[0].magnitude))
-            phases.append(math.degrees(here[0].phase))
-            continue
-        total = sum((u.magnitude * cmath.exp(1j * u.phase) for u in here), 0j)
-        mags.append(abs(total))
-        phases.append(math.degrees(cmath.phase(total)) if total else 0.0)
-    return tuple(mags), tuple(phases)
-
-
-def format_unbalance(nodes: Sequence[int], controls: Controls) -> str:
-    """Human-readable unbalance table, e.g. ``node 13: 0.00205 kg·m at 0°``."""
-    if not nodes:
-        return "none"
-    return "; ".join(f"node {n}: {m:.4g} kg·m at {p:.4g}°"
-                     for n, m, p in zip(nodes, controls.magnitudes, controls.phases_deg,
-                                        strict=True))
-
-
-class Pacer:
-    """Wall-clock pacing of the chunks and the achieved real-time factor.
-
-    A chunk may start when the wall clock has caught up with the sim time already computed,
-    scaled by the target factor (0: at once). After slow chunks the following ones start at
-    once until the schedule is met again; falling more than ``MAX_LAG`` s (or one chunk) behind
-    moves the reference to now instead of catching up further.
-    """
-
-    def __init__(self, target: float, chunk_duration: float):
-        self.target = target
-        self.chunk_duration = chunk_duration
-        self.history: deque[tuple[float, float]] = deque(maxlen=RTF_WINDOW + 1)
-        self.compute: deque[float] = deque(maxlen=RTF_WINDOW)
-        self.behind = False
-        self.restart(time.monotonic(), 0.0)
-
-    def restart(self, now: float, sim_t: float) -> None:
-        """Take a new reference (start, resume, reset, target change) and forget the history."""
-        self.anchor = (now, sim_t)
-        self.sim_t = sim_t
-        self.history.clear()
-        self.history.append((now, sim_t))
-        self.behind = False
-
-    def set_target(self, target: float, now: float) -> None:
-        """Change the target factor from now on."""
-        self.target = target
-        self.restart(now, self.sim_t)
-
-    def delay(self, now: float) -> float:
-        """Seconds to wait before the next chunk may start (<= 0: start now)."""
-        if self.target <= 0:
-            return 0.0
-        return self.anchor[0] + (self.sim_t - self.anchor[1]) / self.target - now
-
-    def record(self, now: float, sim_t: float, compute_time: float) -> None:
-        """Note a published chunk: it ends at ``sim_t`` and took ``compute_time`` s."""
-        self.sim_t = sim_t
-        self.history.append((now, sim_t))
-        self.compute.append(compute_time)
-        if self.target > 0 and -self.delay(now) > max(MAX_LAG, self.chunk_duration / self.target):
-            self.anchor = (now, sim_t)
-        achieved = self.achieved()
-        if self.target > 0 and achieved is not None and self.intervals >= 5:
-            limit = RTF_OK if self.behind else RTF_WARN
-            self.behind = achieved < limit * self.target
-        else:
-            self.behind = False
-
-    @property
-    def intervals(self) -> int:
-        """Number of chunk intervals in the measurement window."""
-        return len(self.history) - 1
-
-    def achieved(self) -> float | None:
-        """Sim time over wall time across the window (``None`` before two chunks)."""
-        (w0, s0), (w1, s1) = self.history[0], self.history[-1]
-        if self.intervals < 1 or w1 <= w0:
-            return None
-        return (s1 - s0) / (w1 - w0)
-
-    def mean_compute_time(self) -> float:
-        """Mean compute time of the chunks in the window, s (NaN before the first)."""
-        return sum(self.compute) / len(self.compute) if self.compute else math.nan
-
-    def capacity(self) -> float:
-        """Real-time factor the computation alone allows (chunk duration / mean compute)."""
-        mean = self.mean_compute_time()
-        return self.chunk_duration / mean if mean > 0 else math.nan
 
 
 class _Command:
@@ -734,38 +610,15 @@ class SimulatorNode(Node):
         """Worker: rebuild the status published by :meth:`_publish_diagnostics`."""
         sim, pacer = self.sim, self.pacer
         achieved = pacer.achieved()
-        speed = sim.speed
         state = "failed" if self._failed() else "paused" if self._paused else "running"
-        values = {
-            "state": state,
-            "sim_time": f"{self._last_sample_time:.6f}",
-            "integrator_time": f"{sim.t:.6f}",
-            "real_time_factor": _fmt(achieved, ".3f"),
-            "target_real_time_factor": f"{pacer.target:g}",
-            "chunk_compute_time": _fmt(pacer.compute[-1] if pacer.compute else math.nan, ".4f"),
-            "chunk_compute_time_mean": _fmt(pacer.mean_compute_time(), ".4f"),
-            "capacity_real_time_factor": _fmt(pacer.capacity(), ".3f"),
-            "chunk_duration": f"{self._chunk_sim_time:.6g}",
-            "chunks_published": self._chunks,
-            "sequence": self.streams.sequence,
-            "first_chunk_latency": _fmt(self._first_latency, ".3f"),
-            "model": sim.model.name,
-            "scenario": self.scenario.name if self.scenario else "none",
-            "method": sim.method,
-            "dt": f"{sim.dt:.6g}",
-            "speed": f"{speed:.4f}",
-            "speed_rpm": f"{speed * 30.0 / math.pi:.1f}",
-            "target_speed": f"{self._controls.speed:.4f}",
-            "unbalance": format_unbalance(self.nodes, self._controls),
-            "pending_events": ", ".join(f"{e.name} at {e.time:g} s"
-                                        for e in sim.pending_events) or "none",
-            "last_event": self._last_event,
-        }
+        values = simulator_values(
+            state=state, sample_time=self._last_sample_time, sim=sim, pacer=pacer,
+            chunk_duration=self._chunk_sim_time, chunks=self._chunks,
+            sequence=self.streams.sequence, first_latency=self._first_latency,
+            scenario=self.scenario, nodes=self.nodes, controls=self._controls,
+            last_event=self._last_event, failure=self._failure)
         if self._failure is not None:
-            f = self._failure
-            values.update(failure=f.kind, failure_time=f"{f.time:.6f}",
-                          failure_location=f.location, failure_min_film=f"{f.min_film:.6g}")
-            level, message = ERROR, f"simulation failed: {f.describe()}"
+            level, message = ERROR, f"simulation failed: {self._failure.describe()}"
         elif self._error is not None:
             level, message = ERROR, f"internal error: {self._error}"
         elif self._paused:
@@ -779,7 +632,7 @@ class SimulatorNode(Node):
             level, message = OK, "computing the first chunk"
         else:
             level, message = OK, (f"running at t = {self._last_sample_time:.3f} s, real-time "
-                                  f"factor {_fmt(achieved, '.2f')}")
+                                  f"factor {fmt_measure(achieved, '.2f')}")
         if level == WARN and self._status.level != WARN:
             self.get_logger().warning(message, throttle_duration_sec=10.0)
         self._status = simulator_status(sim.model.name, level, message, values,

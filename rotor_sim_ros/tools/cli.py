@@ -197,8 +197,8 @@ class OfflineSimulator:
                  chunk_duration: float = DEFAULT_CHUNK_DURATION, seed: int = 0):
         from ..core.output import OutputStage
         from ..core.simulation import Simulation
+        from ..messages.status import Controls, Pacer, per_node
         from ..messages.streams import OutputStreams
-        from ..nodes.simulator_node import Controls, Pacer, per_node
 
         self.sim = Simulation(model, scenario, method=method, dt=dt, seed=seed)
         self.scenario = scenario
@@ -221,53 +221,31 @@ class OfflineSimulator:
     def status(self, failure=None):
         """Build the simulator status after the latest chunk (the node's keys and levels)."""
         from ..messages.diagnostics import ERROR, OK, simulator_status
-        from ..nodes.simulator_node import format_unbalance
+        from ..messages.status import fmt_measure, simulator_values
 
         sim, pacer = self.sim, self.pacer
         achieved = pacer.achieved()
-        speed = sim.speed
-        values = {
-            "state": "failed" if failure is not None else "running",
-            "sim_time": f"{self.last_sample_time:.6f}",
-            "integrator_time": f"{sim.t:.6f}",
-            "real_time_factor": _na(achieved, ".3f"),
-            "target_real_time_factor": f"{pacer.target:g}",
-            "chunk_compute_time": _na(pacer.compute[-1] if pacer.compute else None, ".4f"),
-            "chunk_compute_time_mean": _na(pacer.mean_compute_time(), ".4f"),
-            "capacity_real_time_factor": _na(pacer.capacity(), ".3f"),
-            "chunk_duration": f"{self.chunk_sim_time:.6g}",
-            "chunks_published": self.chunks,
-            "sequence": self.streams.sequence,
-            "first_chunk_latency": _na(self.first_latency, ".3f"),
-            "model": sim.model.name,
-            "scenario": self.scenario.name if self.scenario else "none",
-            "method": sim.method,
-            "dt": f"{sim.dt:.6g}",
-            "speed": f"{speed:.4f}",
-            "speed_rpm": f"{speed * 30.0 / math.pi:.1f}",
-            "target_speed": f"{self.controls.speed:.4f}",
-            "unbalance": format_unbalance(self.nodes, self.controls),
-            "pending_events": ", ".join(f"{e.name} at {e.time:g} s"
-                                        for e in sim.pending_events) or "none",
-            "last_event": self.last_event,
-        }
+        values = simulator_values(
+            state="failed" if failure is not None else "running",
+            sample_time=self.last_sample_time, sim=sim, pacer=pacer,
+            chunk_duration=self.chunk_sim_time, chunks=self.chunks,
+            sequence=self.streams.sequence, first_latency=self.first_latency,
+            scenario=self.scenario, nodes=self.nodes, controls=self.controls,
+            last_event=self.last_event, failure=failure)
         if failure is not None:
-            values.update(failure=failure.kind, failure_time=f"{failure.time:.6f}",
-                          failure_location=failure.location,
-                          failure_min_film=f"{failure.min_film:.6g}")
             level, message = ERROR, f"simulation failed: {failure.describe()}"
         elif self.chunks == 0:
             level, message = OK, "computing the first chunk"
         else:
             level, message = OK, (f"running at t = {self.last_sample_time:.3f} s, real-time "
-                                  f"factor {_na(achieved, '.2f')}")
+                                  f"factor {fmt_measure(achieved, '.2f')}")
         return simulator_status(sim.model.name, level, message, values, NODE_NAME)
 
     def _event_applied(self, event, t: float) -> None:
         """Track an applied scenario event as the node does (controls, last event)."""
         from dataclasses import replace
 
-        from ..nodes.simulator_node import per_node
+        from ..messages.status import per_node
 
         if event.set_unbalance is not None:
             mags, phases = per_node(event.set_unbalance, self.nodes)
@@ -379,11 +357,6 @@ class OfflineSimulator:
                 "failure": failure.describe() if failure is not None else ""})
         meter.finish(sim.t)
         return RunResult(status, sim.t, wall, self.chunks, dict(bag.counts), failure)
-
-
-def _na(value: float | None, spec: str) -> str:
-    """Format a measure for a diagnostic value, ``n/a`` when unknown (as the node)."""
-    return "n/a" if value is None or math.isnan(value) else format(value, spec)
 
 
 def simulate_to_bag(model, scenario, out: Path, method: str = "rosw", dt: float | None = None,
