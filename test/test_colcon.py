@@ -132,9 +132,8 @@ def test_launch_file_builds_a_launch_description():
     path = REPO / "launch" / "rotor_sim.launch.py"
     py_compile.compile(str(path), doraise=True)
     try:
-        import launch_ros  # noqa: F401
-
         import launch
+        import launch_ros  # noqa: F401
     except ImportError:
         launch = None
     if launch is None or not hasattr(launch, "LaunchDescription"):
