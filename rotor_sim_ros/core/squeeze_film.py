@@ -136,6 +136,47 @@ class DamperFilmKernel:
 
 
 @njit
+def damper_film_geometry(k, housing, params, node_off, trig, work):
+    """Film thickness and its derivatives on damper ``k``.
+
+    ``h̄``, ``∂h̄/∂θ``, ``∂h̄/∂t`` (eqs (A5)–(A7)) and the laminar ``1/12`` at its nodes, in
+    ``work[8:12, :nn]``; returns the smallest ``h̄``.
+    """
+    cd = params[k, D_CD]
+    x = housing[k, 0] / cd
+    y = housing[k, 1] / cd
+    xd = housing[k, 2] / cd
+    yd = housing[k, 3] / cd
+    o0 = node_off[k]
+    nn = node_off[k + 1] - o0
+    hmin = 1e300
+    for i in range(nn):
+        c = trig[0, o0 + i]
+        s = trig[1, o0 + i]
+        work[8, i] = 1.0 - x * c - y * s
+        work[9, i] = x * s - y * c
+        work[10, i] = -xd * c - yd * s
+        work[11, i] = 1.0 / 12.0
+        hmin = min(hmin, work[8, i])
+    return hmin
+
+
+@njit
+def damper_outputs(weights, o0, nn, p, out):
+    """Integrate a nodal pressure field of a damper into ``out = (F_x, F_y)``.
+
+    The force on the housing (minus eqs (A8)–(A9)) of the field ``p`` on nodes ``o0 … o0+nn``.
+    """
+    fx = 0.0
+    fy = 0.0
+    for i in range(nn):
+        fx -= weights[0, o0 + i] * p[i]
+        fy -= weights[1, o0 + i] * p[i]
+    out[0] = fx
+    out[1] = fy
+
+
+@njit
 def damper_films(housing, params, node_off, trig, weights, out, pressure, work, fixed):
     """Batched damper films (eqs (A4)–(A9)).
 
@@ -145,26 +186,10 @@ def damper_films(housing, params, node_off, trig, weights, out, pressure, work, 
     """
     for k in range(params.shape[0]):
         cd = params[k, D_CD]
-        x = housing[k, 0] / cd
-        y = housing[k, 1] / cd
-        xd = housing[k, 2] / cd
-        yd = housing[k, 3] / cd
         o0 = node_off[k]
         nn = node_off[k + 1] - o0
-        h = work[8, :nn]
-        dh = work[9, :nn]
-        ht = work[10, :nn]
-        ik = work[11, :nn]
-        hmin = 1e300
-        for i in range(nn):
-            c = trig[0, o0 + i]
-            s = trig[1, o0 + i]
-            h[i] = 1.0 - x * c - y * s
-            dh[i] = x * s - y * c
-            ht[i] = -xd * c - yd * s
-            ik[i] = 1.0 / 12.0
-            if h[i] < hmin:
-                hmin = h[i]
+        hmin = damper_film_geometry(k, housing, params, node_off, trig, work)
+        h, dh, ht, ik = work[8, :nn], work[9, :nn], work[10, :nn], work[11, :nn]
         out[k, R_HMIN] = hmin * cd
         p = pressure[o0:o0 + nn]
         if hmin <= 0.0:
@@ -182,13 +207,7 @@ def damper_films(housing, params, node_off, trig, weights, out, pressure, work, 
                  params[k, D_AXIAL], True, sub, dia, sup, rhs)
         it = solve_film(sub, dia, sup, rhs, True, int(params[k, D_CAV]), p, fixed[o0:o0 + nn],
                         work[:8, :nn])
-        fx = 0.0
-        fy = 0.0
-        for i in range(nn):
-            fx -= weights[0, o0 + i] * p[i]
-            fy -= weights[1, o0 + i] * p[i]
-        out[k, R_FX] = fx
-        out[k, R_FY] = fy
+        damper_outputs(weights, o0, nn, p, out[k, :R_FY + 1])
         out[k, R_ITER] = it
 
 
@@ -209,22 +228,8 @@ def damper_film_derivatives(housing, params, node_off, trig, weights, fixed, out
         axial = params[k, D_AXIAL]
         o0 = node_off[k]
         nn = node_off[k + 1] - o0
-        h = work[8, :nn]
-        dh = work[9, :nn]
-        ht = work[10, :nn]
-        ik = work[11, :nn]
-        hmin = 1e300
-        x = housing[k, 0] / cd
-        y = housing[k, 1] / cd
-        for i in range(nn):
-            c = trig[0, o0 + i]
-            s = trig[1, o0 + i]
-            h[i] = 1.0 - x * c - y * s
-            dh[i] = x * s - y * c
-            ht[i] = -housing[k, 2] / cd * c - housing[k, 3] / cd * s
-            ik[i] = 1.0 / 12.0
-            if h[i] < hmin:
-                hmin = h[i]
+        hmin = damper_film_geometry(k, housing, params, node_off, trig, work)
+        h, dh, ht, ik = work[8, :nn], work[9, :nn], work[10, :nn], work[11, :nn]
         for o in range(2):
             for c in range(4):
                 out[k, o, c] = 0.0
@@ -261,10 +266,4 @@ def damper_film_derivatives(housing, params, node_off, trig, weights, fixed, out
             else:
                 assemble_load(s_h, dth, b2, True, rhs)
             solve_factored(fac, rhs, fx_set, True, dp)
-            fx = 0.0
-            fy = 0.0
-            for i in range(nn):
-                fx -= weights[0, o0 + i] * dp[i]
-                fy -= weights[1, o0 + i] * dp[i]
-            out[k, 0, c] = fx
-            out[k, 1, c] = fy
+            damper_outputs(weights, o0, nn, dp, out[k, :, c])

@@ -348,6 +348,32 @@ def pad_film_state(k, journal, pads, omega, params, pad_bearing, node_off, trig,
 
 
 @njit
+def pad_outputs(weights, o0, nn, p, out):
+    """Integrate a nodal pressure field of a pad into ``out = (F_x, F_y, F_p, M_p, F_t)``.
+
+    Eqs (10)–(13) for the field ``p`` on nodes ``o0 … o0+nn`` (the force on the journal, minus
+    eqs (10)–(11)).
+    """
+    fx = 0.0
+    fy = 0.0
+    fp = 0.0
+    mp = 0.0
+    ft = 0.0
+    for i in range(nn):
+        j = o0 + i
+        fx -= weights[W_COS, j] * p[i]
+        fy -= weights[W_SIN, j] * p[i]
+        fp += weights[W_FP, j] * p[i]
+        mp += weights[W_MP, j] * p[i]
+        ft += weights[W_FT, j] * p[i]
+    out[0] = fx
+    out[1] = fy
+    out[2] = fp
+    out[3] = mp
+    out[4] = ft
+
+
+@njit
 def pad_films(journal, pads, omega, params, pad_bearing, node_off, trig, weights, out,
               pressure, work, fixed):
     """Batched pad films: pressure and forces of every pad (eqs (5), (7)–(13)).
@@ -397,23 +423,7 @@ def pad_films(journal, pads, omega, params, pad_bearing, node_off, trig, weights
                  sub, dia, sup, rhs)
         it = solve_film(sub, dia, sup, rhs, False, int(params[k, P_CAV]), p, fixed[o0:o0 + nn],
                         work[:8, :nn])
-        fx = 0.0
-        fy = 0.0
-        fp = 0.0
-        mp = 0.0
-        ft = 0.0
-        for i in range(nn):
-            j = o0 + i
-            fx -= weights[W_COS, j] * p[i]
-            fy -= weights[W_SIN, j] * p[i]
-            fp += weights[W_FP, j] * p[i]
-            mp += weights[W_MP, j] * p[i]
-            ft += weights[W_FT, j] * p[i]
-        out[k, R_FX] = fx
-        out[k, R_FY] = fy
-        out[k, R_FP] = fp
-        out[k, R_MP] = mp
-        out[k, R_FT] = ft
+        pad_outputs(weights, o0, nn, p, out[k, :R_FT + 1])
         out[k, R_ITER] = it
 
 
@@ -521,23 +531,7 @@ def pad_film_derivatives(journal, pads, omega, params, pad_bearing, node_off, tr
             else:
                 assemble_load(s_h, dth, b2, False, rhs)
             solve_factored(fac, rhs, fx_set, False, dp)
-            fx = 0.0
-            fy = 0.0
-            fp = 0.0
-            mp = 0.0
-            ft = 0.0
-            for i in range(nn):
-                j = o0 + i
-                fx -= weights[W_COS, j] * dp[i]
-                fy -= weights[W_SIN, j] * dp[i]
-                fp += weights[W_FP, j] * dp[i]
-                mp += weights[W_MP, j] * dp[i]
-                ft += weights[W_FT, j] * dp[i]
-            out[k, 0, c] = fx
-            out[k, 1, c] = fy
-            out[k, 2, c] = fp
-            out[k, 3, c] = mp
-            out[k, 4, c] = ft
+            pad_outputs(weights, o0, nn, dp, out[k, :, c])
 
 
 __all__ = ["Pad", "TiltingPadBearing", "BearingForces", "PadFilmKernel", "pad_films",
