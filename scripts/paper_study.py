@@ -368,9 +368,13 @@ def run(model: Model, scenario: Scenario, method: str = "rosw", dt: float | None
     t_end : float
         End time, s.
     window : tuple of float, optional
-        ``(t0, t1)`` of the resampled record kept in :attr:`RunResult.window`.
+        ``(t0, t1)`` of the record kept in :attr:`RunResult.window`.
     fs : float
-        Sample rate of the window, Hz (at most the integrator rate).
+        Sample rate of the window, Hz.  At (or above) the integrator rate the integrator's own
+        samples are kept; below it the window goes through the anti-aliased
+        :class:`~rotor_sim_ros.core.output.OutputStage` (whose lowpass rings slightly at
+        kinks such as a pad unloading: use the statistics, taken from the raw samples, for
+        extremes).
     tail : float
         Length of the raw record kept at the end, s.
     stats_from : float, optional
@@ -397,6 +401,7 @@ def run(model: Model, scenario: Scenario, method: str = "rosw", dt: float | None
     n_chunk = max(int(round(chunk / sim.dt)), 1)
     n_total = int(round(t_end / sim.dt))
     fs = min(fs, 1.0 / sim.dt)
+    raw_rate = fs * sim.dt > 1.0 - 1e-9     # no decimation: keep the integrator's samples
     stage, win_parts = None, []
     margin = 0.005
     raw_tail: deque[Chunk] = deque()
@@ -417,10 +422,13 @@ def run(model: Model, scenario: Scenario, method: str = "rosw", dt: float | None
                 raw_tail.popleft()
             if window is not None and c.times[-1] >= window[0] - margin and \
                     c.t0 <= window[1] + margin:
-                if stage is None:
-                    stage = OutputStage(sim, sample_rate=fs)
-                    stage.next_index = int(math.ceil(max(window[0], c.t0) * fs))
-                win_parts.append(stage.process(c))
+                if raw_rate:
+                    win_parts.append(c)
+                else:
+                    if stage is None:
+                        stage = OutputStage(sim, sample_rate=fs)
+                        stage.next_index = int(math.ceil(max(window[0], c.t0) * fs))
+                    win_parts.append(stage.process(c))
         if failure is not None:
             break
         if progress and sim.t >= next_report:
@@ -831,9 +839,9 @@ def fig_contact(result: RunResult, t_event: float, title: str):
     sel = tail.times >= t_event - 0.0015
     chunk = Chunk(tail.first_index + int(np.argmax(sel)), tail.dt,
                   {g: v[:, sel] for g, v in tail.data.items()})
-    fig = _figure(12.0, 8.5)
-    gs = fig.add_gridspec(4, 2, width_ratios=(1.0, 1.35))
-    ax = fig.add_subplot(gs[0:2, 0])
+    fig = _figure(12.0, 10.0)
+    gs = fig.add_gridspec(5, 2, width_ratios=(1.0, 1.35))
+    ax = fig.add_subplot(gs[0:3, 0])
     x = _ch(result, chunk, "journal", f"{f.support}_x")
     y = _ch(result, chunk, "journal", f"{f.support}_y")
     _circle(ax, brg.bearing_clearance, f"Cb = {brg.bearing_clearance * UM:.1f} µm")
@@ -847,7 +855,7 @@ def fig_contact(result: RunResult, t_event: float, title: str):
         ax.text(1.15 * rp * math.cos(p.pivot_angle), 1.15 * rp * math.sin(p.pivot_angle),
                 f"pad {k}", fontsize="x-small", ha="center", va="center")
     ax.legend(fontsize="x-small", loc="lower left")
-    ax2 = fig.add_subplot(gs[2:4, 0])
+    ax2 = fig.add_subplot(gs[3:5, 0])
     st = pad_state(result, chunk, f.support, f.pad)
     n = st["t"].size
     for frac in (0.5, 0.75, 0.9, 1.0):
@@ -866,8 +874,9 @@ def fig_contact(result: RunResult, t_event: float, title: str):
     ax2.grid(True, lw=0.3)
     ax2.legend(fontsize="x-small")
     rows = (("force", "pivot force F_p, kN", 1e-3), ("tilt", "tilt δ, mrad", 1e3),
-            ("h_lead", "leading-edge film, µm", UM), ("h_trail", "trailing-edge film, µm", UM))
-    axes = [fig.add_subplot(gs[i, 1]) for i in range(4)]
+            ("pivot", "pivot γ, µm", UM), ("h_lead", "leading-edge film, µm", UM),
+            ("h_trail", "trailing-edge film, µm", UM))
+    axes = [fig.add_subplot(gs[i, 1]) for i in range(5)]
     t_ms = (chunk.times - t_event) * 1e3
     for k in range(1, len(brg.pads) + 1):
         st = pad_state(result, chunk, f.support, k)
@@ -890,7 +899,10 @@ def fig_contact(result: RunResult, t_event: float, title: str):
 
 
 def fig_step_convergence(runs: list[RunResult], t_event: float, title: str):
-    """Minimum film of the touching bearing vs time after the step, for several steps.
+    """Plot the smallest pad film vs time after the step, for several methods and steps.
+
+    The two bearings of the (mirror-symmetric) compressor behave alike; the smallest film
+    over all pads of both is drawn.
 
     Parameters
     ----------
@@ -904,30 +916,26 @@ def fig_step_convergence(runs: list[RunResult], t_event: float, title: str):
     Returns
     -------
     matplotlib.figure.Figure
-        One axes per bearing: the smallest pad film (µm) vs ms after the step.
+        The smallest pad film (µm) vs ms after the step.
 
     """
-    fig = _figure(11.0, 4.2)
-    names = [s.name for s in runs[0].model.tilting_pad_supports]
-    axes = fig.subplots(1, len(names), squeeze=False)[0]
+    fig = _figure(8.0, 4.2)
+    ax = fig.add_subplot()
     for r in runs:
         tail = r.tail
-        for ax, sup in zip(axes, names, strict=True):
-            hs = [_ch(r, tail, "pads", f"{sup}_pad{k}_h_min")
-                  for k in range(1, len(r.model.supports[0].tilting_pad.pads) + 1)]
-            lab = f"{r.method} {r.dt * 1e6:.3g} µs"
-            if r.failure is not None:
-                lab += f": contact {1e3 * (r.failure.time - t_event):.2f} ms"
-            ax.plot((tail.times - t_event) * 1e3, np.min(hs, axis=0) * UM, lw=0.9, label=lab)
-    for ax, sup in zip(axes, names, strict=True):
-        ax.set_xlabel("time after the step, ms")
-        ax.set_ylabel("smallest pad film, µm")
-        ax.set_title(f"bearing '{sup}'", fontsize="small")
-        ax.set_xlim(left=0.0)
-        ax.set_ylim(bottom=0.0)
-        ax.grid(True, lw=0.3)
-        ax.legend(fontsize="x-small")
-    fig.suptitle(title, fontsize="medium")
+        h = tail.data["pads"][4::5].min(axis=0)
+        lab = f"{r.method} {r.dt * 1e6:.3g} µs"
+        if r.failure is not None:
+            lab += (f": contact {1e3 * (r.failure.time - t_event):.2f} ms, "
+                    f"{r.failure.location}")
+        ax.plot((tail.times - t_event) * 1e3, h * UM, lw=0.9, label=lab)
+    ax.set_xlabel("time after the step, ms")
+    ax.set_ylabel("smallest pad film (both bearings), µm")
+    ax.set_xlim(left=0.0)
+    ax.set_ylim(bottom=0.0)
+    ax.grid(True, lw=0.3)
+    ax.legend(fontsize="x-small")
+    ax.set_title(title, fontsize="small")
     return fig
 
 
@@ -1243,7 +1251,8 @@ def part_steps(study: Study, case: str) -> None:
             if r.failure is not None:
                 study.emit(f"    {describe_closing(r)}")
         study.results[f"steps_{name}"] = runs
-        tag = name.lower().replace(" ", "_").replace("+", "").replace("__", "_")
+        tag = {"CASE 1": "case1", "CASE 2 TPB only": "case2_tpb",
+               "CASE 2 TPB + SFD": "case2_sfd"}[name]
         _save(fig_step_convergence(runs, te, f"{name}: smallest pad film after the step, "
                                    "RK4 steps and the fast method"),
               study.out, f"{tag}_steps.png", study.figures)
@@ -1286,7 +1295,7 @@ def part_checks(study: Study, case: str) -> None:
     """RK4 (2 µs) against the fast method for the deciding variants, short API pre-phase."""
     te = 0.3 if study.quick else 0.6
     post = 0.03 if study.quick else 0.3
-    dt = 4e-6 if study.quick else 2e-6
+    dt = 4e-6 if study.quick else (2e-6 if case == "case1" else 1e-6)
     if case == "case1":
         model, sc, _ = case1_model(study)
         sc = event_time(sc, te)
