@@ -172,3 +172,29 @@ def test_gyroscopic_split_matches_rigid_rotor_theory(speed):
     got = {wh: w for w, wh in zip(f, modes.whirl, strict=True) if abs(w - cyl) > 1e-3 * cyl}
     assert got["forward"] == pytest.approx(fwd, rel=5e-3)
     assert got["backward"] == pytest.approx(bwd, rel=5e-3)
+
+
+def free_free_model(damping):
+    rot = uniform_rotor(1.0, 0.05, 12)
+    rot = Rotor(rot.nodes_z, rot.elements, rot.disks, damping)
+    return Model("free", "", rot, (), 1.0, gravity=0.0)
+
+
+def test_modal_shaft_damping_gives_the_requested_ratio_on_a_free_free_rotor():
+    from rotor_sim_ros.core.rotor import ShaftDamping
+
+    zeta = 0.02
+    modes = modal_analysis(RotorSystem(free_free_model(ShaftDamping("modal", zeta=zeta))),
+                           speed=0.0, n_modes=6, min_frequency=10.0)
+    assert np.allclose(modes.damping_ratio, zeta, rtol=1e-6)
+    assert np.allclose(modes.log_decrement, 2 * np.pi * zeta / np.sqrt(1 - zeta**2), rtol=1e-6)
+
+
+def test_rayleigh_shaft_damping_ratio_per_mode():
+    from rotor_sim_ros.core.rotor import ShaftDamping
+
+    alpha, beta = 2.0, 1e-5
+    modes = modal_analysis(RotorSystem(free_free_model(ShaftDamping("rayleigh", alpha, beta))),
+                           speed=0.0, n_modes=6, min_frequency=10.0)
+    wn = modes.frequency / np.sqrt(1 - modes.damping_ratio**2)
+    assert np.allclose(modes.damping_ratio, alpha / (2 * wn) + beta * wn / 2, rtol=1e-6)
