@@ -10,8 +10,9 @@ A damper without a centering spring has no static load capacity (the squeeze fil
 only while the housing moves, eq (A4) with ``∂h/∂t = 0`` gives ``p = 0``): its housing is held
 at the damper centre for the equilibrium and released at ``t = 0``.  The film model is only
 piecewise smooth (cavitation as complementarity; pads load and unload): if Newton's method on
-all unknowns fails from the centred start, each pad's balance is solved robustly (bisection on
-its tilt) inside a Newton iteration on the support DOFs, and the result is polished.
+all unknowns fails from the centred start, it starts again from the Gümbel equilibrium, then
+from a solution in which each pad's balance is solved robustly (bisection on its tilt) inside a
+Newton iteration on the support DOFs.
 """
 
 from __future__ import annotations
@@ -181,20 +182,32 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
         r = residual(z)
         return np.concatenate([r[:2 * n_s], r[2 * n_s + 2 * n_p:]]), z
 
-    z0 = np.zeros(2 * n_s + 2 * n_p + 2 * len(spring))
-    sol = scipy.optimize.root(residual, z0, method="hybr", tol=tol)
-    r = residual(sol.x)
-    if not sol.success and np.max(np.abs(r)) > 1e-8:
-        # the complementarity film is only piecewise smooth (a pad loads or unloads where its
-        # film starts or stops converging) and Newton on all unknowns can stall at such a kink:
-        # solve each pad's balance robustly inside a Newton on the supports, then polish
+    def starts():
+        """Yield the starting points, tried in turn.
+
+        The centred journals; the Gümbel equilibrium (a smoother film close to it); each pad
+        balanced by bisection inside a Newton iteration on the supports (robust where a pad is
+        at the kink of loading or unloading).
+        """
+        yield z0
+        yield scipy.optimize.root(lambda z: residual(z, "gumbel"), z0, method="hybr",
+                                  tol=tol).x
         zs0 = np.concatenate([z0[:2 * n_s], z0[2 * n_s + 2 * n_p:]])
         outer = scipy.optimize.root(lambda zs: nested(zs)[0], zs0, method="hybr", tol=tol)
-        start = nested(outer.x)[1]
+        yield nested(outer.x)[1]
+
+    z0 = np.zeros(2 * n_s + 2 * n_p + 2 * len(spring))
+    best = None
+    for start in starts():
         sol = scipy.optimize.root(residual, start, method="hybr", tol=tol)
         r = residual(sol.x)
-        if np.max(np.abs(r)) > np.max(np.abs(residual(start))):
-            sol.x, r = start, residual(start)
+        for x in (sol.x, start):
+            rx = residual(x)
+            if best is None or np.max(np.abs(rx)) < np.max(np.abs(best[1])):
+                best = (x, rx)
+        if np.max(np.abs(best[1])) <= 1e-8:
+            break
+    sol.x, r = best
     if np.max(np.abs(r)) > 1e-6:
         raise EquilibriumError(f"static equilibrium did not converge: {sol.message} "
                                f"(max residual {np.max(np.abs(r)) * weight:.3g} N)")
