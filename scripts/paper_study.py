@@ -52,6 +52,10 @@ UM = 1e6
 SPEED_HZ = 837.76 / (2.0 * math.pi)
 DISK4, DISK5 = 13, 17          # paper disks #4 and #5 (0-based nodes)
 PAPER_PAD = 4                  # the paper's pad #4 (at 315° with the CONVENTIONS numbering)
+JUMP_LIMIT = 0.5
+"""Largest plausible change of a journal (over Cb) or housing (over Cd) between two recorded
+samples: 0.5 clearance in one 156 µs step is a speed of about 0.5–1.6 m/s, far beyond the
+orbits here (≤ 0.2 m/s).  A larger jump marks a numerically failed step."""
 
 
 # -- variants ----------------------------------------------------------------------------------
@@ -312,6 +316,11 @@ class RunResult:
     steps: int = 0
 
     @property
+    def suspect(self) -> bool:
+        """Whether a journal or housing moved by more than half its clearance in one step."""
+        return self.stats.get("jump_max", 0.0) > JUMP_LIMIT
+
+    @property
     def through(self) -> bool:
         """Whether the run reached its end without a film closing."""
         return self.failure is None
@@ -321,6 +330,8 @@ class RunResult:
         what = (f"ran through to {self.t_last:.3f} s" if self.through else
                 f"contact at {self.failure.time:.5f} s {self.failure.location}")
         s = self.stats
+        if self.suspect:
+            what += f" (NOT PHYSICAL: jump of {100 * self.stats['jump_max']:.0f} % clearance)"
         return (f"{self.label:<34s} {self.method}/{self.dt * 1e6:.3g}us: {what}; max orbit "
                 f"{100 * s.get('orbit_max', np.nan):.0f} % Cb, min pad film "
                 f"{s.get('pad_hmin', np.nan) * UM:.1f} um, wall {self.wall:.0f} s")
@@ -330,9 +341,29 @@ def _index(channels, name: str) -> int:
     return [c.name for c in channels].index(name)
 
 
+def _update_jump(stats: dict, chunk: Chunk, sim: Simulation) -> None:
+    """Largest change of a journal (over Cb) or housing (over Cd) between recorded samples."""
+    m = sim.model
+    scale = [s.tilting_pad.bearing_clearance for s in m.tilting_pad_supports for _ in (0, 1)]
+    parts = [chunk.data["journal"] / np.array(scale)[:, None]]
+    if chunk.data["dampers"].size:
+        cd = np.array([s.damper.clearance for s in m.damper_supports for _ in (0, 1)])
+        d = chunk.data["dampers"]
+        idx = [5 * k + c for k in range(len(m.damper_supports)) for c in (0, 1)]
+        parts.append(d[idx] / cd[:, None])
+    x = np.vstack(parts)
+    prev = stats.get("_last")
+    if prev is not None and prev.shape[0] == x.shape[0]:
+        x = np.hstack([prev[:, None], x])
+    if x.shape[1] > 1:
+        stats["jump_max"] = max(stats.get("jump_max", 0.0), float(np.abs(np.diff(x)).max()))
+    stats["_last"] = x[:, -1].copy()
+
+
 def _update_stats(stats: dict, chunk: Chunk, sim: Simulation, stats_from: float) -> None:
     if chunk is None or chunk.n == 0:
         return
+    _update_jump(stats, chunk, sim)
     sel = chunk.times >= stats_from - 1e-12
     if not np.any(sel):
         return
@@ -939,15 +970,14 @@ def fig_step_convergence(runs: list[RunResult], t_event: float, title: str):
     return fig
 
 
-def fig_rotor_orbits(result: RunResult, t0: float, t1: float, title: str):
-    """Orbits of every shaft node along the rotor (3-D, like the paper's Figs. 11 and 17).
+def fig_rotor_orbits(panels: list[tuple[RunResult, float, float, str]], title: str):
+    """Draw the orbits of every shaft node along the rotor (3-D, the paper's Figs. 11, 17).
 
     Parameters
     ----------
-    result : RunResult
-        A run whose window holds every node (:func:`record_all_nodes`).
-    t0, t1 : float
-        Time span drawn, s.
+    panels : list of tuple
+        ``(result, t0, t1, subtitle)`` per axes: a run whose window holds every node
+        (:func:`record_all_nodes`) and the time span drawn (s).
     title : str
         Figure title.
 
@@ -957,30 +987,30 @@ def fig_rotor_orbits(result: RunResult, t0: float, t1: float, title: str):
         The orbits, absolute (static sag included), µm, against the axial position.
 
     """
-    w = result.window
-    sel = (w.times >= t0) & (w.times <= t1)
-    z = np.asarray(result.model.rotor.nodes_z)
-    fig = _figure(10.0, 6.0)
-    ax = fig.add_subplot(projection="3d")
-    for n in range(z.size):
-        x = _ch(result, w, "nodes", f"node{n}_x")[sel] * UM
-        y = _ch(result, w, "nodes", f"node{n}_y")[sel] * UM
-        ax.plot(np.full(x.size, z[n]), x, y, lw=0.6)
-    disks = {int(d.node) for d in result.model.rotor.disks}
-    for s in result.model.supports:
-        ax.text(z[s.node], 0, 0, f"bearing {s.name}\n(paper node {s.node + 1})",
-                fontsize="x-small")
-    for n in sorted(disks):
-        ax.plot([z[n]], [0.0], [0.0], "k.", ms=3)
-    ax.set_xlabel("z, m")
-    ax.set_ylabel("x, µm")
-    ax.set_zlabel("y (up), µm")
-    ax.set_title(title, fontsize="small")
+    fig = _figure(7.0 * len(panels), 5.5)
+    for i, (result, t0, t1, sub) in enumerate(panels):
+        w = result.window
+        sel = (w.times >= t0) & (w.times <= t1)
+        z = np.asarray(result.model.rotor.nodes_z)
+        ax = fig.add_subplot(1, len(panels), i + 1, projection="3d")
+        for n in range(z.size):
+            x = _ch(result, w, "nodes", f"node{n}_x")[sel] * UM
+            y = _ch(result, w, "nodes", f"node{n}_y")[sel] * UM
+            ax.plot(np.full(x.size, z[n]), x, y, lw=0.6)
+        for s in result.model.supports:
+            ax.text(z[s.node], 0, 0, f"{s.name}\n(node {s.node + 1})", fontsize="x-small")
+        for d in result.model.rotor.disks:
+            ax.plot([z[d.node]], [0.0], [0.0], "k.", ms=3)
+        ax.set_xlabel("z, m")
+        ax.set_ylabel("x, µm")
+        ax.set_zlabel("y (up), µm")
+        ax.set_title(sub, fontsize="small")
+    fig.suptitle(title, fontsize="medium")
     return fig
 
 
-def fig_orbits(panels: list[dict], title: str, width: float = 11.0):
-    """Draw a row of orbits; each panel: ``x, y, title``, optional ``circle, circle_label``.
+def fig_orbits(panels: list[dict], title: str, width: float = 11.0, cols: int | None = None):
+    """Draw orbits in a grid; each panel: ``x, y, title``, optional ``circle, circle_label``.
 
     Parameters
     ----------
@@ -990,6 +1020,8 @@ def fig_orbits(panels: list[dict], title: str, width: float = 11.0):
         Figure title.
     width : float
         Figure width, inches.
+    cols : int, optional
+        Columns (default: all panels in one row).
 
     Returns
     -------
@@ -997,9 +1029,11 @@ def fig_orbits(panels: list[dict], title: str, width: float = 11.0):
         The orbits (µm).
 
     """
-    fig = _figure(width, width / len(panels) + 0.8)
-    axes = fig.subplots(1, len(panels), squeeze=False)[0]
-    for ax, p in zip(axes, panels, strict=True):
+    cols = cols or len(panels)
+    rows = math.ceil(len(panels) / cols)
+    fig = _figure(width, rows * (width / cols) + 0.8)
+    axes = fig.subplots(rows, cols, squeeze=False).ravel()
+    for ax, p in zip(axes, panels, strict=False):
         if p.get("circle"):
             _circle(ax, p["circle"], p.get("circle_label", ""))
         _orbit_ax(ax, p["x"], p["y"], p["title"])
@@ -1075,8 +1109,21 @@ def fig_histories(rows: list[dict], title: str):
 
 
 # -- the study ---------------------------------------------------------------------------------
-FIG_VARIANT = "pad tilt stiffness ×10"
-"""The variant whose runs go through both cases and feed the paper-figure analogues."""
+FIG_VARIANT = "preload 0.25 (same Cb)"
+"""The variant that feeds the paper-figure analogues: it runs through CASE 1 and CASE 2 with
+the dampers and touches in CASE 2 without them, as the paper reports."""
+TILT_VARIANT = "pad tilt stiffness ×10"
+"""The other variant that runs through CASE 1 and CASE 2 with the dampers (numbers only)."""
+
+
+def fig_variant(model: Model) -> Model:
+    """Apply the figure variant (:data:`FIG_VARIANT`): preload 0.25 at the same ``Cb``."""
+    return preload(model, 0.25)
+
+
+def tilt_variant(model: Model) -> Model:
+    """Apply :data:`TILT_VARIANT`: pad tilt stiffness 2260 N·m/rad (10 × Table 1)."""
+    return pad_support(model, rot_stiffness=2260.0)
 
 
 @dataclass
@@ -1116,6 +1163,10 @@ def _outcome(r: RunResult, t_event: float) -> list[str]:
         where = (f"{r.failure.location}, {c['edge']} edge (θ = {c['theta_deg']:.1f}°)" if c
                  else r.failure.location)
         film = "0 (contact)"
+    if r.suspect:
+        what += (f" — NOT PHYSICAL: a recorded step moved a journal/housing by "
+                 f"{100 * s['jump_max']:.0f} % of its clearance (fast-method step accepted "
+                 "beyond its error tolerance)")
     return [what, where, f"{100 * s.get('orbit_max', np.nan):.0f}", film,
             f"{r.wall:.0f}"]
 
@@ -1159,11 +1210,11 @@ def case1_variants(model: Model, sc: Scenario) -> list[tuple[str, Model, Scenari
         ("projected pivot force", bearing_options(model, pivot_force="projected"), sc),
         ("laminar (no turbulence)", bearing_options(model, turbulence=False), sc),
         ("preload 0.1 (same Cb)", preload(model, 0.1), sc),
-        ("preload 0.25 (same Cb)", preload(model, 0.25), sc),
+        (FIG_VARIANT, fig_variant(model), sc),
         ("pad tilt damping ×100", pad_support(model, rot_damping=22.6), sc),
         ("pad tilt stiffness ×3", pad_support(model, rot_stiffness=678.0), sc),
         ("pad tilt stiffness ×5", pad_support(model, rot_stiffness=1130.0), sc),
-        (FIG_VARIANT, pad_support(model, rot_stiffness=2260.0), sc),
+        (TILT_VARIANT, tilt_variant(model), sc),
         ("with the Table 2 dampers", record_all_nodes(load_model(resolve_model(
             "compressor8_tpb_sfd"))), sc),
     ]
@@ -1193,9 +1244,9 @@ def case2_variants(model: Model, sc: Scenario) -> list[tuple[str, Model, Scenari
         ("disks #4, #5 180° apart", model, unbalance_phase(sc, DISK5, math.pi)),
         ("6.56e-2 kg·m total (half per disk)", model, unbalance_scale(sc, 0.5)),
         ("projected pivot force", bearing_options(model, pivot_force="projected"), sc),
-        ("preload 0.25 (same Cb)", preload(model, 0.25), sc),
+        (FIG_VARIANT, fig_variant(model), sc),
         ("pad tilt stiffness ×5", pad_support(model, rot_stiffness=1130.0), sc),
-        (FIG_VARIANT, pad_support(model, rot_stiffness=2260.0), sc),
+        (TILT_VARIANT, tilt_variant(model), sc),
     ]
 
 
@@ -1276,8 +1327,8 @@ def part_variants(study: Study, case: str) -> None:
             variants = variants[:3]
         m_t, s_t, _ = case2_model(study, False)
         variants += [("TPB only, as in the paper", m_t, s_t),
-                     ("TPB only, preload 0.25", preload(m_t, 0.25), s_t),
-                     (f"TPB only, {FIG_VARIANT}", pad_support(m_t, rot_stiffness=2260.0), s_t)]
+                     (f"TPB only, {FIG_VARIANT}", fig_variant(m_t), s_t),
+                     (f"TPB only, {TILT_VARIANT}", tilt_variant(m_t), s_t)]
     study.emit(f"## {case.upper()} variants (rosw, {post:g} s after the step)\n")
     rows = []
     for label, m, s in variants:
@@ -1300,13 +1351,15 @@ def part_checks(study: Study, case: str) -> None:
         model, sc, _ = case1_model(study)
         sc = event_time(sc, te)
         variants = case1_variants(model, sc)
-        keep = ("as in the paper (25.4 mm pads)", "pad tilt stiffness ×5", FIG_VARIANT,
-                "preload 0.25 (same Cb)", "step 6× API per disk (1.23e-2)")
+        keep = ("as in the paper (25.4 mm pads)", "pad tilt stiffness ×5", TILT_VARIANT,
+                FIG_VARIANT, "step 6× API per disk (1.23e-2)")
     else:
         model, sc, _ = case2_model(study, True)
+        m_t, s_t, _ = case2_model(study, False)
         te = sc.events[0].time
-        variants = case2_variants(model, sc)
-        keep = ("preload 0.25 (same Cb)", FIG_VARIANT)
+        variants = case2_variants(model, sc) + [
+            (f"TPB only, {FIG_VARIANT}", fig_variant(m_t), s_t)]
+        keep = (FIG_VARIANT, TILT_VARIANT, f"TPB only, {FIG_VARIANT}")
     variants = [v for v in variants if v[0] in keep][: 2 if study.quick else None]
     study.emit(f"## {case.upper()}: RK4 {dt * 1e6:g} µs vs rosw for the deciding variants "
                f"(step at {te:g} s, {post:g} s after it)\n")
@@ -1315,6 +1368,19 @@ def part_checks(study: Study, case: str) -> None:
         for method, step in (("rosw", None), ("rk4", dt)):
             r = run(m, s, method, step, t_end=te + post, label=label, progress=True)
             rows.append([label, f"{r.method} {r.dt * 1e6:.3g} µs"] + _outcome(r, te))
+    if case == "case1" and not study.quick:
+        # the CASE 1 variant with the dampers, where the fast method failed: the reference
+        # from t = 0 (the housings sink onto the damper bottom during the 3 s pre-phase)
+        model, sc, te0 = case1_model(study)
+        m = record_all_nodes(load_model(resolve_model("compressor8_tpb_sfd")))
+        for method, step in (("rosw", None), ("rk4", dt)):
+            r = run(m, sc, method, step, t_end=te0 + 0.1, label="with the Table 2 dampers",
+                    progress=True)
+            rows.append([f"with the Table 2 dampers (step at {te0:g} s)",
+                         f"{r.method} {r.dt * 1e6:.3g} µs"] + _outcome(r, te0))
+            study.emit(f"  {r.describe()}; smallest damper film "
+                       f"{r.stats.get('sfd_hmin', 0) * UM:.2f} µm, largest one-step move "
+                       f"{100 * r.stats.get('jump_max', 0):.0f} % of a clearance")
     study.table(["variant", "method", "outcome", "where", "max orbit % Cb", "min film µm",
                  "wall s"], rows)
 
@@ -1382,11 +1448,10 @@ def part_through1(study: Study) -> None:
     post = 0.12 if study.quick else 6.0
     t_end = te + post
     a0, a1 = (t_end - 2.0, t_end) if not study.quick else (te + 0.04, t_end)
-    study.emit(f"## CASE 1 figures: '{FIG_VARIANT}' (rosw, to {t_end:g} s; spectra "
+    study.emit(f"## CASE 1 variants that run through (rosw, to {t_end:g} s; spectra "
                f"{a0:g}–{a1:g} s, the paper's 7–9 s)\n")
     runs = {}
-    for label, m in ((FIG_VARIANT, pad_support(model, rot_stiffness=2260.0)),
-                     ("preload 0.25 (same Cb)", preload(model, 0.25))):
+    for label, m in ((FIG_VARIANT, fig_variant(model)), (TILT_VARIANT, tilt_variant(model))):
         r = run(m, sc, "rosw", t_end=t_end, window=(te - 0.05, t_end), fs=6400.0, label=label)
         runs[label] = r
         study.emit(f"{r.describe()}")
@@ -1397,6 +1462,7 @@ def part_through1(study: Study) -> None:
             for comp in ("x", "y"):
                 study.emit(f"  journal {sup}_{comp} (µm pk-pk): " + _spectrum_summary(
                     _ch(r, w, "journal", f"{sup}_{comp}"), w.dt, 2 * UM, "µm pk-pk"))
+        study.emit("  shaft " + node_scan(r, w))
         study.emit("  disk #5 x (µm pk-pk): " + _spectrum_summary(
             _ch(r, w, "nodes", f"node{DISK5}_x"), w.dt, 2 * UM, "µm pk-pk"))
         study.emit("  left pad 4 force (N 0-pk): " + _spectrum_summary(
@@ -1407,58 +1473,56 @@ def part_through1(study: Study) -> None:
         _settle(study, r, te, "left", f"  {label}")
         study.emit()
     study.results["through1"] = runs
-    r = runs[FIG_VARIANT]
-    if not r.through:
+    order = [v for v in (TILT_VARIANT, FIG_VARIANT) if runs[v].through]
+    if not order:
         return
-    name = f"CASE 1, {FIG_VARIANT} (2260 N·m/rad), fast method"
-    _save(fig_rotor_orbits(r, t_end - 3.0 / SPEED_HZ, t_end,
+    name = "CASE 1 variants that run through, fast method"
+    _save(fig_rotor_orbits([(runs[v], t_end - 3.0 / SPEED_HZ, t_end, v) for v in order],
                            f"{name}: shaft orbits, last 3 revolutions before {t_end:g} s "
                            "(paper Fig. 11)"), study.out, "case1_fig11_rotor_orbits.png",
-          study.figures)
-    w = whole_revolutions(_window(r, a0, a1))
-    brg = r.model.supports[0].tilting_pad
-    _save(fig_orbits([
-        {"x": _ch(r, w, "nodes", f"node{DISK5}_x"), "y": _ch(r, w, "nodes", f"node{DISK5}_y"),
-         "title": f"disk #5 (node {DISK5}), {a0:g}–{a1:g} s (paper Fig. 12)"},
-        {"x": _ch(r, w, "journal", "left_x"), "y": _ch(r, w, "journal", "left_y"),
-         "circle": brg.bearing_clearance, "circle_label": "Cb = 152.4 µm",
-         "title": f"journal in the left bearing (paper node 5), {a0:g}–{a1:g} s "
-                  "(paper Fig. 13)"}], name), study.out, "case1_fig12_13_orbits.png",
-        study.figures)
+          study.figures, dpi=75)
+    ws = {v: whole_revolutions(_window(runs[v], a0, a1)) for v in order}
+    brg = runs[order[0]].model.supports[0]
+    panels = []
+    for v in order:
+        r, w = runs[v], ws[v]
+        panels += [
+            {"x": _ch(r, w, "nodes", f"node{DISK5}_x"), "y": _ch(r, w, "nodes", f"node{DISK5}_y"),
+             "title": f"{v}: disk #5 (paper node {DISK5 + 1}), {a0:g}–{a1:g} s (Fig. 12)"},
+            {"x": _ch(r, w, "journal", "left_x"), "y": _ch(r, w, "journal", "left_y"),
+             "circle": brg.tilting_pad.bearing_clearance, "circle_label": "Cb = 152.4 µm",
+             "title": f"{v}: journal in the left bearing (paper node 5) (Fig. 13)"}]
+    _save(fig_orbits(panels, name, width=11.0, cols=2), study.out,
+          "case1_fig12_13_orbits.png", study.figures)
     _save(fig_spectra([
-        {"x": [_ch(r, w, "journal", "left_x"), _ch(r, w, "journal", "left_y")], "dt": w.dt,
-         "scale": 2 * UM, "ylabel": "µm pk-pk", "label": ["x", "y"],
-         "title": "journal centre in the left bearing (relative to the housing), Hann window"},
-        {"x": [_ch(r, w, "journal", "left_x"), _ch(r, w, "journal", "left_y")], "dt": w.dt,
-         "scale": 2 * UM, "ylabel": "µm pk-pk (log)", "label": ["x", "y"], "log": True,
-         "title": "same, logarithmic"}],
-        f"{name}: FFT of the shaft centre in the left bearing, {a0:g}–{a1:g} s "
+        {"x": [_ch(runs[v], ws[v], "journal", "left_x"), _ch(runs[v], ws[v], "journal",
+                                                             "left_y")],
+         "dt": ws[v].dt, "scale": 2 * UM, "ylabel": "µm pk-pk (log)", "label": ["x", "y"],
+         "log": True, "title": f"{v}: journal centre in the left bearing (relative to the "
+                               "housing)"} for v in order],
+        f"{name}: FFT of the shaft centre in the left bearing, {a0:g}–{a1:g} s, Hann window "
         "(paper Fig. 14)"), study.out, "case1_fig14_journal_fft.png", study.figures)
-    full = _window(r, te - 0.05, t_end)
-    z0 = t_end - 0.05
-    zw = _window(r, z0, t_end)
-    _save(fig_histories([
-        {"t": full.times, "y": _ch(r, full, "pads", "left_pad4_force") * 1e-3,
-         "ylabel": "F_p, kN", "label": "left pad 4",
-         "title": f"pivot force of pad 4 (315°), left bearing, from before the step at {te:g} s"},
-        {"t": zw.times, "y": [_ch(r, zw, "pads", f"left_pad{k}_force") * 1e-3
-                              for k in range(1, 5)],
-         "ylabel": "F_p, kN", "label": [f"pad {k}" for k in range(1, 5)],
-         "title": "all pads of the left bearing, last 0.05 s"},
-        {"t": zw.times, "y": [_ch(r, zw, "pads", f"left_pad{k}_tilt") * 1e3
-                              for k in range(1, 5)],
-         "ylabel": "tilt δ, mrad", "label": [f"pad {k}" for k in range(1, 5)],
-         "title": "pad tilt, left bearing, last 0.05 s"}],
-        f"{name}: bearing pad #4 time history (paper Fig. 15)"), study.out,
-        "case1_fig15_pad4_history.png", study.figures)
+    rows = []
+    for v in order:
+        r = runs[v]
+        full = _window(r, te - 0.05, t_end)
+        zw = _window(r, t_end - 0.05, t_end)
+        rows += [
+            {"t": full.times, "y": _ch(r, full, "pads", "left_pad4_force") * 1e-3,
+             "ylabel": "F_p, kN", "label": "left pad 4",
+             "title": f"{v}: pivot force of pad 4 (315°), left bearing, step at {te:g} s"},
+            {"t": zw.times, "y": [_ch(r, zw, "pads", f"left_pad{k}_force") * 1e-3
+                                  for k in range(1, 5)],
+             "ylabel": "F_p, kN", "label": [f"pad {k}" for k in range(1, 5)],
+             "title": f"{v}: all pads of the left bearing, last 0.05 s"}]
+    _save(fig_histories(rows, f"{name}: bearing pad #4 time history (paper Fig. 15)"),
+          study.out, "case1_fig15_pad4_history.png", study.figures)
     _save(fig_spectra([
-        {"x": _ch(r, w, "pads", "left_pad4_force"), "dt": w.dt, "scale": 1e-3,
-         "ylabel": "kN 0-pk", "label": "left pad 4 F_p", "title": "pivot force, Hann window"},
-        {"x": _ch(r, w, "pads", "left_pad4_force"), "dt": w.dt, "scale": 1e-3,
+        {"x": _ch(runs[v], ws[v], "pads", "left_pad4_force"), "dt": ws[v].dt, "scale": 1e-3,
          "ylabel": "kN 0-pk (log)", "label": "left pad 4 F_p", "log": True,
-         "title": "same, logarithmic"}],
-        f"{name}: FFT of bearing pad #4 force, {a0:g}–{a1:g} s (paper Fig. 16)"), study.out,
-        "case1_fig16_pad4_force_fft.png", study.figures)
+         "title": f"{v}: pivot force of pad 4, left bearing"} for v in order],
+        f"{name}: FFT of bearing pad #4 force, {a0:g}–{a1:g} s, Hann window (paper Fig. 16)"),
+        study.out, "case1_fig16_pad4_force_fft.png", study.figures)
 
 
 def part_case2(study: Study) -> None:
@@ -1487,28 +1551,41 @@ def part_case2(study: Study) -> None:
                    "508 µm\n")
 
 
-def part_through2(study: Study) -> None:
-    """CASE 2 figures (paper Figs. 17–24) from the variant that runs through."""
-    model, sc, te = case2_model(study, True)
-    m_t, s_t, _ = case2_model(study, False)
-    t_end = te + (0.1 if study.quick else 0.8)
-    s0 = te + (0.05 if study.quick else 0.3)
-    study.emit(f"## CASE 2 figures: '{FIG_VARIANT}' with the dampers (rosw, to {t_end:g} s; "
-               f"spectra {s0:g}–{t_end:g} s)\n")
-    r = run(pad_support(model, rot_stiffness=2260.0), sc, "rosw", t_end=t_end,
-            window=(te - 0.05, t_end), fs=6400.0, label=f"{FIG_VARIANT} + SFD")
-    rt = run(pad_support(m_t, rot_stiffness=2260.0), s_t, "rosw", t_end=t_end,
-             window=(te - 0.05, t_end), fs=6400.0, label=f"{FIG_VARIANT}, TPB only")
-    study.results["through2"] = (r, rt)
-    study.emit(r.describe())
-    study.emit(rt.describe())
-    if not r.through:
-        return
-    settle = {}
-    for rr, lab in ((r, "with SFD"), (rt, "TPB only")):
-        if rr.through:
-            for sup in ("left", "right"):
-                settle[(lab, sup)] = _settle(study, rr, te, sup, f"  {lab}")
+def node_scan(r: RunResult, w: Chunk) -> str:
+    """Summarise the spectra of every recorded shaft node: the worst non-synchronous and 2X.
+
+    Parameters
+    ----------
+    r : RunResult
+        A run recording every node.
+    w : Chunk
+        The analysis window (whole revolutions).
+
+    Returns
+    -------
+    str
+        The largest non-synchronous line and the largest 2X line relative to 1X over all
+        nodes and both directions, with where they are.
+
+    """
+    worst, worst2 = (0.0, "", math.nan), (0.0, "")
+    for c in r.channels["nodes"]:
+        f, a = amplitude_spectrum(_ch(r, w, "nodes", c.name), w.dt)
+        ratio, fn = nonsync_ratio(f, a)
+        if ratio > worst[0]:
+            worst = (ratio, c.name, fn)
+        r2 = order_amplitude(f, a, 2.0) / order_amplitude(f, a, 1.0)
+        if r2 > worst2[0]:
+            worst2 = (r2, c.name)
+    return (f"over all {len(r.channels['nodes']) // 2} shaft nodes: largest non-synchronous line "
+            f"{100 * worst[0]:.1f} % of 1X ({worst[1]}, {worst[2]:.1f} Hz = "
+            f"{worst[2] / SPEED_HZ:.3f}X), largest 2X {100 * worst2[0]:.1f} % of 1X "
+            f"({worst2[1]})")
+
+
+def _through2_numbers(study: Study, r: RunResult, s0: float, t_end: float) -> Chunk:
+    """Print the CASE 2 statement numbers of one run; returns its whole-revolution window."""
+    study.emit(f"  {r.label}, {s0:g}–{t_end:g} s:")
     w = whole_revolutions(_window(r, s0, t_end))
     for lab, grp, ch, scale, unit in (
             ("journal right_x", "journal", "right_x", 2 * UM, "µm pk-pk"),
@@ -1522,6 +1599,7 @@ def part_through2(study: Study) -> None:
             ("right pad 4 pivot", "pads", "right_pad4_pivot", UM, "µm 0-pk"),
             ("right pad 4 tilt", "pads", "right_pad4_tilt", 1e3, "mrad 0-pk")):
         study.emit(f"  {lab}: " + _spectrum_summary(_ch(r, w, grp, ch), w.dt, scale, unit))
+    study.emit("  shaft " + node_scan(r, w))
     for sup in ("left", "right"):
         hx = _ch(r, w, "dampers", f"{sup}_housing_x")
         hy = _ch(r, w, "dampers", f"{sup}_housing_y")
@@ -1537,10 +1615,43 @@ def part_through2(study: Study) -> None:
                    f"{100 * np.mean(fp <= 0.0):.1f} % of the time; pivot "
                    f"{gm.min() * UM:.2f}–{gm.max() * UM:.2f} µm")
     study.emit()
-    _save(fig_rotor_orbits(r, te + 0.3 - 2.0 / SPEED_HZ, te + 0.3,
-                           f"CASE 2 with SFD, {FIG_VARIANT}: shaft orbits, 2 revolutions "
-                           f"before {te + 0.3:g} s (paper Fig. 17 'at 0.5 s')"), study.out,
-          "case2_fig17_rotor_orbits.png", study.figures)
+    return w
+
+
+def part_through2(study: Study) -> None:
+    """CASE 2 figures (paper Figs. 17–24) from the variant that runs through."""
+    model, sc, te = case2_model(study, True)
+    m_t, s_t, _ = case2_model(study, False)
+    t_end = te + (0.1 if study.quick else 0.8)
+    s0 = te + (0.05 if study.quick else 0.3)
+    study.emit(f"## CASE 2 figures: '{FIG_VARIANT}' with the dampers (rosw, to {t_end:g} s; "
+               f"spectra {s0:g}–{t_end:g} s)\n")
+    runs = {}
+    for label, fn in ((FIG_VARIANT, fig_variant), (TILT_VARIANT, tilt_variant)):
+        for lab, m, s in (("with SFD", fn(model), sc), ("TPB only", fn(m_t), s_t)):
+            rr = run(m, s, "rosw", t_end=t_end, window=(te - 0.05, t_end), fs=6400.0,
+                     label=f"{label}, {lab}")
+            runs[(label, lab)] = rr
+            study.emit(rr.describe())
+    study.results["through2"] = runs
+    settle = {}
+    for (label, lab), rr in runs.items():
+        if rr.through:
+            settle[(label, lab)] = _settle(study, rr, te, "right", f"  {label}, {lab}")
+    for rr in (runs[(TILT_VARIANT, "with SFD")],):
+        if rr.through:
+            _through2_numbers(study, rr, s0, t_end)
+    r = runs[(FIG_VARIANT, "with SFD")]
+    if not r.through:
+        return
+    w = _through2_numbers(study, r, s0, t_end)
+    snap = [(rr, te + 0.3 - 2.0 / SPEED_HZ, te + 0.3, f"{v}, with SFD")
+            for v in (FIG_VARIANT, TILT_VARIANT)
+            if (rr := runs[(v, "with SFD")]).through]
+    _save(fig_rotor_orbits(snap,
+                           f"CASE 2: shaft orbits, 2 revolutions before {te + 0.3:g} s (paper "
+                           "Fig. 17 'at 0.5 s')"), study.out, "case2_fig17_rotor_orbits.png",
+          study.figures, dpi=75)
     brg = r.model.supports[0].tilting_pad
     dmp = r.model.supports[0].damper
     full = _window(r, te, t_end)
@@ -1610,14 +1721,14 @@ def part_through2(study: Study) -> None:
         study.out, "case2_pads_history.png", study.figures)
     fig = _figure(10.0, 4.0)
     ax = fig.add_subplot()
-    for (lab, sup), (starts, rad, ts) in settle.items():
+    for (label, lab), (starts, rad, ts) in settle.items():
         ax.plot((starts - te) * 1e3, rad * UM, lw=0.9,
-                label=f"{lab}, '{sup}'" + (f": ±5 % from {ts * 1e3:.0f} ms" if ts else
-                                          ": not settled"))
+                label=f"{label}, {lab}" + (f": ±5 % from {ts * 1e3:.0f} ms" if ts else
+                                           ": not within ±5 % at the end"))
     ax.set_xlabel("time after the 32× step, ms")
     ax.set_ylabel("largest orbit radius per revolution, µm")
-    ax.set_title(f"CASE 2, {FIG_VARIANT}: journal orbit per revolution (relative to the "
-                 "housing)", fontsize="small")
+    ax.set_title("CASE 2 variants that run through: journal orbit per revolution in the right "
+                 "bearing (relative to the housing)", fontsize="small")
     ax.grid(True, lw=0.3)
     ax.legend(fontsize="x-small")
     _save(fig, study.out, "case2_settling.png", study.figures)

@@ -129,3 +129,12 @@ def test_per_revolution_and_settling():
     assert 0.02 * math.log(2.0 / 0.05) - 0.01 < ts < 0.02 * math.log(2.0 / 0.05) + 0.01
     wobble = 1e-4 * (1.0 + 0.2 * np.sin(2 * np.pi * 3.0 * starts))
     assert ps.settling_time(starts, wobble, 0.0) is None
+
+
+def test_a_step_jump_marks_a_run_not_physical(case1):
+    model, sc = case1
+    r = ps.run(model, sc, "rosw", t_end=0.005, stats_from=0.0)
+    assert not r.suspect and 0.0 <= r.stats["jump_max"] < 0.05
+    r.stats["jump_max"] = 0.8               # e.g. a housing crossing the damper in one step
+    assert r.suspect and "NOT PHYSICAL" in r.describe()
+    assert "NOT PHYSICAL" in ps._outcome(r, 0.0)[0]
