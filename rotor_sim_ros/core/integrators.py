@@ -10,7 +10,8 @@ records of one run of ``N`` steps.
 
 Each step checks the films: a film thickness at or below the contact threshold in any stage,
 a non-finite state or a state component beyond ``DIVERGENCE_LIMIT`` stops the integrator
-(``status = "failed"``) without taking the step.
+(``status = "failed"``) without taking the step.  State components below ``FLUSH_BELOW`` are
+set to zero (they would otherwise become slow subnormal numbers).
 """
 
 from __future__ import annotations
@@ -26,6 +27,10 @@ from .jacobian import assemble_jacobian, jacobian_times, make_jacobian_work, sol
 
 OK, CONTACT, NON_FINITE, DIVERGED = 0, 1, 2, 3
 DIVERGENCE_LIMIT = 1.0e3
+FLUSH_BELOW = 1.0e-100
+"""State components smaller than this (SI) are set to zero after each step: decaying motions
+(an unloaded pad's tilt, say) would otherwise reach subnormal numbers, whose arithmetic is two
+orders of magnitude slower; physically they are zero."""
 
 
 @dataclass(frozen=True)
@@ -44,11 +49,17 @@ class StepFailure:
 
 @njit
 def _check(y):
-    for v in y:
+    """Classify a new state (``OK``, ``NON_FINITE``, ``DIVERGED``) and flush its components
+    below :data:`FLUSH_BELOW` to zero."""
+    for i in range(y.shape[0]):
+        v = y[i]
         if not np.isfinite(v):
             return NON_FINITE
-        if abs(v) > DIVERGENCE_LIMIT:
+        a = abs(v)
+        if a > DIVERGENCE_LIMIT:
             return DIVERGED
+        if a < FLUSH_BELOW:
+            y[i] = 0.0
     return OK
 
 
