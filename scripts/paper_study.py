@@ -1429,17 +1429,32 @@ def whole_revolutions(chunk: Chunk, speed_hz: float = SPEED_HZ) -> Chunk:
                                                       chunk.data.items()}, chunk.events)
 
 
+SETTLE_SIGNALS = (("journal", "{s}_x", "{s}_y", "journal orbit in '{s}' (relative to housing)"),
+                  ("nodes", f"node{DISK5}_x", f"node{DISK5}_y", "disk #5 orbit (absolute)"),
+                  ("dampers", "{s}_housing_x", "{s}_housing_y", "housing orbit in damper '{s}'"))
+
+
 def _settle(study: Study, r: RunResult, te: float, support: str, label: str) -> tuple:
+    """Print the per-revolution settling of the journal, disk #5 and (if any) the housing.
+
+    Returns the journal's ``(starts, radius, settling time)``.
+    """
     w = _window(r, te, r.t_last)
-    starts, rad = per_revolution(w.times, _ch(r, w, "journal", f"{support}_x"),
-                                 _ch(r, w, "journal", f"{support}_y"), te)
-    ts = settling_time(starts, rad, te)
-    tail = rad[starts >= starts[-1] - 0.1] if rad.size else rad
-    study.emit(f"{label}: journal orbit radius per revolution ('{support}') over the last 0.1 s "
-               f"{tail.min() * UM:.1f}–{tail.max() * UM:.1f} µm; within ±5 % of its final mean "
-               + (f"from {ts:.3f} s after the step" if ts is not None else
-                  "not reached (no steady state within the run)"))
-    return starts, rad, ts
+    first = None
+    for group, cx, cy, what in SETTLE_SIGNALS:
+        if not w.data[group].size:
+            continue
+        cx, cy, what = (c.format(s=support) for c in (cx, cy, what))
+        starts, rad = per_revolution(w.times, _ch(r, w, group, cx), _ch(r, w, group, cy), te)
+        ts = settling_time(starts, rad, te)
+        tail = rad[starts >= starts[-1] - 0.1] if rad.size else rad
+        study.emit(f"{label}: {what}, largest radius about its centre per revolution over the "
+                   f"last 0.1 s {tail.min() * UM:.1f}–{tail.max() * UM:.1f} µm; within ±5 % of "
+                   "its final mean " + (f"from {ts:.3f} s after the step" if ts is not None else
+                                        "not reached (no steady state within the run)"))
+        if first is None:
+            first = (starts, rad, ts)
+    return first
 
 
 def part_through1(study: Study) -> None:
