@@ -7,8 +7,11 @@ journal, prints the tables of ``docs/paper_reproduction.md`` and writes its figu
 
     python scripts/paper_study.py [--quick] [--out docs/figures/paper] [--only PART ...]
 
-``--quick`` shortens every run (smoke test, minutes); the parts are ``case1``, ``steps1``,
-``variants1``, ``through1``, ``case2``, ``steps2``, ``variants2``, ``through2``.
+``--quick`` shortens every run (smoke test, about 1.5 min, figures to /tmp/paper_study_quick);
+the parts are ``case1``, ``steps1``, ``variants1``, ``checks1``, ``through1``, ``case2``,
+``steps2``, ``variants2``, ``checks2``, ``through2`` (all of them: about 22 min on 2 shared
+cores).  A run in which a journal or housing moves by more than half its clearance between two
+recorded samples is labelled NOT PHYSICAL (a fast-method step accepted beyond its tolerance).
 
 Building blocks (imported by ``test/test_paper_study.py``):
 
@@ -16,12 +19,15 @@ Building blocks (imported by ``test/test_paper_study.py``):
 ``pad_thickness``     model with every pad ``thickness`` thick (mass, inertia from the geometry)
 ``bearing_options``   model with bearing fields replaced (cavitation, turbulence, pivot force)
 ``preload``           model with preload ``m`` at the same bearing clearance ``Cb`` (``Cp`` grows)
+``pad_support``       model with the pads' tilt stiffness and/or damping replaced
 ``unbalance_phase``   scenario with the unbalance of one node turned by a phase (every table)
+``unbalance_scale``   scenario with its unbalance steps scaled
 ``event_time``        scenario with its (single) unbalance step moved
 ``record_all_nodes``  model that records the ``x, y`` of every shaft node
 ``run``               one run: statistics of the whole run, a resampled window, the raw tail
 ``pad_film``          eq (7) film thickness along a pad from recorded journal and pad states
 ``contact_location``  where the film closed: pad, leading/trailing edge or interior
+``closing_mechanism`` the touching pad's last loaded instant and eq (5) wedge/squeeze terms
 ====================  ===========================================================================
 
 Everything is SI inside; figures use µm, mrad, N, Hz.  Nodes are 0-based (paper node - 1).
