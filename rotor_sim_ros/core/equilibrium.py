@@ -10,9 +10,9 @@ A damper without a centering spring has no static load capacity (the squeeze fil
 only while the housing moves, eq (A4) with ``∂h/∂t = 0`` gives ``p = 0``): its housing is held
 at the damper centre for the equilibrium and released at ``t = 0``.  The film model is only
 piecewise smooth (cavitation as complementarity; pads load and unload): if Newton's method on
-all unknowns fails from the centred start, it starts again from the Gümbel equilibrium, then
-from a solution in which each pad's balance is solved robustly (bisection on its tilt) inside a
-Newton iteration on the support DOFs.
+all unknowns fails from the centred start, it starts again from the Gümbel equilibrium, from a
+solution in which each pad's balance is solved robustly (bisection on its tilt) inside a Newton
+iteration on the support DOFs, and last from the state the dynamics settle to without unbalance.
 """
 
 from __future__ import annotations
@@ -86,6 +86,35 @@ def _pads_in_equilibrium(pk, S, journal: np.ndarray, om: float,
         lo = np.where(beyond, lo, mid)
         hi = np.where(beyond, mid, hi)
     return np.where(sign == 0, 0.0, 0.5 * (lo + hi)), gm
+
+
+SETTLE_TIME = 0.2
+"""Simulated time (s) of the dynamic settling used as the last starting point."""
+
+
+def _settle(model, om: float, g: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Integrate the model without unbalance (housings held, as in the static problem) from
+    the centred state for :data:`SETTLE_TIME`; return the support-node ``x, y``, pad tilts and
+    pivot displacements it reaches."""
+    from dataclasses import replace
+
+    from .integrators import ROSW
+    from .simulation import SpeedSegment
+
+    held = replace(model, supports=tuple(replace(s, damper=None) for s in model.supports),
+                   unbalance=(), gravity=g)
+    sys_ = RotorSystem(held, basis="craig_bampton", max_frequency=2.0 * np.pi * 2000)
+    y0 = sys_.state_from_physical(np.zeros(held.rotor.n_dof), np.zeros((sys_.n_pads, 2)),
+                                  np.zeros((0, 2)))
+    empty = (np.zeros(1, dtype=np.int64), np.zeros(0, dtype=np.int64), np.zeros(0))
+    ctrl = SpeedSegment(0.0, 0.0, om, 0.0, 0.0, om).array()
+    integ = ROSW(sys_.arrays, sys_.workspace(), 0.0, 0, y0, ROSW.default_dt, ctrl,
+                 np.zeros((0, 2)), empty)
+    integ.advance(int(round(SETTLE_TIME / integ.dt)))
+    us = sys_.shaft_displacement(integ.y)
+    sdofs = [4 * nd + c for nd in sys_.support_nodes for c in (0, 1)]
+    pads = integ.y[sys_.n_q:sys_.n_q + 2 * sys_.n_pads].reshape(-1, 2)
+    return us[sdofs], pads[:, 0], pads[:, 1]
 
 
 def static_equilibrium(system: RotorSystem, speed: float | None = None,
@@ -195,6 +224,19 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
         zs0 = np.concatenate([z0[:2 * n_s], z0[2 * n_s + 2 * n_p:]])
         outer = scipy.optimize.root(lambda zs: nested(zs)[0], zs0, method="hybr", tol=tol)
         yield nested(outer.x)[1]
+        if not spring:
+            yield settled()
+
+    def settled():
+        """The state the dynamics settle to without unbalance (a stable equilibrium attracts
+        it), for a final Newton polish: where a pad sits at a fold of its balance the static
+        iterations above can all fail."""
+        us, dl, gm = _settle(model, om, g)
+        z = np.zeros_like(z0)
+        z[:2 * n_s] = us / c_ref
+        z[2 * n_s:2 * n_s + n_p] = dl * radius / cp
+        z[2 * n_s + n_p:2 * n_s + 2 * n_p] = gm / cp
+        return z
 
     z0 = np.zeros(2 * n_s + 2 * n_p + 2 * len(spring))
     best = None

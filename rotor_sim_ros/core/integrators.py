@@ -25,7 +25,7 @@ from ._jit import njit
 from .dynamics import Workspace, rhs
 from .jacobian import assemble_jacobian, jacobian_times, make_jacobian_work, solve_stage
 
-OK, CONTACT, NON_FINITE, DIVERGED = 0, 1, 2, 3
+OK, CONTACT, NON_FINITE, DIVERGED, UNRESOLVED = 0, 1, 2, 3, 4
 DIVERGENCE_LIMIT = 1.0e3
 FLUSH_BELOW = 1.0e-100
 """State components smaller than this (SI) are set to zero after each step: decaying motions
@@ -204,7 +204,8 @@ class Integrator(ABC):
             self.status = "failed"
             self.failure = StepFailure(int(code), float(t_fail), float(h))
             self.message = {CONTACT: "film closed", NON_FINITE: "non-finite state",
-                            DIVERGED: "state diverged"}[int(code)]
+                            DIVERGED: "state diverged",
+                            UNRESOLVED: "step error not controlled"}[int(code)]
         return Records(rec_lin[:done], rec_pad[:done], rec_dmp[:done])
 
     def step(self) -> None:
@@ -320,7 +321,8 @@ def rosw_advance(n_steps, i0, t_origin, dt, y, S, W, ctrl, unb, threshold, o_ptr
     step whose embedded error estimate exceeds 1 (in units of ``scale``) or whose stages meet a
     closed film is redone as 2, 4, … ``max_split`` sub-steps from the same state (each with a
     fresh Jacobian); only the grid states are recorded, so the output stays uniform.  A film
-    that still closes at the finest sub-step is a contact.  ``stats[0]`` counts split steps,
+    that still closes at the finest sub-step is a contact; an error still above 1 stops the
+    integration (``UNRESOLVED``) rather than accepting the step.  ``stats[0]`` counts split steps,
     ``stats[1]`` sub-steps taken.  Same returns and records as :func:`rk4_advance`.
     """
     n_y = y.shape[0]
@@ -339,7 +341,7 @@ def rosw_advance(n_steps, i0, t_origin, dt, y, S, W, ctrl, unb, threshold, o_ptr
             if m > max_split:
                 if not ok:
                     return n, CONTACT, tf, hm
-                break
+                return n, UNRESOLVED, t, 1.0
             for j in range(n_y):
                 ysub[1, j] = y[j]
             h = dt / m
@@ -375,9 +377,10 @@ class ROSW(Integrator):
     Order 3 with any Jacobian approximation and L-stable, so the stiff pad and film modes
     (rates up to ~10⁵–10⁶ s⁻¹) do not limit the step; the film Jacobian is refreshed every
     ``jac_interval`` steps.  Each grid step whose embedded error on the film DOFs exceeds
-    ``tolerance`` × clearance (or whose stages close a film) is redone in 2, 4, … sub-steps,
-    so fast transients (a pad loading, a housing landing on its squeeze film) are resolved
-    while the grid — and the output — stays uniform.  Runs on a Craig–Bampton shaft basis by
+    ``tolerance`` × clearance (or whose stages close a film) is redone in 2, 4, … ``max_split``
+    sub-steps, so fast transients (a pad loading, a housing landing on its squeeze film) are
+    resolved while the grid — and the output — stays uniform; a step that cannot be resolved
+    stops the integration with a failure event instead of being accepted.  Runs on a Craig–Bampton shaft basis by
     default.
     """
 
@@ -387,7 +390,7 @@ class ROSW(Integrator):
     default_dt = 1.0 / 6400.0
 
     def __init__(self, system_arrays, workspace, *args, jac_interval: int = 2,
-                 tolerance: float = 1e-3, max_split: int = 64, **kwargs):
+                 tolerance: float = 1e-3, max_split: int = 256, **kwargs):
         super().__init__(system_arrays, workspace, *args, **kwargs)
         if jac_interval < 1:
             raise ValueError(f"jac_interval = {jac_interval}: must be >= 1")
