@@ -68,18 +68,19 @@ def test_speed_ramp_and_keyphasor_angle():
     assert np.allclose(sim.time_of_angle(phi[5:]), t[5:], atol=1e-10)
 
 
-def test_contact_is_raised_with_location_and_valid_partial_data():
+@pytest.mark.parametrize(("method", "dt"), [("rk4", 5e-6), ("rosw", 1e-4)])
+def test_contact_is_raised_with_location_and_valid_partial_data(method, dt):
     model = load_model(resolve_model("jeffcott"))
-    huge = unbalance_scaled(model.unbalance, 400.0)
-    sim = Simulation(model, scenario([Event(0.01, "impeller_loss", huge)]), method="rosw",
-                     dt=1e-4)
+    huge = unbalance_scaled(model.unbalance, 1000.0)
+    sim = Simulation(model, scenario([Event(0.01, "impeller_loss", huge)]), method=method,
+                     dt=dt)
     with pytest.raises(SimulationFailure) as exc:
-        sim.advance(5000)
+        sim.advance(int(round(0.1 / dt)))
+    assert sim.integrator.stats[2] == 0 if method == "rosw" else True
     ev = exc.value.event
-    assert ev.kind == "contact"
     assert ev.support in {"left", "right"} and ev.element == "pad" and 1 <= ev.pad <= 4
-    assert 0.01 < ev.time < 0.5
-    assert ev.min_film <= 0.0
+    assert 0.01 < ev.time < 0.1
+    assert ev.kind == "contact" and ev.min_film <= 0.0
     part = exc.value.partial
     assert part.n > 0 and all(np.all(np.isfinite(v)) for v in part.data.values())
     assert part.times[-1] < ev.time

@@ -93,9 +93,12 @@ SETTLE_TIME = 0.2
 
 
 def _settle(model, om: float, g: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Integrate the model without unbalance (housings held, as in the static problem) from
-    the centred state for :data:`SETTLE_TIME`; return the support-node ``x, y``, pad tilts and
-    pivot displacements it reaches."""
+    """Let the model settle dynamically without unbalance.
+
+    Integrates from the centred state for :data:`SETTLE_TIME` with the housings held (as in
+    the static problem); returns the support-node ``x, y``, pad tilts and pivot displacements
+    it reaches.
+    """
     from dataclasses import replace
 
     from .integrators import ROSW
@@ -228,9 +231,11 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
             yield settled()
 
     def settled():
-        """The state the dynamics settle to without unbalance (a stable equilibrium attracts
-        it), for a final Newton polish: where a pad sits at a fold of its balance the static
-        iterations above can all fail."""
+        """Return the state the dynamics settle to without unbalance.
+
+        A stable equilibrium attracts it, so it starts a final Newton polish where a pad sits
+        at a fold of its balance and the static iterations above all fail.
+        """
         us, dl, gm = _settle(model, om, g)
         z = np.zeros_like(z0)
         z[:2 * n_s] = us / c_ref

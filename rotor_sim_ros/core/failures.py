@@ -1,9 +1,8 @@
 """Contact and numerical-failure events of a simulation.
 
 When a film closes (thickness at or below the contact threshold at any node of a pad or
-damper, in any integrator stage), the state becomes non-finite or diverges, or the fast method
-cannot bring a step within its error tolerance even with 256 sub-steps, the integrator stops
-*before* taking the offending step.  :class:`FailureEvent` says what, when and where;
+damper, in any integrator stage), the state becomes non-finite or diverges, the integrator
+stops *before* taking the offending step.  :class:`FailureEvent` says what, when and where;
 :class:`SimulationFailure` carries it together with the valid data computed before it.
 """
 
@@ -14,15 +13,13 @@ from dataclasses import dataclass
 CONTACT = "contact"
 NON_FINITE = "non_finite"
 DIVERGED = "diverged"
-UNRESOLVED = "unresolved"
 
 
 @dataclass(frozen=True)
 class FailureEvent:
     """A stop of the integration.
 
-    ``kind`` is ``"contact"`` (a film closed), ``"non_finite"``, ``"diverged"`` or
-    ``"unresolved"`` (a step whose error could not be controlled); ``time`` the
+    ``kind`` is ``"contact"`` (a film closed), ``"non_finite"`` or ``"diverged"``; ``time`` the
     sim time of the offending state or stage (s); ``support`` and ``pad`` (1-based, ``None``
     for a damper film or a non-film failure) locate the thinnest film; ``element`` is
     ``"pad"`` or ``"damper"``; ``min_film`` its minimum film thickness (m, ``≤ 0`` when the
@@ -48,8 +45,7 @@ class FailureEvent:
     def describe(self) -> str:
         """One-line description for logs and diagnostics (film in µm)."""
         what = {CONTACT: "film closed (contact)", NON_FINITE: "non-finite state",
-                DIVERGED: "state diverged",
-                UNRESOLVED: "step error not controlled (unresolved transient)"}[self.kind]
+                DIVERGED: "state diverged"}[self.kind]
         return (f"{what} at t = {self.time:.6f} s, {self.location}, minimum film "
                 f"{self.min_film * 1e6:.3f} µm")
 

@@ -32,7 +32,7 @@ import scipy.sparse
 from . import integrators
 from .dynamics import C_ACC, C_OM0, C_OMEND, C_PHI0, C_T0, C_TEND
 from .equilibrium import static_equilibrium
-from .failures import CONTACT, DIVERGED, NON_FINITE, UNRESOLVED, FailureEvent, SimulationFailure
+from .failures import CONTACT, DIVERGED, NON_FINITE, FailureEvent, SimulationFailure
 from .model import Model, Unbalance
 from .system import Channel, RotorSystem
 from .tilting_pad import R_FP, R_FX, R_FY, R_HMIN, R_MP
@@ -447,7 +447,7 @@ class Simulation:
     def _failure_event(self) -> FailureEvent:
         f = self.integrator.failure
         kind = {integrators.CONTACT: CONTACT, integrators.NON_FINITE: NON_FINITE,
-                integrators.DIVERGED: DIVERGED, integrators.UNRESOLVED: UNRESOLVED}[f.code]
+                integrators.DIVERGED: DIVERGED}[f.code]
         W, S = self.integrator.W, self.system.arrays
         names_tpb = [s.name for s in self.model.tilting_pad_supports]
         names_dmp = [s.name for s in self.model.damper_supports]
