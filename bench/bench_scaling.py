@@ -18,6 +18,7 @@ import sys
 import time
 from dataclasses import replace
 
+from rotor_sim_ros.core.failures import SimulationFailure
 from rotor_sim_ros.core.model import Probe, Support, Unbalance
 from rotor_sim_ros.core.modelfile import load_model
 from rotor_sim_ros.core.rotor import Rotor
@@ -27,6 +28,7 @@ from rotor_sim_ros.core.tilting_pad import Pad, pad_mass_properties
 from rotor_sim_ros.paths import resolve_model
 
 BASE = "compressor8_tpb_sfd"
+SETTLE = 0.1
 
 
 def with_pads(model, n_pads: int):
@@ -79,9 +81,10 @@ def refined_shaft(model, k: int):
 
 
 def measure(model, seconds: float) -> tuple[float, float]:
-    """(real-time factor, µs per step), best of three stretches of ``seconds / 3``."""
+    """(real-time factor, µs per step), best of three stretches of ``seconds / 3`` after the
+    first :data:`SETTLE` s (the start-up transient from the static equilibrium)."""
     sim = Simulation(model, method="rosw")
-    sim.advance(50)
+    sim.advance(int(round(SETTLE / sim.dt)))
     n = max(1, int(round(seconds / 3 / sim.dt)))
     best = math.inf
     for _ in range(3):
@@ -96,14 +99,17 @@ MACHINE = ("import time, sys\n"
            "from rotor_sim_ros.paths import resolve_model\n"
            "from rotor_sim_ros.core.simulation import Simulation\n"
            "sim = Simulation(load_model(resolve_model(sys.argv[1])), method='rosw')\n"
-           "sim.advance(50); n = int(round(float(sys.argv[2]) / sim.dt))\n"
+           "sim.advance(int(round(0.1 / sim.dt))); n = int(round(float(sys.argv[2]) / sim.dt))\n"
+           "time.sleep(max(0.0, float(sys.argv[3]) - time.time()))\n"
            "t0 = time.perf_counter(); sim.advance(n)\n"
            "print(n * sim.dt / (time.perf_counter() - t0))\n")
 
 
 def machines(k: int, seconds: float) -> list[float]:
-    """Real-time factor of each of ``k`` simulations run at once in separate processes."""
-    procs = [subprocess.Popen([sys.executable, "-c", MACHINE, BASE, str(seconds)],
+    """Real-time factor of each of ``k`` simulations run at once in separate processes (all
+    start integrating at the same wall-clock time, after their set-up)."""
+    start = time.time() + 20.0
+    procs = [subprocess.Popen([sys.executable, "-c", MACHINE, BASE, str(seconds), str(start)],
                               stdout=subprocess.PIPE, text=True) for _ in range(k)]
     return [float(p.communicate()[0]) for p in procs]
 
@@ -118,7 +124,11 @@ def main() -> None:
     rows += [("shaft elements", 30 * k, refined_shaft(base, k)) for k in (1, 2, 4)]
     print(f"{'variant':18s} {'value':>6s} {'RTF':>7s} {'µs/step':>9s}")
     for label, value, model in rows:
-        rtf, us = measure(model, args.seconds)
+        try:
+            rtf, us = measure(model, args.seconds)
+        except SimulationFailure as failure:
+            print(f"{label:18s} {value:6d}  {failure.event.describe()}", flush=True)
+            continue
         print(f"{label:18s} {value:6d} {rtf:7.2f} {us:9.1f}", flush=True)
     for k in (1, 2, 3):
         r = machines(k, 4 * args.seconds)
