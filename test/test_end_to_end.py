@@ -49,24 +49,39 @@ def test_fft_1x_equals_the_waveform_orbit_and_alarm_gives_warn():
             ears.subscribe("vectors/info", String, LATCHED)
             ears.subscribe("/diagnostics", DiagnosticArray)
 
-            def late_vectors():
-                return [v for v in ears.get("vectors")
-                        if unpack_result("vectors", v).t_start > SETTLE]
+            def first_time(topic):
+                chunks = ears.get(topic)
+                return unpack_waveform(chunks[0]).t0 if chunks else math.inf
 
-            wait_until("a vectors message after the transient", late_vectors,
+            def last_time(topic):
+                chunks = ears.get(topic)
+                return unpack_waveform(chunks[-1]).times[-1] if chunks else -math.inf
+
+            def comparable():
+                """A vectors block after the transient whose whole span the test received
+                (the simulator runs as fast as it can: data before the test's subscriptions
+                matched is gone)."""
+                start = max(SETTLE, first_time("probes"), first_time("keyphasor"))
+                end = min(last_time("probes"), last_time("keyphasor"))
+                frames = [unpack_result("vectors", v) for v in ears.get("vectors")]
+                return [f for f in frames if f.t_start > start and f.t_end <= end]
+
+            wait_until("a vectors block covered by the received waveforms", comparable,
                        timeout=FIRST_CHUNK_TIMEOUT, process=sim)
             wait_until("the latched descriptions", lambda: ears.count("vectors/info") and
                        ears.count("probes/info"), process=fft)
             vinfo = TableInfo.from_msg(ears.get("vectors/info")[-1])
             pinfo = ChannelInfo.from_msg(ears.get("probes/info")[-1])
-            frame = unpack_result("vectors", late_vectors()[0], vinfo)
-            probes = [unpack_waveform(m) for m in ears.get("probes")]
-            keys = [unpack_waveform(m) for m in ears.get("keyphasor")]
+            frame = comparable()[0]
+            # the two streams share their chunks' first_index: join on it
+            keys = {c.first_index: c for c in map(unpack_waveform, ears.get("keyphasor"))}
+            probes = [c for c in map(unpack_waveform, ears.get("probes")) if c.first_index in keys]
             t = np.concatenate([c.times for c in probes])
             x = np.concatenate([c.data for c in probes], axis=1)
-            phi = np.concatenate([c.data[0] for c in keys])
+            phi = np.concatenate([keys[c.first_index].data[0] for c in probes])
             assert np.all(np.diff(t) > 0)
             sel = (t >= frame.t_start - 1e-9) & (t <= frame.t_end + 1e-9)
+            assert sel.sum() > 0.99 * (frame.t_end - frame.t_start) / probes[0].dt
             col = vinfo.fields.index("1X_amplitude")
             assert vinfo.scaling == "peak_to_peak"
             for i, name in enumerate(pinfo.channels):
