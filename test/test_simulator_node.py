@@ -458,6 +458,8 @@ def test_bringup_shows_status_lines_and_stops_cleanly_on_sigint():
                 for line in bringup.output().splitlines()), timeout=FIRST_CHUNK_TIMEOUT,
                 process=bringup)
             assert len(processes_in_domain(domain)) >= 3  # bringup, simulator, fft
+            wait_until("the children's log lines", lambda: "[simulator]" in bringup.output()
+                       and "[fft]" in bringup.output(), process=bringup)
             bringup.proc.send_signal(signal.SIGINT)
             assert bringup.wait(timeout=2 * TIMEOUT) == 0, bringup.output()
             output = bringup.output()
