@@ -203,3 +203,21 @@ def test_cached_kernels_equal_fresh_compilation_and_python(tmp_path):
     assert np.array_equal(fresh, cached)
     python = run_kernel_process(tmp_path, "python", {"NUMBA_DISABLE_JIT": "1"}, steps=3)
     assert np.allclose(python, fresh[:, :3], rtol=1e-9, atol=1e-12 * np.abs(fresh).max())
+
+
+def test_housing_mounted_probe_reads_the_journal_relative_to_the_damper_housing(compressor_sfd):
+    from rotor_sim_ros.core.model import Probe
+
+    probes = compressor_sfd.probes + (
+        Probe("left_rel_x", 4, math.pi / 4, mount="housing", support="left"),)
+    sim = Simulation(replace(compressor_sfd, probes=probes), method="rosw")
+    c = sim.advance(64)
+    names = [ch.name for ch in sim.channels["probes"]]
+    casing = c.data["probes"][names.index("left_x")]
+    relative = c.data["probes"][names.index("left_rel_x")]
+    dnames = [ch.name for ch in sim.channels["dampers"]]
+    hx = c.data["dampers"][dnames.index("left_housing_x")]
+    hy = c.data["dampers"][dnames.index("left_housing_y")]
+    housing_reading = math.cos(math.pi / 4) * hx + math.sin(math.pi / 4) * hy
+    assert np.abs(housing_reading).max() > 1e-6  # the housing moves (it sinks)
+    assert np.allclose(relative, casing - housing_reading, rtol=0, atol=1e-12)
