@@ -97,6 +97,25 @@ def assemble_load(ht, dth, b2, periodic, rhs):
 
 
 @njit
+def subtract_matrix_change(du, dv, s_h, p, dth, b1, axial, periodic, rhs):
+    """Subtract the first-order change of eq (5)'s matrix times ``p`` from ``rhs``.
+
+    ``du``, ``dv``: ``d(h̄³/kx)/dh̄`` and ``d(h̄³/kz)/dh̄`` at the nodes; ``s_h``: the nodal
+    change of ``h̄`` per unit input.  With the element coefficients of :func:`assemble`, this is
+    the ``−(∂A/∂x) p`` of ``∂p/∂x = A⁻¹ (∂b/∂x − (∂A/∂x) p)``.
+    """
+    nn = p.shape[0]
+    n_el = nn if periodic else nn - 1
+    w6 = dth / 6.0
+    for e in range(n_el):
+        j = e + 1 if e + 1 < nn else 0
+        da = b1 * 0.5 * (du[e] * s_h[e] + du[j] * s_h[j]) / dth
+        dc = axial * 0.5 * (dv[e] * s_h[e] + dv[j] * s_h[j]) * w6
+        rhs[e] -= (da + 2.0 * dc) * p[e] + (-da + dc) * p[j]
+        rhs[j] -= (-da + dc) * p[e] + (da + 2.0 * dc) * p[j]
+
+
+@njit
 def factor_fixed_set(sub, dia, sup, fixed, periodic, fac):
     """Factor the film system with the nodes of ``fixed`` held at zero.
 
@@ -332,6 +351,27 @@ def solve_film(sub, dia, sup, rhs, periodic, cavitation, p, fixed, ws):
         _solve_masked(sub, dia, sup, rhs, fixed, periodic, p, w_sub, w_dia, w_sup, w_rhs, work,
                       z, u, dmod)
     return -1
+
+
+def pack_nodes(trig: list[np.ndarray], weights: list[np.ndarray], node_off: list[int],
+               n_work: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Flat node arrays of a batch of films for the kernels.
+
+    ``trig`` and ``weights``: per film, ``(rows, nn)`` nodal trigonometric values and force
+    weights (:func:`element_weights`); ``node_off``: cumulative node offsets (film ``k`` owns
+    nodes ``node_off[k]:node_off[k+1]``).  Returns ``(node_off, trig, weights, work, fixed)``:
+    contiguous arrays, a scratch ``work`` of ``n_work`` rows as long as the longest film, and
+    the cavitated-set flags of every node.
+    """
+    offs = np.array(node_off, dtype=np.int64)
+    n_films = len(offs) - 1
+    max_nn = int(np.max(np.diff(offs))) if n_films else 1
+    return (offs, _concat_nodes(trig), _concat_nodes(weights), np.zeros((n_work, max_nn)),
+            np.zeros(int(offs[-1]) if n_films else 1, dtype=np.bool_))
+
+
+def _concat_nodes(blocks: list[np.ndarray]) -> np.ndarray:
+    return np.ascontiguousarray(np.concatenate(blocks, axis=1)) if blocks else np.zeros((1, 0))
 
 
 def element_weights(theta: np.ndarray, funcs: list, periodic: bool) -> np.ndarray:

@@ -29,8 +29,10 @@ from .film import (
     axial_factors,
     element_weights,
     factor_fixed_set,
+    pack_nodes,
     solve_factored,
     solve_film,
+    subtract_matrix_change,
 )
 
 # per-damper parameter table
@@ -108,14 +110,8 @@ class DamperFilmKernel:
         self.dampers = dampers
         self.n_dampers = len(rows)
         self.params = np.array(rows, dtype=float).reshape(-1, N_DAMPER_PARAMS)
-        self.node_off = np.array(offs, dtype=np.int64)
-        self.trig = np.ascontiguousarray(np.concatenate(trig, axis=1)) if trig else \
-            np.zeros((2, 0))
-        self.weights = np.ascontiguousarray(np.concatenate(weights, axis=1)) if weights else \
-            np.zeros((2, 0))
-        max_nn = int(np.max(np.diff(self.node_off))) if rows else 1
-        self.work = np.zeros((18, max_nn))
-        self.fixed = np.zeros(int(self.node_off[-1]) if rows else 1, dtype=np.bool_)
+        self.node_off, self.trig, self.weights, self.work, self.fixed = pack_nodes(
+            trig, weights, offs, n_work=18)
 
     def args(self) -> tuple:
         """Return the constant arguments of :func:`damper_films`, in order."""
@@ -247,22 +243,17 @@ def damper_film_derivatives(housing, params, node_off, trig, weights, fixed, out
         factor_fixed_set(sub, dia, sup, fx_set, True, fac)
         p0 = pressure[o0:o0 + nn]
         solve_factored(fac, rhs, fx_set, True, p0)
-        w6 = dth / 6.0
+        du = work[5, :nn]
+        for i in range(nn):
+            du[i] = 0.25 * h[i] * h[i]  # d(h̄³/12)/dh̄
         for c in range(4):
             for i in range(nn):
                 s_h[i] = -trig[c % 2, o0 + i] / cd
             if c < 2:
-                # ω = 0: no wedge load; only the matrix changes, d(h̄³/12)/dh̄ = h̄²/4
+                # ω = 0: no wedge load; only the matrix changes
                 for i in range(nn):
                     rhs[i] = 0.0
-                for e in range(nn):
-                    i = e
-                    jn = e + 1 if e + 1 < nn else 0
-                    da = b1 * 0.5 * (0.25 * h[i] ** 2 * s_h[i] + 0.25 * h[jn] ** 2 * s_h[jn]) / dth
-                    dc = axial * 0.5 * (0.25 * h[i] ** 2 * s_h[i] + 0.25 * h[jn] ** 2 * s_h[jn]) \
-                        * w6
-                    rhs[i] -= (da + 2.0 * dc) * p0[i] + (-da + dc) * p0[jn]
-                    rhs[jn] -= (-da + dc) * p0[i] + (da + 2.0 * dc) * p0[jn]
+                subtract_matrix_change(du, du, s_h, p0, dth, b1, axial, True, rhs)
             else:
                 assemble_load(s_h, dth, b2, True, rhs)
             solve_factored(fac, rhs, fx_set, True, dp)

@@ -40,8 +40,10 @@ from .film import (
     axial_factors,
     element_weights,
     factor_fixed_set,
+    pack_nodes,
     solve_factored,
     solve_film,
+    subtract_matrix_change,
 )
 from .turbulence import RE_MAX, inverse_kx_kz, inverse_kx_kz_slope
 
@@ -234,14 +236,8 @@ class PadFilmKernel:
         self.n_pads = len(rows)
         self.params = np.array(rows, dtype=float).reshape(-1, N_PAD_PARAMS)
         self.pad_bearing = np.array(bearing_of, dtype=np.int64)
-        self.node_off = np.array(offs, dtype=np.int64)
-        self.trig = np.ascontiguousarray(np.concatenate(trig, axis=1)) if trig else \
-            np.zeros((4, 0))
-        self.weights = np.ascontiguousarray(np.concatenate(weights, axis=1)) if weights else \
-            np.zeros((5, 0))
-        max_nn = int(np.max(np.diff(self.node_off))) if rows else 1
-        self.work = np.zeros((20, max_nn))
-        self.fixed = np.zeros(int(self.node_off[-1]) if rows else 1, dtype=np.bool_)
+        self.node_off, self.trig, self.weights, self.work, self.fixed = pack_nodes(
+            trig, weights, offs, n_work=20)
 
     def args(self) -> tuple:
         """Return the constant arguments of :func:`pad_films`, in order."""
@@ -514,7 +510,6 @@ def pad_film_derivatives(journal, pads, omega, params, pad_bearing, node_off, tr
         dp = work[9, :nn]       # ∂h̄/∂θ is not needed any more: reuse as the column
         s_h = work[10, :nn]     # sensitivity of h̄ (positions) or of ∂h̄/∂t (rates)
         tmp = work[19, :nn]     # sensitivity of ∂h̄/∂θ (positions)
-        w6 = dth / 6.0
         for c in range(8):
             _unit_sensitivity(c, trig, o0, nn, cp, r, s_h, tmp)
             if c < 4:
@@ -522,12 +517,7 @@ def pad_film_derivatives(journal, pads, omega, params, pad_bearing, node_off, tr
                 for i in range(nn):
                     tmp[i] *= 0.5 * omega
                 assemble_load(tmp, dth, b2, False, rhs)
-                for e in range(nn - 1):
-                    jn = e + 1
-                    da = b1 * 0.5 * (du[e] * s_h[e] + du[jn] * s_h[jn]) / dth
-                    dc = axial * 0.5 * (dv[e] * s_h[e] + dv[jn] * s_h[jn]) * w6
-                    rhs[e] -= (da + 2.0 * dc) * p0[e] + (-da + dc) * p0[jn]
-                    rhs[jn] -= (-da + dc) * p0[e] + (da + 2.0 * dc) * p0[jn]
+                subtract_matrix_change(du, dv, s_h, p0, dth, b1, axial, False, rhs)
             else:
                 assemble_load(s_h, dth, b2, False, rhs)
             solve_factored(fac, rhs, fx_set, False, dp)
