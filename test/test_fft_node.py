@@ -2,7 +2,6 @@
 
 import math
 import os
-import random
 import signal
 import subprocess
 import sys
@@ -19,7 +18,7 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus  # noqa: E402
 from rcl_interfaces.msg import Parameter, ParameterType, ParameterValue  # noqa: E402
 from rcl_interfaces.srv import SetParameters  # noqa: E402
 from rclpy.executors import SingleThreadedExecutor  # noqa: E402
-from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy  # noqa: E402
+from rosutil import BIN, LATCHED, TIMEOUT, Domain, NodeProcess  # noqa: E402
 from std_msgs.msg import Float64MultiArray, MultiArrayDimension, String  # noqa: E402
 
 from rotor_sim_ros.messages.spectrum import (  # noqa: E402
@@ -97,9 +96,6 @@ AMP_1X, LAG_1X = 8e-6, 0.5  # m 0-pk, rad
 AMP_2X = 1e-6
 NODE_ARGS = ["--ros-args", "-p", "lines:=100", "-p", "fmax:=200.0", "-p",
              "diagnostic_period:=0.5"]
-TIMEOUT = 20.0  # discovery can take ~3 s; data then arrives within a second
-LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
-                     durability=DurabilityPolicy.TRANSIENT_LOCAL)
 PROBES = ChannelInfo("probes", ("left_x", "left_y"), ("m", "m"), DT, (
     ("pairs", [["left_x", "left_y"]]), ("probe_angles_deg", [45.0, 135.0])))
 KEYPHASOR = ChannelInfo("keyphasor", ("shaft_angle", "shaft_speed"), ("rad", "rad/s"), DT)
@@ -188,10 +184,10 @@ class Source:
 @pytest.fixture(scope="module")
 def fft():
     """The ``fft`` executable in its own random ROS domain, and a :class:`Source` beside it."""
-    domain = random.SystemRandom().randint(1, 200)
-    env = dict(os.environ, ROS_DOMAIN_ID=str(domain), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
+    reserved = Domain()
+    domain = reserved.id
     log = open(Path(os.environ.get("TMPDIR", "/tmp")) / f"fft_node_{domain}.log", "w+")
-    proc = subprocess.Popen([str(Path(sys.executable).with_name("fft")), *NODE_ARGS], env=env,
+    proc = subprocess.Popen([str(BIN / "fft"), *NODE_ARGS], env=reserved.env,
                             stdout=log, stderr=subprocess.STDOUT)
     mp = pytest.MonkeyPatch()
     mp.setenv("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
@@ -220,6 +216,7 @@ def fft():
         log.seek(0)
         sys.stdout.write(log.read())
         log.close()
+        reserved.release()
 
 
 def _latest(fft, kind, info_type):
@@ -342,3 +339,22 @@ def test_a_gap_resets_and_is_flagged(fft):
     vinfo, vec = _latest(fft, "vectors", TableInfo)
     assert vec.values[0, vinfo.fields.index("1X_amplitude")] == pytest.approx(2 * AMP_1X,
                                                                               rel=1e-6)
+
+
+@pytest.mark.ros
+def test_bad_startup_parameters_exit_nonzero_naming_the_field():
+    cases = [(("-p", "lines:=7"), "parameter lines"),
+             (("-p", "window:=kaiser"), "window must be one of"),
+             (("-p", "fmax:=2.0e6"), "parameter fmax")]
+    with Domain() as domain:
+        processes = [NodeProcess([str(BIN / "fft"), "--ros-args", *args], domain.env)
+                     for args, _ in cases]
+        try:
+            for process, (_, text) in zip(processes, cases, strict=True):
+                assert process.wait(timeout=TIMEOUT) == 1
+                output = process.output()
+                assert "cannot start" in output and text in output, output
+                assert "Traceback" not in output, output
+        finally:
+            for process in processes:
+                process.stop()

@@ -11,7 +11,6 @@ import math
 from collections.abc import Callable
 
 import numpy as np
-import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rcl_interfaces.msg import (
     FloatingPointRange,
@@ -19,7 +18,6 @@ from rcl_interfaces.msg import (
     ParameterDescriptor,
     SetParametersResult,
 )
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
@@ -45,6 +43,7 @@ from ..monitoring import (
 )
 from ..monitoring.alarms import DANGER_FACTOR, Level
 from ..monitoring.spectrum import AVERAGING, SCALINGS, WINDOWS, scale_peak
+from .entry import ConfigurationError, declare, run_node
 
 LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                      durability=DurabilityPolicy.TRANSIENT_LOCAL)
@@ -105,8 +104,11 @@ class FftNode(Node):
     def __init__(self, **kwargs) -> None:
         super().__init__("fft", **kwargs)
         for name, (default, descriptor) in PARAMETERS.items():
-            self.declare_parameter(name, default, descriptor)
-        self._config = self._config_with({})
+            declare(self, name, default, descriptor)
+        try:
+            self._config = self._config_with({})
+        except (ValueError, TypeError) as exc:
+            raise ConfigurationError(f"parameters: {exc}") from None
         self._probe_info: ChannelInfo | None = None
         self._probes: ProbeSetup | None = None
         self._keyphasor_info: ChannelInfo | None = None
@@ -374,18 +376,8 @@ class FftNode(Node):
 
 
 def main(args: list[str] | None = None) -> None:
-    """Run the FFT node until shutdown."""
-    rclpy.init(args=args)
-    node = None
-    try:
-        node = FftNode()
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
+    """Run the FFT node until shutdown; exit status 1 if it cannot start."""
+    run_node(FftNode, "fft", args)
 
 
 if __name__ == "__main__":

@@ -18,7 +18,6 @@ import traceback
 from collections.abc import Callable
 from dataclasses import replace
 
-import rclpy
 from diagnostic_msgs.msg import DiagnosticArray
 from rcl_interfaces.msg import (
     FloatingPointRange,
@@ -28,12 +27,7 @@ from rcl_interfaces.msg import (
 )
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
 from rclpy.clock import Clock, ClockType
-from rclpy.exceptions import (
-    InvalidParameterTypeException,
-    InvalidParameterValueException,
-    ParameterException,
-)
-from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+from rclpy.executors import MultiThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
@@ -63,6 +57,7 @@ from ..messages.diagnostics import (
 from ..messages.status import Controls, Pacer, fmt_measure, per_node, simulator_values
 from ..messages.streams import OutputStreams
 from ..paths import resolve_model, resolve_scenario
+from .entry import ConfigurationError, declare, run_node
 
 DEFAULT_MODEL = "compressor8_tpb"  # when neither the parameter nor the scenario names one
 MAX_SPEED = 1.0e4  # rad/s
@@ -138,10 +133,6 @@ def _plain(value: object) -> object:
     return value if isinstance(value, str | int | float | bool) else list(value)
 
 
-class ConfigurationError(Exception):
-    """A model, scenario or parameter value that prevents the node from starting."""
-
-
 class _Command:
     """A function run by the worker between chunks; the caller may wait for its result."""
 
@@ -175,7 +166,7 @@ class SimulatorNode(Node):
     # -- configuration --------------------------------------------------------------------------
     def _configure(self) -> None:
         for name, (default, descriptor) in PARAMETERS.items():
-            self._declare(name, default, descriptor)
+            declare(self, name, default, descriptor)
         p = {name: self.get_parameter(name).value for name in PARAMETERS}
         if p["method"] not in METHODS:
             raise ConfigurationError(f"parameter method = {p['method']!r}: allowed "
@@ -249,14 +240,6 @@ class SimulatorNode(Node):
         self._worker = threading.Thread(target=self._run, name="simulator-worker", daemon=True)
         self._log_start(p)
 
-    def _declare(self, name: str, default: object, descriptor: ParameterDescriptor,
-                 ignore_override: bool = False) -> None:
-        try:
-            self.declare_parameter(name, default, descriptor, ignore_override)
-        except (InvalidParameterValueException, InvalidParameterTypeException,
-                ParameterException) as exc:
-            raise ConfigurationError(f"parameter {name}: {exc}") from None
-
     def _load_scenario(self, model: str, scenario: str) -> tuple[Scenario | None, str, str]:
         """Return the scenario, the model file to run and where that choice came from."""
         loaded = None
@@ -296,7 +279,7 @@ class SimulatorNode(Node):
                 descriptor.floating_point_range = _float_range(0.0, MAX_SPEED)
             # rclpy cannot infer the type of an empty list: declare it typed and unset
             value = default if default != [] else kinds[name]
-            self._declare(name, value, descriptor, ignore_override=name == "unbalance_nodes")
+            declare(self, name, value, descriptor, ignore_override=name == "unbalance_nodes")
         values = {n: self._value(n) for n in defaults if n != "unbalance_nodes"}
         problem = self._control_problem(values, self.get_parameter("speed_rate").value)
         if problem:
@@ -657,23 +640,7 @@ class SimulatorNode(Node):
 
 def main(args: list[str] | None = None) -> None:
     """Run the simulator node until shutdown; exit status 1 if it cannot start."""
-    rclpy.init(args=args)
-    node = None
-    status = 0
-    try:
-        node = SimulatorNode()
-        rclpy.spin(node, executor=MultiThreadedExecutor(num_threads=2))
-    except ConfigurationError as exc:
-        rclpy.logging.get_logger("simulator").error(f"cannot start: {exc}")
-        status = 1
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
-    if status:
-        raise SystemExit(status)
+    run_node(SimulatorNode, "simulator", args, lambda: MultiThreadedExecutor(num_threads=2))
 
 
 if __name__ == "__main__":

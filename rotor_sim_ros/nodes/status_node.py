@@ -18,11 +18,9 @@ from collections import deque
 from typing import TextIO
 
 import numpy as np
-import rclpy
 from diagnostic_msgs.msg import DiagnosticArray
 from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor
 from rclpy.clock import Clock, ClockType
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
 from std_msgs.msg import Float64MultiArray, String
@@ -30,6 +28,7 @@ from std_msgs.msg import Float64MultiArray, String
 from ..messages.diagnostics import ERROR, LEVEL_NAMES, OK, find_simulator_status, status_values
 from ..messages.spectrum import TableInfo, unpack_result
 from ..messages.waveform import ChannelInfo, LayoutError, unpack_waveform
+from .entry import declare, run_node
 
 MAX_WINDOW = 2.0  # s of probe samples kept
 LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
@@ -160,10 +159,10 @@ class StatusNode(Node):
 
     def __init__(self, display: Display | None = None, **kwargs) -> None:
         super().__init__("status", **kwargs)
-        self.declare_parameter("period", 1.0, ParameterDescriptor(
+        declare(self, "period", 1.0, ParameterDescriptor(
             description="seconds (wall clock) between status lines", read_only=True,
             floating_point_range=[FloatingPointRange(from_value=0.1, to_value=60.0)]))
-        self.declare_parameter("window", 0.1, ParameterDescriptor(
+        declare(self, "window", 0.1, ParameterDescriptor(
             description="minimum span of the overall amplitude, s (whole revolutions)",
             read_only=True,
             floating_point_range=[FloatingPointRange(from_value=0.001, to_value=MAX_WINDOW)]))
@@ -272,17 +271,7 @@ class StatusNode(Node):
 
 def main(args: list[str] | None = None) -> None:
     """Run the status node until Ctrl-C."""
-    rclpy.init(args=args)
-    node = None
-    try:
-        node = StatusNode()
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
+    run_node(StatusNode, "status", args)
 
 
 if __name__ == "__main__":
