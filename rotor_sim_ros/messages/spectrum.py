@@ -23,14 +23,13 @@ from __future__ import annotations
 
 import json
 import math
-import zlib
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
-from std_msgs.msg import Float64MultiArray, MultiArrayDimension, String
+from std_msgs.msg import Float64MultiArray, MultiArrayDimension
 
-from .waveform import LAYOUT_VERSION, LayoutError, fill_float64
+from .waveform import LAYOUT_VERSION, LayoutError, TopicDescription, fill_float64
 
 HEADER_LEN = 8
 H_VERSION, H_SEQ, H_T_START, H_T_END, H_ROWS, H_COLS, H_INFO, H_AUX = range(HEADER_LEN)
@@ -59,7 +58,7 @@ def _parse(text: str, kinds: Sequence[str]) -> dict:
 
 
 @dataclass(frozen=True)
-class SpectrumInfo:
+class SpectrumInfo(TopicDescription):
     """Description of a ``spectrum`` or ``full_spectrum`` topic (sent on ``<topic>/info``).
 
     Line ``k`` is at ``f0 + k·df`` Hz; a one-sided spectrum has ``lines + 1`` lines from DC, a
@@ -104,15 +103,6 @@ class SpectrumInfo:
         d.update(dict(self.extra))
         return _canonical(d)
 
-    @property
-    def info_id(self) -> int:
-        """CRC-32 of :meth:`to_json`, carried in every message's header."""
-        return zlib.crc32(self.to_json().encode())
-
-    def to_msg(self) -> String:
-        """Return the ``std_msgs/String`` for the latched info topic."""
-        return String(data=self.to_json())
-
     @classmethod
     def from_json(cls, text: str) -> SpectrumInfo:
         """Parse a description; raises :class:`LayoutError` if fields are missing."""
@@ -132,14 +122,9 @@ class SpectrumInfo:
             raise LayoutError(f"{len(info.channels)} channels but {len(info.units)} units")
         return replace(info, extra=tuple(sorted(d.items())))
 
-    @classmethod
-    def from_msg(cls, msg: String) -> SpectrumInfo:
-        """Parse the ``std_msgs/String`` of an info topic."""
-        return cls.from_json(msg.data)
-
 
 @dataclass(frozen=True)
-class TableInfo:
+class TableInfo(TopicDescription):
     """Description of a ``vectors`` or ``orbits`` topic: rows, and a name and unit per field."""
 
     kind: str
@@ -158,15 +143,6 @@ class TableInfo:
         d.update(dict(self.extra))
         return _canonical(d)
 
-    @property
-    def info_id(self) -> int:
-        """CRC-32 of :meth:`to_json`, carried in every message's header."""
-        return zlib.crc32(self.to_json().encode())
-
-    def to_msg(self) -> String:
-        """Return the ``std_msgs/String`` for the latched info topic."""
-        return String(data=self.to_json())
-
     @classmethod
     def from_json(cls, text: str) -> TableInfo:
         """Parse a description; raises :class:`LayoutError` if fields are missing."""
@@ -181,11 +157,6 @@ class TableInfo:
         if len(info.fields) != len(info.units):
             raise LayoutError(f"{len(info.fields)} fields but {len(info.units)} units")
         return replace(info, extra=tuple(sorted(d.items())))
-
-    @classmethod
-    def from_msg(cls, msg: String) -> TableInfo:
-        """Parse the ``std_msgs/String`` of an info topic."""
-        return cls.from_json(msg.data)
 
 
 def _order_name(order: float) -> str:

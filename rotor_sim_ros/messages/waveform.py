@@ -18,8 +18,10 @@ from __future__ import annotations
 import array
 import json
 import zlib
+from abc import ABC, abstractmethod
 from dataclasses import dataclass
 from functools import cached_property
+from typing import Self
 
 import numpy as np
 from std_msgs.msg import Float64MultiArray, MultiArrayDimension, String
@@ -33,8 +35,39 @@ class LayoutError(ValueError):
     """A message does not follow the documented layout."""
 
 
+class TopicDescription(ABC):
+    """A data topic's description, sent latched as JSON on ``<topic>/info``.
+
+    Every data message carries the description's :attr:`info_id`, so a consumer can tell
+    whether the description it holds is the one the message follows.
+    """
+
+    @abstractmethod
+    def to_json(self) -> str:
+        """Canonical JSON text of the description."""
+
+    @classmethod
+    @abstractmethod
+    def from_json(cls, text: str) -> Self:
+        """Parse a description; raises :class:`LayoutError` if fields are missing."""
+
+    @cached_property
+    def info_id(self) -> int:
+        """CRC-32 of :meth:`to_json`, carried in every message's header."""
+        return zlib.crc32(self.to_json().encode())
+
+    def to_msg(self) -> String:
+        """Return the ``std_msgs/String`` for the latched info topic."""
+        return String(data=self.to_json())
+
+    @classmethod
+    def from_msg(cls, msg: String) -> Self:
+        """Parse the ``std_msgs/String`` of an info topic."""
+        return cls.from_json(msg.data)
+
+
 @dataclass(frozen=True)
-class ChannelInfo:
+class ChannelInfo(TopicDescription):
     """Description of the channels of a data topic (sent on ``<topic>/info``)."""
 
     kind: str
@@ -51,15 +84,6 @@ class ChannelInfo:
         d.update(dict(self.extra))
         return json.dumps(d, sort_keys=True)
 
-    @cached_property
-    def info_id(self) -> int:
-        """CRC-32 of :meth:`to_json`, carried in every chunk's header."""
-        return zlib.crc32(self.to_json().encode())
-
-    def to_msg(self) -> String:
-        """Return the ``std_msgs/String`` for the latched info topic."""
-        return String(data=self.to_json())
-
     @classmethod
     def from_json(cls, text: str) -> ChannelInfo:
         """Parse a description; raises :class:`LayoutError` if fields are missing."""
@@ -74,11 +98,6 @@ class ChannelInfo:
         if len(ch) != len(un):
             raise LayoutError(f"{len(ch)} channels but {len(un)} units")
         return cls(kind, ch, un, dt, tuple(sorted(d.items())))
-
-    @classmethod
-    def from_msg(cls, msg: String) -> ChannelInfo:
-        """Parse the ``std_msgs/String`` of an info topic."""
-        return cls.from_json(msg.data)
 
 
 @dataclass(frozen=True)
