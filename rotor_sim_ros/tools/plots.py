@@ -67,9 +67,12 @@ def _orbit_axes(ax, x: np.ndarray, y: np.ndarray, title: str) -> None:
     ax.legend(loc="upper right", fontsize="x-small")
 
 
-def _grid(n: int) -> tuple[int, int]:
-    cols = min(n, 2)
-    return max(math.ceil(n / cols), 1), max(cols, 1)
+def _orbit_grid(n: int) -> tuple[Figure, list]:
+    """Make a figure of ``n`` orbit axes, two per row."""
+    cols = max(min(n, 2), 1)
+    rows = max(math.ceil(n / cols), 1)
+    fig = _figure(5.5 * cols, 5.0 * rows)
+    return fig, [fig.add_subplot(rows, cols, i + 1) for i in range(n)]
 
 
 def _time_span(stream: StreamData) -> str:
@@ -81,11 +84,9 @@ def bearing_orbits(rec: Recording, summary: dict) -> Figure:
     """Journal orbits relative to the housing, one axes per bearing, with the ``Cb`` circle."""
     journal = rec.stream("journal")
     supports = [c[:-2] for c in journal.channels if c.endswith("_x")]
-    rows, cols = _grid(len(supports))
-    fig = _figure(5.5 * cols, 5.0 * rows)
+    fig, axes = _orbit_grid(len(supports))
     bearings = summary.get("bearings", {})
-    for i, s in enumerate(supports):
-        ax = fig.add_subplot(rows, cols, i + 1)
+    for ax, s in zip(axes, supports, strict=True):
         b = bearings.get(s)
         if b is not None:
             _circle(ax, b["bearing_clearance"] * UM,
@@ -105,10 +106,8 @@ def node_orbits(rec: Recording, summary: dict) -> Figure:
     nodes = rec.stream("nodes")
     names = [c[:-2] for c in nodes.channels if c.endswith("_x")]
     disks = {int(v): k for k, v in summary.get("disks", {}).items()}
-    rows, cols = _grid(len(names))
-    fig = _figure(5.5 * cols, 5.0 * rows)
-    for i, n in enumerate(names):
-        ax = fig.add_subplot(rows, cols, i + 1)
+    fig, axes = _orbit_grid(len(names))
+    for ax, n in zip(axes, names, strict=True):
         node = int(n.removeprefix("node"))
         label = f"node {node}" + (f" ({disks[node]})" if node in disks else "")
         _orbit_axes(ax, nodes.channel(f"{n}_x"), nodes.channel(f"{n}_y"), label)
@@ -120,11 +119,9 @@ def housing_orbits(rec: Recording, summary: dict) -> Figure:
     """Housing orbits inside the damper clearance circle ``Cd``, one axes per damper."""
     dampers = rec.stream("dampers")
     supports = [c[:-len("_housing_x")] for c in dampers.channels if c.endswith("_housing_x")]
-    rows, cols = _grid(len(supports))
-    fig = _figure(5.5 * cols, 5.0 * rows)
+    fig, axes = _orbit_grid(len(supports))
     info = summary.get("dampers", {})
-    for i, s in enumerate(supports):
-        ax = fig.add_subplot(rows, cols, i + 1)
+    for ax, s in zip(axes, supports, strict=True):
         d = info.get(s)
         if d is not None:
             _circle(ax, d["clearance"] * UM,
