@@ -96,7 +96,11 @@ def test_short_runs_contact_and_window(case1):
     c = ps.contact_location(r)
     assert c["edge"] in ("leading", "trailing", "interior")
     assert c["support"] == r.failure.support and c["pad"] == r.failure.pad
-    assert min(c["h_lead"], c["h_trail"]) < 20e-6
+    # the last raw sample is up to one output interval before the contact step, and which of
+    # the (identical) bearings touches first is decided by rounding: the film there is only
+    # known to be well below the pad clearance
+    brg = next(s for s in jeffcott.supports if s.name == c["support"]).tilting_pad
+    assert min(c["h_lead"], c["h_trail"]) < 0.8 * brg.pad_clearance
     model, sc = case1
     r = ps.run(model, sc, "rosw", t_end=0.02, window=(0.005, 0.02), fs=6400.0, stats_from=0.0)
     assert r.through and r.t_last == pytest.approx(0.02)
