@@ -96,9 +96,9 @@ def test_short_runs_contact_and_window(case1):
     c = ps.contact_location(r)
     assert c["edge"] in ("leading", "trailing", "interior")
     assert c["support"] == r.failure.support and c["pad"] == r.failure.pad
-    # the last raw sample is up to one output interval before the contact step, and which of
-    # the (identical) bearings touches first is decided by rounding: the film there is only
-    # known to be well below the pad clearance
+    # the last raw sample is up to one output interval before the contact step, and where the
+    # film closes first is decided by rounding (the orbit reaches several pads of both bearings
+    # within microseconds): the film there is only known to be well below the pad clearance
     brg = next(s for s in jeffcott.supports if s.name == c["support"]).tilting_pad
     assert min(c["h_lead"], c["h_trail"]) < 0.8 * brg.pad_clearance
     model, sc = case1
