@@ -123,9 +123,9 @@ def bench_dds(args):
     import rclpy
     from diagnostic_msgs.msg import DiagnosticArray
     from rclpy.executors import SingleThreadedExecutor
-    from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
     from std_msgs.msg import Float64MultiArray, String
 
+    from rotor_sim_ros.messages.qos import LATCHED
     from rotor_sim_ros.messages.spectrum import unpack_result
 
     probes, keyphasor = describe(args.channels, args.rate)
@@ -141,12 +141,10 @@ def bench_dds(args):
     context = rclpy.context.Context()
     rclpy.init(context=context, domain_id=domain)
     node = rclpy.create_node("bench_fft_source", context=context)
-    latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
-                         durability=DurabilityPolicy.TRANSIENT_LOCAL)
     pub_p = node.create_publisher(Float64MultiArray, "probes", 50)
     pub_k = node.create_publisher(Float64MultiArray, "keyphasor", 50)
     for topic, info in (("probes/info", probes), ("keyphasor/info", keyphasor)):
-        node.create_publisher(String, topic, latched).publish(info.to_msg())
+        node.create_publisher(String, topic, LATCHED).publish(info.to_msg())
     received, gaps = [], [0]
 
     def on_spectrum(msg):

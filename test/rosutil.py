@@ -24,16 +24,16 @@ import rclpy
 from rcl_interfaces.msg import Parameter, ParameterType, ParameterValue, SetParametersResult
 from rcl_interfaces.srv import GetParameters, SetParameters
 from rclpy.executors import SingleThreadedExecutor
-from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.qos import QoSProfile
 from std_srvs.srv import Trigger
+
+from rotor_sim_ros.messages.qos import LATCHED, reliable  # noqa: F401  (LATCHED: for the tests)
 
 TIMEOUT = 20.0
 FIRST_CHUNK_TIMEOUT = 120.0
 """Wait for a node's first data: it includes loading the numba kernels, or compiling them
 (15–60 s) when their cache is stale (fresh checkout without warm-up, edited core files)."""
-LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
-                     durability=DurabilityPolicy.TRANSIENT_LOCAL)
-RELIABLE = QoSProfile(depth=200, reliability=ReliabilityPolicy.RELIABLE)
+RELIABLE = reliable(200)
 BIN = Path(sys.executable).parent
 REPO = Path(__file__).resolve().parent.parent
 DATA = Path(__file__).resolve().parent / "data"

@@ -62,6 +62,8 @@ def test_spectrum_message_round_trip():
         unpack_result("spectrum", pack_result("spectrum", 0, 0, 0, np.zeros((2, 4)), 0), info)
     with pytest.raises(LayoutError, match="dims"):
         unpack_result("vectors", msg)
+    with pytest.raises(LayoutError, match="info_id"):
+        unpack_result("spectrum", pack_result("spectrum", 3, 1.5, 2.0, values, 1, 4), info)
     with pytest.raises(LayoutError, match="bad"):
         SpectrumInfo.from_json('{"kind": "spectrum"}')
 

@@ -55,6 +55,8 @@ from rotor_sim_ros.messages.waveform import (  # noqa: E402
     H_SEQ,
     H_T0,
     ChannelInfo,
+    LayoutError,
+    pack_waveform,
     unpack_waveform,
 )
 from rotor_sim_ros.nodes.status_node import (  # noqa: E402
@@ -85,6 +87,24 @@ def test_time_message_splits_seconds_exactly():
     for bad in (math.nan, math.inf, 2.0**31):
         with pytest.raises(ValueError):
             time_message(bad)
+
+
+def test_waveform_round_trip_and_rejections():
+    info = ChannelInfo("waveform", ("a", "b"), ("m", "m"), 1e-3)
+    data = np.arange(6.0).reshape(2, 3) * 1e-6
+    chunk = unpack_waveform(pack_waveform(4, 12, 1e-3, data, info.info_id), info)
+    assert (chunk.sequence, chunk.first_index, chunk.info_id) == (4, 12, info.info_id)
+    np.testing.assert_array_equal(chunk.data, data)
+    assert chunk.t0 == pytest.approx(12e-3)
+    other = ChannelInfo("waveform", ("a", "b"), ("m", "m"), 2e-3)
+    with pytest.raises(LayoutError, match="info_id"):
+        unpack_waveform(pack_waveform(4, 12, 1e-3, data, other.info_id), info)
+    with pytest.raises(LayoutError, match="channels"):
+        unpack_waveform(pack_waveform(4, 12, 1e-3, data[:1], info.info_id), info)
+    bad = data.copy()
+    bad[1, 2] = math.nan
+    with pytest.raises(LayoutError, match="non-finite"):
+        unpack_waveform(pack_waveform(4, 12, 1e-3, bad, info.info_id), info)
 
 
 def test_simulator_status_and_array():

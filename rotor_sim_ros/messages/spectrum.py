@@ -246,8 +246,8 @@ def unpack_result(kind: str, msg: Float64MultiArray,
                   info: SpectrumInfo | TableInfo | None = None) -> ResultFrame:
     """Unpack and check a result message of ``kind``.
 
-    Raises :class:`LayoutError` on any mismatch (labels, sizes, header, row and column counts
-    against ``info``). The caller compares ``info_id`` with its description's.
+    Raises :class:`LayoutError` on any mismatch (labels, sizes, header; row and column counts
+    and ``info_id`` against ``info``).
     """
     if kind not in KINDS:
         raise LayoutError(f"kind {kind!r} is not one of {list(KINDS)}")
@@ -268,6 +268,9 @@ def unpack_result(kind: str, msg: Float64MultiArray,
         if info.kind != kind or len(info.channels) != r or cols != k:
             raise LayoutError(f"{r} × {k} {kind} values, the description gives "
                               f"{len(info.channels)} × {cols} {info.kind}")
+        if int(h[H_INFO]) != info.info_id:
+            raise LayoutError(f"info_id {int(h[H_INFO])} does not match the description's "
+                              f"({info.info_id})")
     if not all(math.isfinite(v) for v in h):
         raise LayoutError("non-finite header")
     return ResultFrame(kind, int(h[H_SEQ]), float(h[H_T_START]), float(h[H_T_END]),

@@ -76,8 +76,7 @@ def probe_pairs(model) -> list[list[str]]:
 class OutputStreams:
     """Message packing of a simulation's output groups (sequence numbers kept per stream)."""
 
-    def __init__(self, stage: OutputStage, groups: dict[str, str] | None = None):
-        self.stage = stage
+    def __init__(self, stage: OutputStage):
         sim = stage.sim
         model = sim.model
         sampling = ("uniform", 0) if stage.sample_rate is not None else (
@@ -86,7 +85,7 @@ class OutputStreams:
                   ("samples_per_revolution", sampling[1]), ("method", sim.method),
                   ("integrator_dt", sim.dt))
         self.streams: list[Stream] = []
-        for group, topic in (groups or GROUP_TOPICS).items():
+        for group, topic in GROUP_TOPICS.items():
             channels = stage.channels.get(group, ())
             if not channels:
                 continue
@@ -101,7 +100,6 @@ class OutputStreams:
                                tuple(c.unit for c in channels), stage.dt_out,
                                tuple(sorted(extra)))
             self.streams.append(Stream(topic, group, info))
-        self._ids = {s.topic: s.info.info_id for s in self.streams}
         self.sequence = 0
 
     def info_messages(self) -> list[tuple[str, String]]:
@@ -113,7 +111,7 @@ class OutputStreams:
         if chunk.n == 0:
             return []
         out = [(s.topic, pack_waveform(self.sequence, chunk.first_index, chunk.dt,
-                                       chunk.data[s.group], self._ids[s.topic]))
+                                       chunk.data[s.group], s.info.info_id))
                for s in self.streams]
         self.sequence += 1
         return out

@@ -153,7 +153,8 @@ def unpack_waveform(msg: Float64MultiArray, info: ChannelInfo | None = None) -> 
     """Unpack and check a waveform chunk.
 
     Unpack and check a waveform chunk; raises :class:`LayoutError` on any mismatch
-    (layout, sizes, header, channel count against ``info``) or on non-finite samples.
+    (layout, sizes, header; channel count and ``info_id`` against ``info``) or on non-finite
+    samples.
     """
     dims = msg.layout.dim
     if len(dims) != 2 or dims[0].label != "channel" or dims[1].label != "sample":
@@ -171,6 +172,9 @@ def unpack_waveform(msg: Float64MultiArray, info: ChannelInfo | None = None) -> 
         raise LayoutError("non-finite values in the chunk")
     if info is not None and len(info.channels) != c:
         raise LayoutError(f"{c} channels, the description lists {len(info.channels)}")
+    if info is not None and int(h[H_INFO]) != info.info_id:
+        raise LayoutError(f"info_id {int(h[H_INFO])} does not match the description's "
+                          f"({info.info_id})")
     if not h[H_DT] > 0:
         raise LayoutError(f"sample interval {h[H_DT]} must be > 0")
     return WaveformChunk(int(h[H_SEQ]), int(h[H_FIRST]), float(h[H_DT]),

@@ -10,7 +10,7 @@ from __future__ import annotations
 from collections.abc import Callable
 
 import rclpy
-from rcl_interfaces.msg import ParameterDescriptor
+from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 from rclpy.exceptions import (
     InvalidParameterTypeException,
     InvalidParameterValueException,
@@ -32,6 +32,16 @@ def declare(node: Node, name: str, default: object, descriptor: ParameterDescrip
     except (InvalidParameterValueException, InvalidParameterTypeException,
             ParameterException) as exc:
         raise ConfigurationError(f"parameter {name}: {exc}") from None
+
+
+def float_range(lo: float, hi: float) -> list[FloatingPointRange]:
+    """Return a descriptor's ``floating_point_range``: ``lo ≤ value ≤ hi``, any step."""
+    return [FloatingPointRange(from_value=lo, to_value=hi, step=0.0)]
+
+
+def int_range(lo: int, hi: int) -> list[IntegerRange]:
+    """Return a descriptor's ``integer_range``: ``lo ≤ value ≤ hi``."""
+    return [IntegerRange(from_value=lo, to_value=hi, step=1)]
 
 
 def run_node(make_node: Callable[[], Node], name: str, args: list[str] | None = None,

@@ -13,16 +13,14 @@ from collections.abc import Callable
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rcl_interfaces.msg import (
-    FloatingPointRange,
-    IntegerRange,
     ParameterDescriptor,
     SetParametersResult,
 )
 from rclpy.node import Node
 from rclpy.parameter import Parameter
-from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from std_msgs.msg import Float64MultiArray, String
 
+from ..messages.qos import LATCHED, reliable
 from ..messages.spectrum import (
     SpectrumInfo,
     TableInfo,
@@ -43,10 +41,8 @@ from ..monitoring import (
 )
 from ..monitoring.alarms import DANGER_FACTOR, Level
 from ..monitoring.spectrum import AVERAGING, SCALINGS, WINDOWS, scale_peak
-from .entry import ConfigurationError, declare, run_node
+from .entry import ConfigurationError, declare, float_range, int_range, run_node
 
-LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
-                     durability=DurabilityPolicy.TRANSIENT_LOCAL)
 #: Parameters that make up :class:`MonitorConfig`; changing any but the limits restarts it.
 CONFIG_PARAMETERS = ("lines", "fmax", "window", "overlap", "averaging", "averages", "scaling",
                      "orders", "alarm_limit", "danger_limit")
@@ -54,47 +50,39 @@ LIMIT_PARAMETERS = frozenset({"alarm_limit", "danger_limit"})
 _STALE = DiagnosticStatus.STALE
 
 
-def _float_range(lo: float, hi: float) -> list[FloatingPointRange]:
-    return [FloatingPointRange(from_value=lo, to_value=hi, step=0.0)]
-
-
-def _int_range(lo: int, hi: int) -> list[IntegerRange]:
-    return [IntegerRange(from_value=lo, to_value=hi, step=1)]
-
-
 PARAMETERS = {
     "lines": (800, ParameterDescriptor(
         description="spectral lines from DC to fmax (block = lines·fs/fmax samples)",
-        integer_range=_int_range(100, 6400))),
+        integer_range=int_range(100, 6400))),
     "fmax": (1000.0, ParameterDescriptor(
         description="upper frequency of the spectra, Hz (below the input's Nyquist frequency)",
-        floating_point_range=_float_range(1.0, 1.0e6))),
+        floating_point_range=float_range(1.0, 1.0e6))),
     "window": ("hann", ParameterDescriptor(
         description=f"FFT window: {' | '.join(WINDOWS)} (flattop = HFT90D)")),
     "overlap": (0.5, ParameterDescriptor(
         description="fraction of a block shared with the next one",
-        floating_point_range=_float_range(0.0, 0.9))),
+        floating_point_range=float_range(0.0, 0.9))),
     "averaging": ("none", ParameterDescriptor(
         description=f"spectrum averaging: {' | '.join(AVERAGING)}")),
     "averages": (8, ParameterDescriptor(
         description="spectra per linear average / exponential time constant in blocks",
-        integer_range=_int_range(1, 1000))),
+        integer_range=int_range(1, 1000))),
     "scaling": ("peak_to_peak", ParameterDescriptor(
         description=f"amplitude scaling on the wire (metres): {' | '.join(SCALINGS)}")),
     "orders": ([0.5, 1.0, 2.0], ParameterDescriptor(
         description="orders of running speed for the synchronous vectors and orbits")),
     "alarm_limit": (0.0, ParameterDescriptor(
         description="direct pk-pk alarm (WARN) limit, m; 0 = API 617 limit at running speed",
-        floating_point_range=_float_range(0.0, 0.01))),
+        floating_point_range=float_range(0.0, 0.01))),
     "danger_limit": (0.0, ParameterDescriptor(
         description=f"direct pk-pk danger (ERROR) limit, m; 0 = {DANGER_FACTOR}× alarm limit",
-        floating_point_range=_float_range(0.0, 0.01))),
+        floating_point_range=float_range(0.0, 0.01))),
     "diagnostic_period": (1.0, ParameterDescriptor(
         description="period of /diagnostics, s", read_only=True,
-        floating_point_range=_float_range(0.05, 60.0))),
+        floating_point_range=float_range(0.05, 60.0))),
     "qos_depth": (50, ParameterDescriptor(
         description="history depth of the reliable probes/keyphasor subscriptions",
-        read_only=True, integer_range=_int_range(1, 10000))),
+        read_only=True, integer_range=int_range(1, 10000))),
 }
 
 
@@ -121,9 +109,7 @@ class FftNode(Node):
         self._last_rejection = ""
         self._sequence = 0
         self._info_ids: dict[str, int] = {}  # of the descriptions this node publishes
-        self._input_ids: dict[str, int] = {}  # of the input descriptions, by topic
-        depth = self.get_parameter("qos_depth").value
-        data_qos = QoSProfile(depth=depth, reliability=ReliabilityPolicy.RELIABLE)
+        data_qos = reliable(self.get_parameter("qos_depth").value)
         kinds = ("spectrum", "full_spectrum", "vectors", "orbits")
         self._pub = {k: self.create_publisher(Float64MultiArray, k, 10) for k in kinds}
         self._info_pub = {k: self.create_publisher(String, f"{k}/info", LATCHED) for k in kinds}
@@ -175,7 +161,6 @@ class FftNode(Node):
         if info == self._probe_info:
             return  # a republished description changes nothing
         self._probe_info, self._probes = info, probes
-        self._input_ids["probes"] = info.info_id
         self._rebuild()
 
     def _on_keyphasor_info(self, msg: String) -> None:
@@ -190,7 +175,6 @@ class FftNode(Node):
         if info == self._keyphasor_info:
             return
         self._keyphasor_info = info
-        self._input_ids["keyphasor"] = info.info_id
         self._rebuild()
 
     def _rebuild(self) -> None:
@@ -260,9 +244,6 @@ class FftNode(Node):
         resets = sum(self._monitor.discontinuities.values())
         try:
             chunk = unpack_waveform(msg, info)
-            if chunk.info_id != self._input_ids[topic]:
-                raise LayoutError(f"info_id {chunk.info_id} does not match {topic}/info "
-                                  f"({self._input_ids[topic]})")
             results = push(self._monitor, chunk.sequence, chunk.first_index, chunk.dt,
                            chunk.data)
         except (LayoutError, ValueError) as exc:

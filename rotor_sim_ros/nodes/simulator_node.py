@@ -20,8 +20,6 @@ from dataclasses import replace
 
 from diagnostic_msgs.msg import DiagnosticArray
 from rcl_interfaces.msg import (
-    FloatingPointRange,
-    IntegerRange,
     ParameterDescriptor,
     SetParametersResult,
 )
@@ -30,7 +28,6 @@ from rclpy.clock import Clock, ClockType
 from rclpy.executors import MultiThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
-from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rosgraph_msgs.msg import Clock as ClockMsg
 from std_msgs.msg import Float64MultiArray, String
 from std_srvs.srv import Trigger
@@ -46,6 +43,7 @@ from ..core.modelfile import (
 )
 from ..core.output import OutputStage
 from ..core.simulation import METHODS, Chunk, Simulation
+from ..messages import qos
 from ..messages.diagnostics import (
     ERROR,
     OK,
@@ -57,28 +55,13 @@ from ..messages.diagnostics import (
 from ..messages.status import Controls, Pacer, fmt_measure, per_node, simulator_values
 from ..messages.streams import OutputStreams
 from ..paths import resolve_model, resolve_scenario
-from .entry import ConfigurationError, declare, run_node
+from .entry import ConfigurationError, declare, float_range, int_range, run_node
 
 DEFAULT_MODEL = "compressor8_tpb"  # when neither the parameter nor the scenario names one
 MAX_SPEED = 1.0e4  # rad/s
 MAX_SPEED_RATE = 1.0e5  # rad/s²
 COMMAND_TIMEOUT = 60.0  # s a service waits for the worker (at most one chunk in progress)
 
-#: Data topics: reliable, keep last ``qos_depth``, volatile (sensor-data subscribers match too).
-LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
-                     durability=DurabilityPolicy.TRANSIENT_LOCAL)
-#: ``/clock``: reliable keep-last-1, matched by the ROS time source's best-effort subscription
-#: and by reliable recorders alike.
-CLOCK_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
-                       durability=DurabilityPolicy.VOLATILE, history=HistoryPolicy.KEEP_LAST)
-
-
-def _float_range(lo: float, hi: float) -> list[FloatingPointRange]:
-    return [FloatingPointRange(from_value=lo, to_value=hi, step=0.0)]
-
-
-def _int_range(lo: int, hi: int) -> list[IntegerRange]:
-    return [IntegerRange(from_value=lo, to_value=hi, step=1)]
 
 
 PARAMETERS = {
@@ -94,28 +77,28 @@ PARAMETERS = {
                     "(the paper's: full model, RK4 at the model's dt)", read_only=True)),
     "dt": (0.0, ParameterDescriptor(
         description="integrator step, s; 0 = the method's default (rosw 1/6400 s, rk4 the "
-                    "model's)", read_only=True, floating_point_range=_float_range(0.0, 1.0e-3))),
+                    "model's)", read_only=True, floating_point_range=float_range(0.0, 1.0e-3))),
     "sample_rate": (25600.0, ParameterDescriptor(
         description="output sample rate, Hz (uniform sampling)", read_only=True,
-        floating_point_range=_float_range(1.0, 1.0e6))),
+        floating_point_range=float_range(1.0, 1.0e6))),
     "samples_per_rev": (0, ParameterDescriptor(
         description="synchronous sampling: samples per revolution (>= 4); 0 = uniform at "
-                    "sample_rate", read_only=True, integer_range=_int_range(0, 4096))),
+                    "sample_rate", read_only=True, integer_range=int_range(0, 4096))),
     "chunk_duration": (0.05, ParameterDescriptor(
         description="sim time per published chunk, s (rounded to whole integrator steps)",
-        read_only=True, floating_point_range=_float_range(0.005, 1.0))),
+        read_only=True, floating_point_range=float_range(0.005, 1.0))),
     "real_time_factor": (1.0, ParameterDescriptor(
         description="target sim time per wall time; 0 = as fast as possible",
-        floating_point_range=_float_range(0.0, 100.0))),
+        floating_point_range=float_range(0.0, 100.0))),
     "qos_depth": (50, ParameterDescriptor(
         description="history depth of the reliable data publishers", read_only=True,
-        integer_range=_int_range(1, 10000))),
+        integer_range=int_range(1, 10000))),
     "seed": (0, ParameterDescriptor(
         description="seed of the probe noise", read_only=True,
-        integer_range=_int_range(0, 2**31 - 1))),
+        integer_range=int_range(0, 2**31 - 1))),
     "speed_rate": (100.0, ParameterDescriptor(
         description="ramp rate of speed changes made with the speed parameter, rad/s² (> 0)",
-        floating_point_range=_float_range(0.0, MAX_SPEED_RATE))),
+        floating_point_range=float_range(0.0, MAX_SPEED_RATE))),
 }
 """Parameters known before the model is loaded: name → (default, descriptor)."""
 
@@ -197,15 +180,12 @@ class SimulatorNode(Node):
         self._initial, self._overrides = self._declare_controls()
         self._controls = self._initial
 
-        depth = p["qos_depth"]
-        data_qos = QoSProfile(depth=depth, reliability=ReliabilityPolicy.RELIABLE,
-                              durability=DurabilityPolicy.VOLATILE,
-                              history=HistoryPolicy.KEEP_LAST)
+        data_qos = qos.reliable(p["qos_depth"])
         self._data_pub = {s.topic: self.create_publisher(Float64MultiArray, s.topic, data_qos)
                           for s in self.streams.streams}
         for topic, msg in self.streams.info_messages():
-            self.create_publisher(String, topic, LATCHED).publish(msg)
-        self._clock_pub = self.create_publisher(ClockMsg, "/clock", CLOCK_QOS)
+            self.create_publisher(String, topic, qos.LATCHED).publish(msg)
+        self._clock_pub = self.create_publisher(ClockMsg, "/clock", qos.CLOCK)
         self._diag_pub = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
         # services wait for the worker (at most the chunk in progress): in their own group, a
         # multi-threaded executor keeps diagnostics and parameters served meanwhile
@@ -276,7 +256,7 @@ class SimulatorNode(Node):
             descriptor = ParameterDescriptor(description=CONTROL_DESCRIPTIONS[name],
                                              read_only=name == "unbalance_nodes")
             if name == "speed":
-                descriptor.floating_point_range = _float_range(0.0, MAX_SPEED)
+                descriptor.floating_point_range = float_range(0.0, MAX_SPEED)
             # rclpy cannot infer the type of an empty list: declare it typed and unset
             value = default if default != [] else kinds[name]
             declare(self, name, value, descriptor, ignore_override=name == "unbalance_nodes")

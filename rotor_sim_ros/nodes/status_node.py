@@ -19,22 +19,21 @@ from typing import TextIO
 
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray
-from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor
+from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
-from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
+from rclpy.qos import qos_profile_sensor_data
 from std_msgs.msg import Float64MultiArray, String
 
 from ..messages.diagnostics import ERROR, LEVEL_NAMES, OK, find_simulator_status, status_values
+from ..messages.qos import LATCHED, reliable
 from ..messages.spectrum import TableInfo, unpack_result
 from ..messages.waveform import ChannelInfo, LayoutError, unpack_waveform
-from .entry import declare, run_node
+from ..monitoring.spectrum import scale_peak
+from ..monitoring.vectors import direct_pkpk
+from .entry import declare, float_range, run_node
 
 MAX_WINDOW = 2.0  # s of probe samples kept
-LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
-                     durability=DurabilityPolicy.TRANSIENT_LOCAL)
-TO_PEAK_TO_PEAK = {"peak": 2.0, "peak_to_peak": 1.0, "rms": 2.0 * math.sqrt(2.0)}
-"""Factor from a vector scaling to peak-to-peak (sinusoidal components)."""
 
 
 def amplitude_window(window: float, speed: float | None) -> tuple[float, int]:
@@ -59,7 +58,7 @@ def overall_pk_pk(samples: np.ndarray) -> np.ndarray:
     """Return the peak-to-peak value of every row of ``samples`` (channels × samples)."""
     if samples.shape[1] == 0:
         return np.full(samples.shape[0], math.nan)
-    return samples.max(axis=1) - samples.min(axis=1)
+    return direct_pkpk(samples)
 
 
 def _um(values: dict[str, float]) -> str:
@@ -161,11 +160,11 @@ class StatusNode(Node):
         super().__init__("status", **kwargs)
         declare(self, "period", 1.0, ParameterDescriptor(
             description="seconds (wall clock) between status lines", read_only=True,
-            floating_point_range=[FloatingPointRange(from_value=0.1, to_value=60.0)]))
+            floating_point_range=float_range(0.1, 60.0)))
         declare(self, "window", 0.1, ParameterDescriptor(
             description="minimum span of the overall amplitude, s (whole revolutions)",
             read_only=True,
-            floating_point_range=[FloatingPointRange(from_value=0.001, to_value=MAX_WINDOW)]))
+            floating_point_range=float_range(0.001, MAX_WINDOW)))
         self.display = display or Display()
         self._window = self.get_parameter("window").value
         self._probe_info: ChannelInfo | None = None
@@ -181,7 +180,7 @@ class StatusNode(Node):
         self.create_subscription(String, "probes/info", self._on_probes_info, LATCHED)
         self.create_subscription(DiagnosticArray, "/diagnostics", self._on_diagnostics, 10)
         self.create_subscription(Float64MultiArray, "vectors", self._on_vectors,
-                                 QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
+                                 reliable(10))
         self.create_subscription(String, "vectors/info", self._on_vectors_info, LATCHED)
         self.create_timer(self.get_parameter("period").value, self._show,
                           clock=Clock(clock_type=ClockType.STEADY_TIME))
@@ -236,10 +235,11 @@ class StatusNode(Node):
             frame = unpack_result("vectors", msg, info)
         except LayoutError:
             return
-        if frame.info_id != info.info_id:
-            return
         column = info.fields.index("1X_amplitude")
-        factor = TO_PEAK_TO_PEAK.get(info.scaling, math.nan)
+        try:  # the vectors' scaling to pk-pk (sinusoidal components)
+            factor = 2.0 / float(scale_peak(1.0, info.scaling))
+        except ValueError:
+            factor = math.nan
         self._one_x = {name: float(frame.values[r, column]) * factor
                        for r, name in enumerate(info.channels)}
 

@@ -402,10 +402,10 @@ def _concatenate(topic: str, chunks: list[tuple[int, Float64MultiArray]], info_t
     parts, index, stamps = [], [], []
     dt = 0.0
     for stamp, msg in chunks:
-        wf = unpack_waveform(msg, info)
-        if info is not None and wf.info_id != info.info_id:
-            raise LayoutError(f"{topic}: chunk {wf.sequence} has info_id {wf.info_id}, "
-                              f"the description {info.info_id}")
+        try:
+            wf = unpack_waveform(msg, info)
+        except LayoutError as exc:
+            raise LayoutError(f"{topic}: {exc}") from None
         if dt and abs(wf.dt - dt) > 1e-12 * dt:
             raise LayoutError(f"{topic}: sample interval changes from {dt} to {wf.dt}")
         dt = wf.dt

@@ -28,6 +28,7 @@ from rclpy.signals import SignalHandlerOptions
 
 from ..nodes.status_node import Display, StatusNode
 from ..paths import config_dir
+from .cli import METHOD_NAMES
 
 CHILDREN = {"simulator": "rotor_sim_ros.nodes.simulator_node",
             "fft": "rotor_sim_ros.nodes.fft_node"}
@@ -47,7 +48,7 @@ def parse_args(argv: Sequence[str] | None = None) -> argparse.Namespace:
                                         "compressor8_tpb)")
     parser.add_argument("--scenario", help="scenario name or file ('' for none; default "
                                            "api_baseline)")
-    parser.add_argument("--method", choices=("rosw", "rk4"), help="integration method")
+    parser.add_argument("--method", choices=METHOD_NAMES, help="integration method")
     parser.add_argument("--duration", type=float, metavar="T",
                         help="stop after T seconds of wall-clock time (default: run until "
                              "Ctrl-C)")

@@ -464,9 +464,9 @@ def cmd_record(args: argparse.Namespace) -> int:
     import rclpy
     from rclpy.executors import SingleThreadedExecutor
     from rclpy.parameter import Parameter
-    from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
     from rclpy.signals import SignalHandlerOptions
 
+    from ..messages.qos import reliable
     from .bag import BagWriter
 
     out = _check_out(Path(args.out), args.force)
@@ -487,10 +487,7 @@ def cmd_record(args: argparse.Namespace) -> int:
                 "namespace": args.namespace, "command": " ".join(["rotor-sim", *args.argv])})
             for name, msg_type, latched, depth in topics:
                 bag.add_topic(name, msg_type, latched=latched, depth=depth)
-                qos = QoSProfile(depth=depth, history=HistoryPolicy.KEEP_LAST,
-                                 reliability=ReliabilityPolicy.RELIABLE,
-                                 durability=DurabilityPolicy.TRANSIENT_LOCAL if latched
-                                 else DurabilityPolicy.VOLATILE)
+                qos = reliable(depth, latched)
 
                 def store(data: bytes, name: str = name) -> None:
                     bag.write_serialized(name, data, max(clock.now().nanoseconds, 0))
