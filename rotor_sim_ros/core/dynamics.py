@@ -25,8 +25,19 @@ from typing import NamedTuple
 import numpy as np
 
 from ._jit import njit
-from .squeeze_film import N_DAMPER_RESULTS, damper_films
-from .tilting_pad import N_PAD_RESULTS, R_FP, R_FT, R_FX, R_FY, R_HMIN, R_MP, pad_films
+from .film import scratch
+from .squeeze_film import DAMPER_WORK_ROWS, N_DAMPER_RESULTS, damper_films
+from .tilting_pad import (
+    N_PAD_RESULTS,
+    PAD_WORK_ROWS,
+    R_FP,
+    R_FT,
+    R_FX,
+    R_FY,
+    R_HMIN,
+    R_MP,
+    pad_films,
+)
 
 # pad dynamic parameters: columns of SystemArrays.pad_dyn
 PD_I, PD_M, PD_KROT, PD_CROT, PD_KPIV, PD_CPIV, PD_COS, PD_SIN = range(8)
@@ -242,17 +253,14 @@ def make_workspace(S: SystemArrays, n_unbalance: int) -> Workspace:
     """Allocate the scratch arrays for system ``S``."""
     n_pads = S.pad_dyn.shape[0]
     n_dmp = S.damper_dyn.shape[0]
-    pad_nn = int(np.max(np.diff(S.pad_node_off))) if n_pads else 1
-    dmp_nn = int(np.max(np.diff(S.dmp_node_off))) if n_dmp else 1
+    pad_work, pad_fixed = scratch(S.pad_node_off, PAD_WORK_ROWS)
+    dmp_work, dmp_fixed = scratch(S.dmp_node_off, DAMPER_WORK_ROWS)
     return Workspace(
         journal=np.zeros((S.brg_support.shape[0], 4)), pads=np.zeros((n_pads, 4)),
         housing=np.zeros((n_dmp, 4)), pad_res=np.zeros((n_pads, N_PAD_RESULTS)),
         dmp_res=np.zeros((n_dmp, N_DAMPER_RESULTS)),
         pad_pressure=np.zeros(max(int(S.pad_node_off[-1]), 1)),
         dmp_pressure=np.zeros(max(int(S.dmp_node_off[-1]), 1)),
-        pad_work=np.zeros((20, pad_nn)),
-        pad_fixed=np.zeros(max(int(S.pad_node_off[-1]), 1), dtype=np.bool_),
-        dmp_work=np.zeros((18, dmp_nn)),
-        dmp_fixed=np.zeros(max(int(S.dmp_node_off[-1]), 1), dtype=np.bool_),
+        pad_work=pad_work, pad_fixed=pad_fixed, dmp_work=dmp_work, dmp_fixed=dmp_fixed,
         js=np.zeros(S.Tj.shape[0]), jv=np.zeros(S.Tj.shape[0]), fj=np.zeros(S.Tj.shape[0]),
         fu=np.zeros(2 * n_unbalance))

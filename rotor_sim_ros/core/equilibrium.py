@@ -22,8 +22,10 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.optimize
 
-from .dynamics import PD_COS, PD_KPIV, PD_KROT, PD_SIN
+from .dynamics import DD_K, DD_MASS, PD_COS, PD_KPIV, PD_KROT, PD_SIN
+from .squeeze_film import D_CD
 from .system import RotorSystem
+from .tilting_pad import P_CP, P_R
 
 
 @dataclass(frozen=True)
@@ -57,7 +59,7 @@ def _pads_in_equilibrium(pk, S, journal: np.ndarray, om: float,
     n = S.pad_dyn.shape[0]
     kpiv = S.pad_dyn[:, PD_KPIV]
     krot = S.pad_dyn[:, PD_KROT]
-    step = 0.05 * S.pad_params[:, 1] / S.pad_params[:, 2]
+    step = 0.05 * S.pad_params[:, P_CP] / S.pad_params[:, P_R]
     gm = np.zeros(n)
 
     def tilt_moment(dl):
@@ -144,12 +146,12 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
     n_s = len(system.support_nodes)
     n_p = system.n_pads
     n_d = system.n_dampers
-    spring = [d for d in range(n_d) if S.damper_dyn[d, 1] > 0.0]
+    spring = [d for d in range(n_d) if S.damper_dyn[d, DD_K] > 0.0]
     weight = max(abs(g) * model.rotor.mass, 1.0)
-    cp = S.pad_params[:, 1] if n_p else np.zeros(0)
-    radius = S.pad_params[:, 2] if n_p else np.zeros(0)
+    cp = S.pad_params[:, P_CP] if n_p else np.zeros(0)
+    radius = S.pad_params[:, P_R] if n_p else np.zeros(0)
     c_ref = float(cp.min()) if n_p else 1e-4
-    dmp_cd = S.dmp_params[:, 0] if n_d else np.zeros(0)
+    dmp_cd = S.dmp_params[:, D_CD] if n_d else np.zeros(0)
     pk = system.pad_kernel
 
     def unpack(z):
@@ -161,17 +163,21 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
             hs[d] = z[2 * n_s + 2 * n_p + 2 * i:2 * n_s + 2 * n_p + 2 * i + 2] * dmp_cd[d]
         return us, dl, gm, hs
 
+    def journals(us, hs):
+        journal = np.zeros((len(S.brg_support), 4))
+        for b, s in enumerate(S.brg_support):
+            d = S.brg_damper[b]
+            journal[b, :2] = us[2 * s:2 * s + 2] - (hs[d] if d >= 0 else 0.0)
+        return journal
+
     def residual(z, cavitation=None):
         us, dl, gm, hs = unpack(z)
         f = np.zeros(2 * n_s)
         r_pad = np.zeros(2 * n_p)
         r_h = []
         if n_p:
-            journal = np.zeros((len(S.brg_support), 4))
-            for b, s in enumerate(S.brg_support):
-                d = S.brg_damper[b]
-                journal[b, :2] = us[2 * s:2 * s + 2] - (hs[d] if d >= 0 else 0.0)
-            res = pk.evaluate(journal, np.column_stack([dl, gm, 0 * dl, 0 * gm]), om, cavitation)
+            res = pk.evaluate(journals(us, hs), np.column_stack([dl, gm, 0 * dl, 0 * gm]), om,
+                              cavitation)
             if np.any(res.h_min <= 0):
                 return np.full_like(z, 1e3)
             for k in range(n_p):
@@ -181,27 +187,20 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
             r_pad[:n_p] = (res.mp - S.pad_dyn[:, PD_KROT] * dl) / (weight * radius)
             r_pad[n_p:] = (res.fp - S.pad_dyn[:, PD_KPIV] * gm) / weight
             for d in spring:
-                fx, fy = 0.0, -S.damper_dyn[d, 0] * g
+                fx, fy = 0.0, -S.damper_dyn[d, DD_MASS] * g
                 for k in range(n_p):
                     if S.brg_damper[S.pad_bearing[k]] == d:
                         fr = S.pad_dyn[k, PD_KPIV] * gm[k]
                         fx += fr * S.pad_dyn[k, PD_COS] - res.ft[k] * S.pad_dyn[k, PD_SIN]
                         fy += fr * S.pad_dyn[k, PD_SIN] + res.ft[k] * S.pad_dyn[k, PD_COS]
-                r_h += [(fx - S.damper_dyn[d, 1] * hs[d, 0]) / weight,
-                        (fy - S.damper_dyn[d, 1] * hs[d, 1]) / weight]
+                r_h += [(fx - S.damper_dyn[d, DD_K] * hs[d, 0]) / weight,
+                        (fy - S.damper_dyn[d, DD_K] * hs[d, 1]) / weight]
         for i, s in enumerate(S.lin_support):
             kc = S.lin_kc[i]
             f[2 * s] -= kc[0] * us[2 * s] + kc[1] * us[2 * s + 1]
             f[2 * s + 1] -= kc[2] * us[2 * s] + kc[3] * us[2 * s + 1]
         r_s = (Kc @ us - Fc - f) / weight
         return np.concatenate([r_s, r_pad, r_h])
-
-    def journals(us, hs):
-        journal = np.zeros((len(S.brg_support), 4))
-        for b, s in enumerate(S.brg_support):
-            d = S.brg_damper[b]
-            journal[b, :2] = us[2 * s:2 * s + 2] - (hs[d] if d >= 0 else 0.0)
-        return journal
 
     def nested(zs):
         """Residual of the support DOFs with every pad in its own equilibrium."""
@@ -247,7 +246,6 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
     best = None
     for start in starts():
         sol = scipy.optimize.root(residual, start, method="hybr", tol=tol)
-        r = residual(sol.x)
         for x in (sol.x, start):
             rx = residual(x)
             if best is None or np.max(np.abs(rx)) < np.max(np.abs(best[1])):

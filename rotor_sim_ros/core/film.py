@@ -260,6 +260,8 @@ def _solve_masked(sub, dia, sup, rhs, fixed, periodic, p, w_sub, w_dia, w_sup, w
             w_rhs[i] = rhs[j]
     if start < 0:
         solve_cyclic(w_sub, w_dia, w_sup, w_rhs, p, work, z, u, dmod)
+    elif start == 0:  # an open film, or a periodic one held at node 0: no rotation
+        solve_tridiagonal(w_sub, w_dia, w_sup, w_rhs, p, work)
     else:
         solve_tridiagonal(w_sub, w_dia, w_sup, w_rhs, z, work)
         for i in range(n):
@@ -364,10 +366,16 @@ def pack_nodes(trig: list[np.ndarray], weights: list[np.ndarray], node_off: list
     the cavitated-set flags of every node.
     """
     offs = np.array(node_off, dtype=np.int64)
-    n_films = len(offs) - 1
-    max_nn = int(np.max(np.diff(offs))) if n_films else 1
-    return (offs, _concat_nodes(trig), _concat_nodes(weights), np.zeros((n_work, max_nn)),
-            np.zeros(int(offs[-1]) if n_films else 1, dtype=np.bool_))
+    return (offs, _concat_nodes(trig), _concat_nodes(weights), *scratch(offs, n_work))
+
+
+def scratch(node_off: np.ndarray, n_work: int) -> tuple[np.ndarray, np.ndarray]:
+    """Scratch ``work`` of ``n_work`` rows as long as the longest film, and node flags.
+
+    The flags (``fixed``) hold the cavitated set of every node of the batch ``node_off``.
+    """
+    max_nn = int(np.max(np.diff(node_off))) if len(node_off) > 1 else 1
+    return np.zeros((n_work, max_nn)), np.zeros(max(int(node_off[-1]), 1), dtype=np.bool_)
 
 
 def _concat_nodes(blocks: list[np.ndarray]) -> np.ndarray:

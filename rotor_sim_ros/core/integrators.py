@@ -24,6 +24,8 @@ import numpy as np
 from ._jit import njit
 from .dynamics import Workspace, rhs
 from .jacobian import assemble_jacobian, jacobian_times, make_jacobian_work, solve_stage
+from .squeeze_film import D_CD
+from .tilting_pad import P_CP, P_R
 
 OK, CONTACT, NON_FINITE, DIVERGED = 0, 1, 2, 3
 DIVERGENCE_LIMIT = 1.0e3
@@ -473,16 +475,16 @@ class ROSW(Integrator):
         n_sup = S.Tj.shape[0] // 2
         cp_of = np.full(n_sup, np.inf)
         for b, s_idx in enumerate(S.brg_support):
-            cp_of[s_idx] = S.pad_params[np.flatnonzero(S.pad_bearing == b)[0], 1]
+            cp_of[s_idx] = S.pad_params[np.flatnonzero(S.pad_bearing == b)[0], P_CP]
         finite = cp_of[np.isfinite(cp_of)]
         default = finite.min() if finite.size else 1e-4
         cp_of[~np.isfinite(cp_of)] = default
         scale = [c for c in cp_of for _ in (0, 1)]
         for k in range(S.pad_dyn.shape[0]):
-            cp, r = S.pad_params[k, 1], S.pad_params[k, 2]
+            cp, r = S.pad_params[k, P_CP], S.pad_params[k, P_R]
             scale += [cp / r, cp]
         for d in range(S.damper_dyn.shape[0]):
-            scale += [S.dmp_params[d, 0]] * 2
+            scale += [S.dmp_params[d, D_CD]] * 2
         return self.tolerance * np.array(scale, dtype=float)
 
     def _run(self, n_steps, rec_lin, rec_pad, rec_dmp):

@@ -50,8 +50,6 @@ class JacobianWork(NamedTuple):
     Sinv: np.ndarray
     Fp: np.ndarray        # (2 n_supports, n_u) support-force derivatives w.r.t. u
     Fv: np.ndarray        # … and w.r.t. v
-    Dr: np.ndarray        # (n_pads, 5, 4) pad outputs vs journal (X, Y, Ẋ, Ẏ)
-    Ds: np.ndarray        # (n_pads, 5, 4) pad outputs vs (δ, γ, δ̇, γ̇)
     Dv: np.ndarray        # (n_pads, 5, 8) vs (X, Y, δ, γ, Ẋ, Ẏ, δ̇, γ̇)
     Dd: np.ndarray        # (n_dampers, 2, 4) damper force vs housing (x, y, ẋ, ẏ)
     pressure: np.ndarray
@@ -69,7 +67,7 @@ def make_jacobian_work(S: SystemArrays, W: Workspace) -> JacobianWork:
     return JacobianWork(
         Jp=np.zeros((nu, nu)), Jv=np.zeros((nu, nu)), Sm=np.zeros((nu, nu)),
         Sinv=np.zeros((nu, nu)), Fp=np.zeros((ns2, nu)), Fv=np.zeros((ns2, nu)),
-        Dr=np.zeros((n_pads, 5, 4)), Ds=np.zeros((n_pads, 5, 4)), Dv=np.zeros((n_pads, 5, 8)),
+        Dv=np.zeros((n_pads, 5, 8)),
         Dd=np.zeros((n_dmp, 2, 4)), pressure=np.zeros_like(W.pad_pressure),
         dmp_pressure=np.zeros_like(W.dmp_pressure), row=np.zeros(nu),
         valid=np.zeros(1, dtype=np.int64))
@@ -88,16 +86,6 @@ def film_derivatives(om, S, W, J):
         pad_film_derivatives(W.journal, W.pads, om, S.pad_params, S.pad_bearing,
                              S.pad_node_off, S.pad_trig, S.pad_weights, W.pad_fixed, J.Dv,
                              J.pressure, W.pad_work)
-        for k in range(n_pads):
-            for o in range(5):
-                J.Dr[k, o, 0] = J.Dv[k, o, 0]
-                J.Dr[k, o, 1] = J.Dv[k, o, 1]
-                J.Ds[k, o, 0] = J.Dv[k, o, 2]
-                J.Ds[k, o, 1] = J.Dv[k, o, 3]
-                J.Dr[k, o, 2] = J.Dv[k, o, 4]
-                J.Dr[k, o, 3] = J.Dv[k, o, 5]
-                J.Ds[k, o, 2] = J.Dv[k, o, 6]
-                J.Ds[k, o, 3] = J.Dv[k, o, 7]
     if n_dmp > 0:
         damper_film_derivatives(W.housing, S.dmp_params, S.dmp_node_off, S.dmp_trig,
                                 S.dmp_weights, W.dmp_fixed, J.Dd, J.dmp_pressure, W.dmp_work)
@@ -145,9 +133,10 @@ def assemble_jacobian(t, S, W, J, ctrl, hg):
         ip = nq + 2 * k
         for o in range(5):
             for which in range(2):
-                # derivative of pad output o w.r.t. u (which = 0) or v (which = 1)
-                dx = J.Dr[k, o, 2 * which]
-                dy = J.Dr[k, o, 2 * which + 1]
+                # derivative of pad output o w.r.t. u (which = 0) or v (which = 1): columns
+                # 4·which + (X, Y, δ, γ) of Dv
+                dx = J.Dv[k, o, 4 * which]
+                dy = J.Dv[k, o, 4 * which + 1]
                 for c in range(nu):
                     row[c] = 0.0
                 for c in range(nq):
@@ -155,8 +144,8 @@ def assemble_jacobian(t, S, W, J, ctrl, hg):
                 if d >= 0:
                     row[h0 + 2 * d] -= dx
                     row[h0 + 2 * d + 1] -= dy
-                row[ip] += J.Ds[k, o, 2 * which]
-                row[ip + 1] += J.Ds[k, o, 2 * which + 1]
+                row[ip] += J.Dv[k, o, 4 * which + 2]
+                row[ip + 1] += J.Dv[k, o, 4 * which + 3]
                 target = Jp if which == 0 else Jv
                 if o < 2:
                     F = Fp if which == 0 else Fv

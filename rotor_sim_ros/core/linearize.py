@@ -14,11 +14,11 @@ impedance ``Z(ω) = K_jj + jω C_jj + (K_jq + jω C_jq) q/x_j`` and the frequenc
 coefficients ``K = Re Z``, ``C = Im Z / ω`` (the usual synchronously reduced coefficients when
 ``ω = Ω``).
 
-System modes.  The whole system Jacobian at the equilibrium (:mod:`.jacobian`: exact
-structure, exact film rate derivatives for the cavitated set, finite-difference position
-derivatives) gives ``λ = −ζ ω_n ± j ω_d``; each oscillatory mode is reported with its damped
-natural frequency ``ω_d``, log decrement ``δ = −2π Re λ / Im λ`` and whirl direction
-(forward when the orbit of its largest shaft node turns with the rotor).
+System modes. The whole system Jacobian at the equilibrium (:mod:`.jacobian`: exact structure
+and exact film derivatives for the cavitated set) gives ``λ = −ζ ω_n ± j ω_d``; each
+oscillatory mode is reported with its damped natural frequency ``ω_d``, log decrement
+``δ = −2π Re λ / Im λ`` and whirl direction (forward when the orbit of its largest shaft node
+turns with the rotor).
 """
 
 from __future__ import annotations
@@ -28,11 +28,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .dynamics import PD_CPIV, PD_CROT, PD_I, PD_KPIV, PD_KROT, PD_M, speed_at
+from .dynamics import PD_CPIV, PD_CROT, PD_I, PD_KPIV, PD_KROT, PD_M
 from .equilibrium import static_equilibrium
 from .jacobian import assemble_jacobian, make_jacobian_work
 from .simulation import SpeedSegment
 from .system import RotorSystem
+from .tilting_pad import P_CP, P_R
 
 RELATIVE_STEP = 1e-5
 """Central-difference step as a fraction of the pad clearance (per second for rates ×Ω)."""
@@ -76,8 +77,8 @@ def film_derivatives(system: RotorSystem, journal: np.ndarray, pads: np.ndarray,
     S = system.arrays
     pads_of = np.flatnonzero(S.pad_bearing == bearing)
     n = len(pads_of)
-    cp = S.pad_params[pads_of[0], 1]
-    radius = S.pad_params[pads_of[0], 2]
+    cp = S.pad_params[pads_of[0], P_CP]
+    radius = S.pad_params[pads_of[0], P_R]
 
     def forces(jr: np.ndarray, pd: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         jarr = np.array(journal, dtype=float).reshape(-1, 4).copy()
@@ -193,7 +194,6 @@ def system_jacobian(system: RotorSystem, state: np.ndarray, speed: float) -> np.
     system.evaluate(0.0, state, ctrl, np.zeros((len(system.unbalance_nodes), 2)), W)
     J = make_jacobian_work(S, W)
     assemble_jacobian(0.0, S, W, J, ctrl, 0.0)
-    _, om, _ = speed_at(0.0, ctrl)
     nu = system.n_u
     full = np.zeros((2 * nu, 2 * nu))
     full[:nu, nu:] = np.eye(nu)

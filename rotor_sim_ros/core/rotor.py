@@ -108,9 +108,13 @@ class Rotor:
             return M @ phi @ np.diag(2.0 * d.zeta * wn) @ phi.T @ M
         raise ValueError(f"shaft damping kind {d.kind!r}: allowed none, rayleigh, modal")
 
-    def gravity_force(self, g: float) -> np.ndarray:
-        """Consistent gravity load ``F_g`` (gravity along ``−y``), N and N·m."""
-        M, _, _, _ = self.matrices()
+    def gravity_force(self, g: float, M: np.ndarray | None = None) -> np.ndarray:
+        """Consistent gravity load ``F_g = M a_g`` (gravity along ``−y``), N and N·m.
+
+        ``M``: the mass matrix of :meth:`matrices`, if already assembled.
+        """
+        if M is None:
+            M, _, _, _ = self.matrices()
         acc = np.zeros(self.n_dof)
         acc[1::4] = -g
         return M @ acc

@@ -34,8 +34,10 @@ from .dynamics import C_ACC, C_OM0, C_OMEND, C_PHI0, C_T0, C_TEND
 from .equilibrium import static_equilibrium
 from .failures import CONTACT, DIVERGED, NON_FINITE, FailureEvent, SimulationFailure
 from .model import Model, Unbalance
+from .squeeze_film import D_CD
+from .squeeze_film import R_HMIN as DR_HMIN
 from .system import Channel, RotorSystem
-from .tilting_pad import R_FP, R_FX, R_FY, R_HMIN, R_MP
+from .tilting_pad import P_CP, R_FP, R_FX, R_FY, R_HMIN, R_MP
 
 GROUPS = ("probes", "journal", "bearing", "pads", "dampers", "nodes", "keyphasor")
 
@@ -453,15 +455,15 @@ class Simulation:
         names_dmp = [s.name for s in self.model.damper_supports]
         best = (math.inf, None, None, None, math.nan)
         for k in range(self.system.n_pads):
-            rel = W.pad_res[k, R_HMIN] / S.pad_params[k, 1]
+            rel = W.pad_res[k, R_HMIN] / S.pad_params[k, P_CP]
             if rel < best[0]:
                 b = int(S.pad_bearing[k])
                 first_pad = int(np.flatnonzero(S.pad_bearing == b)[0])
                 best = (rel, names_tpb[b], "pad", k - first_pad + 1, W.pad_res[k, R_HMIN])
         for d in range(self.system.n_dampers):
-            rel = W.dmp_res[d, 2] / S.dmp_params[d, 0]
+            rel = W.dmp_res[d, DR_HMIN] / S.dmp_params[d, D_CD]
             if rel < best[0]:
-                best = (rel, names_dmp[d], "damper", None, W.dmp_res[d, 2])
+                best = (rel, names_dmp[d], "damper", None, W.dmp_res[d, DR_HMIN])
         if kind != CONTACT:
             return FailureEvent(kind, f.t, None, None, None, float(best[4]))
         return FailureEvent(kind, f.t, best[1], best[2], best[3], float(best[4]))

@@ -40,6 +40,8 @@ D_CD, D_DTH, D_B1, D_B2, D_AXIAL, D_CAV = range(6)
 N_DAMPER_PARAMS = 6
 # per-damper result table
 R_FX, R_FY, R_HMIN, R_ITER = range(4)
+DAMPER_WORK_ROWS = 18
+"""Rows of the kernels' scratch ``work`` (see :func:`damper_film_derivatives`)."""
 N_DAMPER_RESULTS = 4
 
 
@@ -111,7 +113,8 @@ class DamperFilmKernel:
         self.n_dampers = len(rows)
         self.params = np.array(rows, dtype=float).reshape(-1, N_DAMPER_PARAMS)
         self.node_off, self.trig, self.weights, self.work, self.fixed = pack_nodes(
-            trig, weights, offs, n_work=18)
+            trig, weights, offs, n_work=DAMPER_WORK_ROWS)
+        self._theta = [d.node_angles() for d in dampers]
 
     def args(self) -> tuple:
         """Return the constant arguments of :func:`damper_films`, in order."""
@@ -123,12 +126,12 @@ class DamperFilmKernel:
         pres = np.zeros(self.node_off[-1])
         damper_films(np.ascontiguousarray(housing, dtype=float), *self.args(), res, pres,
                      self.work, self.fixed)
-        theta, pressure = [], []
+        pressure = []
         for k, d in enumerate(self.dampers):
             s = slice(self.node_off[k], self.node_off[k + 1])
-            theta.append(d.node_angles())
             pressure.append(pres[s] * d.viscosity * d.radius**2 / d.clearance**2)
-        return DamperForces(res[:, R_FX], res[:, R_FY], res[:, R_HMIN], theta, pressure)
+        return DamperForces(res[:, R_FX], res[:, R_FY], res[:, R_HMIN], list(self._theta),
+                            pressure)
 
 
 @njit

@@ -54,7 +54,7 @@ class RotorSystem:
         self.unbalance_nodes = tuple(dict.fromkeys(
             [u.node for u in model.unbalance] + list(unbalance_nodes)))
         self.record_nodes = tuple(dict.fromkeys(record_nodes))
-        self.Fg = rotor.gravity_force(1.0)
+        self.Fg = rotor.gravity_force(1.0, self.M)
         if isinstance(basis, Basis):
             self.basis = basis
         elif basis == "full":

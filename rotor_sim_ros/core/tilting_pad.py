@@ -33,7 +33,6 @@ import numpy as np
 from ._jit import njit
 from .film import (
     CAV_NONE,
-    CAV_REYNOLDS,
     CAVITATION_MODELS,
     assemble,
     assemble_load,
@@ -197,6 +196,8 @@ W_COS, W_SIN, W_FP, W_MP, W_FT = range(5)
 # columns of the per-pad result table
 R_FX, R_FY, R_FP, R_MP, R_FT, R_HMIN, R_ITER = range(7)
 N_PAD_RESULTS = 7
+PAD_WORK_ROWS = 20
+"""Rows of the kernels' scratch ``work`` (see :func:`pad_film_derivatives`)."""
 
 
 class PadFilmKernel:
@@ -237,7 +238,13 @@ class PadFilmKernel:
         self.params = np.array(rows, dtype=float).reshape(-1, N_PAD_PARAMS)
         self.pad_bearing = np.array(bearing_of, dtype=np.int64)
         self.node_off, self.trig, self.weights, self.work, self.fixed = pack_nodes(
-            trig, weights, offs, n_work=20)
+            trig, weights, offs, n_work=PAD_WORK_ROWS)
+        # constants of evaluate()'s outputs: node slices, angles, the pressure's unit over P_SCALE
+        self._slices = [slice(offs[k], offs[k + 1]) for k in range(self.n_pads)]
+        self._theta = [np.arctan2(self.trig[1, s], self.trig[0, s]) % (2 * np.pi)
+                       for s in self._slices]
+        self._pressure_unit = [brg.radius * brg.length * axial_factors(brg.axial_exponent)[2]
+                               for brg in (bearings[b] for b in self.pad_bearing)]
 
     def args(self) -> tuple:
         """Return the constant arguments of :func:`pad_films`, in order."""
@@ -261,15 +268,10 @@ class PadFilmKernel:
         pad_films(np.ascontiguousarray(journal, dtype=float), np.ascontiguousarray(pads, float),
                   float(speed), *args, res, pres, self.work, self.fixed)
         scale = self.params[:, P_SCALE]
-        theta, pressure = [], []
-        for k, brg_idx in enumerate(self.pad_bearing):
-            brg = self.bearings[brg_idx]
-            s = slice(self.node_off[k], self.node_off[k + 1])
-            theta.append(np.arctan2(self.trig[1, s], self.trig[0, s]) % (2 * np.pi))
-            pressure.append(pres[s] * scale[k] / (brg.radius * brg.length
-                                                  * axial_factors(brg.axial_exponent)[2]))
+        pressure = [pres[s] * scale[k] / self._pressure_unit[k]
+                    for k, s in enumerate(self._slices)]
         return BearingForces(res[:, R_FX], res[:, R_FY], res[:, R_FP], res[:, R_MP],
-                             res[:, R_FT], res[:, R_HMIN], theta, pressure)
+                             res[:, R_FT], res[:, R_HMIN], list(self._theta), pressure)
 
 
 @njit
@@ -526,4 +528,4 @@ def pad_film_derivatives(journal, pads, omega, params, pad_bearing, node_off, tr
 
 __all__ = ["Pad", "TiltingPadBearing", "BearingForces", "PadFilmKernel", "pad_films",
            "pad_film_state", "pad_film_derivatives",
-           "pad_mass_properties", "PIVOT_FORCE_MODELS", "CAV_REYNOLDS"]
+           "pad_mass_properties", "PIVOT_FORCE_MODELS"]
