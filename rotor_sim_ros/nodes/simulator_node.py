@@ -16,7 +16,6 @@ import threading
 import time
 import traceback
 from collections.abc import Callable
-from dataclasses import replace
 
 from diagnostic_msgs.msg import DiagnosticArray
 from rcl_interfaces.msg import (
@@ -32,7 +31,6 @@ from rosgraph_msgs.msg import Clock as ClockMsg
 from std_msgs.msg import Float64MultiArray, String
 from std_srvs.srv import Trigger
 
-from ..core.failures import FailureEvent, SimulationFailure
 from ..core.modelfile import (
     Event,
     ModelFileError,
@@ -42,18 +40,17 @@ from ..core.modelfile import (
     load_scenario,
 )
 from ..core.output import OutputStage
-from ..core.simulation import METHODS, Chunk, Simulation
+from ..core.simulation import METHODS, Simulation
 from ..messages import qos
 from ..messages.diagnostics import (
-    ERROR,
     OK,
     WARN,
     clock_message,
     diagnostic_array,
     simulator_status,
 )
-from ..messages.status import Controls, Pacer, fmt_measure, per_node, simulator_values
-from ..messages.streams import OutputStreams
+from ..messages.session import SimulatorSession
+from ..messages.status import Controls
 from ..paths import resolve_model, resolve_scenario
 from .entry import ConfigurationError, declare, float_range, int_range, run_node
 
@@ -174,16 +171,16 @@ class SimulatorNode(Node):
                 self.stage = OutputStage(self.sim, p["sample_rate"])
         except ValueError as exc:
             raise ConfigurationError(f"parameter samples_per_rev/sample_rate: {exc}") from None
-        self.streams = OutputStreams(self.stage)
-        self.nodes = tuple(int(n) for n in self.sim.system.unbalance_nodes)
-        self.n_steps = max(1, round(p["chunk_duration"] / self.sim.dt))
-        self._initial, self._overrides = self._declare_controls()
-        self._controls = self._initial
+        self.session = SimulatorSession(self.sim, self.stage, p["chunk_duration"],
+                                        p["real_time_factor"])
+        self.session.start(self._started)
+        initial, self._overrides = self._declare_controls()
+        self.session.initial = self.session.controls = initial
 
         data_qos = qos.reliable(p["qos_depth"])
         self._data_pub = {s.topic: self.create_publisher(Float64MultiArray, s.topic, data_qos)
-                          for s in self.streams.streams}
-        for topic, msg in self.streams.info_messages():
+                          for s in self.session.streams.streams}
+        for topic, msg in self.session.streams.info_messages():
             self.create_publisher(String, topic, qos.LATCHED).publish(msg)
         self._clock_pub = self.create_publisher(ClockMsg, "/clock", qos.CLOCK)
         self._diag_pub = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
@@ -206,14 +203,7 @@ class SimulatorNode(Node):
         self._param_changes = 0  # queued parameter commands not yet applied
         self._syncing = False  # executor thread: a parameter update made by the node itself
         self._paused = False
-        self._failure: FailureEvent | None = None
         self._error: str | None = None
-        self._last_event = "none"
-        self._last_sample_time = 0.0
-        self._chunk_sim_time = self.n_steps * self.sim.dt
-        self._chunks = 0
-        self._first_latency: float | None = None
-        self.pacer = Pacer(p["real_time_factor"], self._chunk_sim_time)
         self._status = simulator_status(model.name, OK, "starting", {})
         self._apply_overrides()
         self._update_status()
@@ -245,10 +235,10 @@ class SimulatorNode(Node):
         Returns the initial controls and the start-up values that differ from the model's or
         scenario's (applied again after every reset).
         """
-        mags, phases = per_node(self.sim.unbalance, self.nodes)
-        initial = Controls(mags, phases, float(self.sim.model.speed))
-        defaults = {"unbalance_nodes": list(self.nodes), "unbalance_magnitudes": list(mags),
-                    "unbalance_phases_deg": list(phases), "speed": initial.speed}
+        initial = self.session.initial  # the model's and scenario's
+        defaults = {"unbalance_nodes": list(self.session.nodes),
+                    "unbalance_magnitudes": list(initial.magnitudes),
+                    "unbalance_phases_deg": list(initial.phases_deg), "speed": initial.speed}
         kinds = {"unbalance_nodes": Parameter.Type.INTEGER_ARRAY,
                  "unbalance_magnitudes": Parameter.Type.DOUBLE_ARRAY,
                  "unbalance_phases_deg": Parameter.Type.DOUBLE_ARRAY}
@@ -276,14 +266,14 @@ class SimulatorNode(Node):
 
     def _control_problem(self, values: dict[str, object], speed_rate: float) -> str | None:
         """Why live control values are not acceptable (``None``: they are)."""
-        n = len(self.nodes)
+        n = len(self.session.nodes)
         for name in ("unbalance_magnitudes", "unbalance_phases_deg"):
             if name not in values:
                 continue
             v = list(values[name] or [])
             if len(v) != n:
                 return (f"{name} has {len(v)} values: must have one per unbalance node "
-                        f"{list(self.nodes)} ({n} values, see unbalance_nodes)")
+                        f"{list(self.session.nodes)} ({n} values, see unbalance_nodes)")
             for i, x in enumerate(v):
                 if not math.isfinite(x) or (name == "unbalance_magnitudes" and x < 0):
                     allowed = ">= 0 kg·m, finite" if name == "unbalance_magnitudes" else \
@@ -311,10 +301,11 @@ class SimulatorNode(Node):
         self.get_logger().info(
             f"model {sim.model.name} (from the {self.model_origin}), scenario "
             f"{self.scenario.name if self.scenario else 'none'}, method {sim.method}, "
-            f"dt {sim.dt:.6g} s, output {sampling}, chunk {self._chunk_sim_time:.6g} s "
-            f"({self.n_steps} steps), real-time factor {rtf:g}"
+            f"dt {sim.dt:.6g} s, output {sampling}, chunk {self.session.chunk_sim_time:.6g} s "
+            f"({self.session.n_steps} steps), real-time factor {rtf:g}"
             f"{' (as fast as possible)' if rtf == 0 else ''}; streams: "
-            + ", ".join(f"{s.topic} ({len(s.info.channels)})" for s in self.streams.streams))
+            + ", ".join(f"{s.topic} ({len(s.info.channels)})"
+                        for s in self.session.streams.streams))
 
     # -- commands: executor thread → worker ------------------------------------------------------
     def _submit(self, fn: Callable[[], object], parameter: bool = False) -> _Command:
@@ -358,12 +349,12 @@ class SimulatorNode(Node):
         def apply() -> None:
             try:
                 if "real_time_factor" in names:
-                    self.pacer.set_target(rtf, time.monotonic())
+                    self.session.pacer.set_target(rtf, time.monotonic())
                 if names & {"unbalance_magnitudes", "unbalance_phases_deg"}:
-                    self.sim.set_unbalance(controls.unbalance(self.nodes))
+                    self.sim.set_unbalance(controls.unbalance(self.session.nodes))
                 if names & {"speed", "speed_rate"}:
                     self.sim.set_speed(controls.speed, rate)
-                self._controls = controls
+                self.session.controls = controls
             finally:
                 with self._cond:
                     self._param_changes -= 1
@@ -378,7 +369,7 @@ class SimulatorNode(Node):
         with self._cond:
             if self._param_changes:
                 return  # a user change is still queued; the worker signals again after it
-        c = self._controls
+        c = self.session.controls
         current = {"unbalance_magnitudes": tuple(self._value("unbalance_magnitudes")),
                    "unbalance_phases_deg": tuple(self._value("unbalance_phases_deg")),
                    "speed": self.get_parameter("speed").value}
@@ -406,7 +397,7 @@ class SimulatorNode(Node):
             self._paused = True
             self._state_changed()
             return True, (f"{'already ' if was else ''}paused at t = {self.sim.t:.6f} s "
-                          f"(last sample published: {self._last_sample_time:.6f} s)")
+                          f"(last sample published: {self.session.last_sample_time:.6f} s)")
         return self._respond(response, pause)
 
     def _on_resume(self, _request: Trigger.Request, response: Trigger.Response
@@ -416,7 +407,7 @@ class SimulatorNode(Node):
                 return False, f"cannot resume: {self._failure_text()}; call ~/reset"
             was = self._paused
             self._paused = False
-            self.pacer.restart(time.monotonic(), self.sim.t)
+            self.session.pacer.restart(time.monotonic(), self.sim.t)
             self._state_changed()
             return True, f"{'resumed' if was else 'already running'} at t = {self.sim.t:.6f} s"
         return self._respond(response, resume)
@@ -425,13 +416,9 @@ class SimulatorNode(Node):
                   ) -> Trigger.Response:
         def reset() -> tuple[bool, str]:
             t = self.sim.t
-            self.sim.reset()
-            self.stage.reset()
-            self._failure, self._error, self._last_event = None, None, "none"
-            self._controls = self._initial
+            self.session.reset(time.monotonic())
+            self._error = None
             self._apply_overrides()
-            self._last_sample_time = 0.0
-            self.pacer.restart(time.monotonic(), 0.0)
             self._clock_pub.publish(clock_message(0.0))
             self.get_logger().info(f"reset at t = {t:.6f} s: back to the static equilibrium at "
                                    "t = 0 (the data restarts at sample 0, /clock jumps back)")
@@ -449,38 +436,31 @@ class SimulatorNode(Node):
             if event is None:
                 what = f"scenario {self.scenario.name}" if self.scenario else "no scenario"
                 return False, f"no pending scenario event ({what})"
-            self._event_applied(event, self.sim.t, "triggered")
+            self.session.event_applied(event, self.sim.t, "triggered")
+            self._log_event(event, self.sim.t, "triggered")
+            self._state_changed()
             return True, (f"applied {event.name} (scheduled for t = {event.time:g} s) at "
                           f"t = {self.sim.t:.6f} s")
         return self._respond(response, trigger)
 
     # -- worker ------------------------------------------------------------------------------
     def _failed(self) -> bool:
-        return self._failure is not None or self._error is not None
+        return self.session.failure is not None or self._error is not None
 
     def _failure_text(self) -> str:
-        if self._failure is not None:
-            return f"simulation failed: {self._failure.describe()}"
+        if self.session.failure is not None:
+            return f"simulation failed: {self.session.failure.describe()}"
         return f"internal error: {self._error}"
 
     def _apply_overrides(self) -> None:
         """Apply the start-up parameter values that differ from the model's/scenario's."""
         if {"unbalance_magnitudes", "unbalance_phases_deg"} & set(self._overrides):
-            self.sim.set_unbalance(self._initial.unbalance(self.nodes))
+            self.sim.set_unbalance(self.session.initial.unbalance(self.session.nodes))
         if "speed" in self._overrides:
-            self.sim.set_speed(self._initial.speed, self.get_parameter("speed_rate").value)
+            self.sim.set_speed(self.session.initial.speed, self.get_parameter("speed_rate").value)
 
-    def _event_applied(self, event: Event, t: float, how: str) -> None:
-        c = self._controls
-        if event.set_unbalance is not None:
-            mags, phases = per_node(event.set_unbalance, self.nodes)
-            c = replace(c, magnitudes=mags, phases_deg=phases)
-        if event.set_speed is not None:
-            c = replace(c, speed=float(event.set_speed[0]))
-        self._controls = c
-        self._last_event = f"{event.name} at t = {t:.6f} s ({how})"
-        self.get_logger().info(f"event {self._last_event}")
-        self._state_changed()
+    def _log_event(self, event: Event, t: float, how: str) -> None:
+        self.get_logger().info(f"event {event.name} at t = {t:.6f} s ({how})")
 
     def _state_changed(self) -> None:
         self._update_status()
@@ -501,7 +481,7 @@ class SimulatorNode(Node):
                 if self._paused or self._failed():
                     self._cond.wait()
                     continue
-                delay = self.pacer.delay(time.monotonic())
+                delay = self.session.pacer.delay(time.monotonic())
                 if delay > 0:
                     self._cond.wait(delay)
                     continue
@@ -517,89 +497,40 @@ class SimulatorNode(Node):
 
     def _step(self) -> None:
         """Integrate, resample and publish one chunk."""
-        sim = self.sim
-        pending = list(sim.pending_events)
-        start = time.perf_counter()
-        failure = None
-        try:
-            chunk: Chunk | None = sim.advance(self.n_steps)
-        except SimulationFailure as exc:
-            failure, chunk = exc.event, exc.partial
-        out = self.stage.process(chunk) if chunk is not None and chunk.n else None
-        messages = self.streams.pack(out) if out is not None else []
-        compute_time = time.perf_counter() - start
+        session = self.session
+        result = session.compute()
         if self._stopping:
             return
-        for topic, msg in messages:
+        for topic, msg in result.messages:
             self._data_pub[topic].publish(msg)
-        if messages:
-            self._last_sample_time = self._sample_time(out)
-            self._clock_pub.publish(clock_message(self._last_sample_time))
-            self._chunks += 1
-        now = time.monotonic()
-        if self._first_latency is None and messages:
-            # the first chunk includes loading the compiled kernels: measure pacing after it
-            self._first_latency = now - self._started
-            self.pacer.restart(now, sim.t)
+        if result.messages:
+            self._clock_pub.publish(clock_message(session.sample_time(result.out)))
+        first = session.first_latency is None and bool(result.messages)
+        behind = session.pacer.behind
+        session.record(result, time.monotonic())
+        if first:
             self.get_logger().info(
-                f"first chunk published {self._first_latency:.3f} s after the node was created "
-                f"({out.n} samples to t = {self._last_sample_time:.6f} s, computed in "
-                f"{compute_time:.3f} s)")
-        else:
-            behind = self.pacer.behind
-            self.pacer.record(now, sim.t, compute_time)
-            if self.pacer.behind != behind and failure is None:
-                self._state_changed()
-        by_name = {e.name: e for e in pending}  # event names are unique within a scenario
-        for t, name in chunk.events if chunk is not None else ():
-            self._event_applied(by_name[name], t, "scheduled")
-        if failure is not None:
-            self._failure = failure
-            self.get_logger().error(f"simulation stopped: {failure.describe()}; the node keeps "
-                                    "running, call ~/reset to restart")
+                f"first chunk published {session.first_latency:.3f} s after the node was "
+                f"created ({result.out.n} samples to t = {session.last_sample_time:.6f} s, "
+                f"computed in {result.compute_time:.3f} s)")
+        for t, event in result.events:
+            self._log_event(event, t, "scheduled")
+        if result.failure is not None:
+            self.get_logger().error(f"simulation stopped: {result.failure.describe()}; the node "
+                                    "keeps running, call ~/reset to restart")
+            self._state_changed()
+        elif result.events or (not first and session.pacer.behind != behind):
             self._state_changed()
         else:
             self._update_status()
 
-    def _sample_time(self, out: Chunk) -> float:
-        """Sim time of the last sample of an output chunk."""
-        if self.stage.samples_per_rev is None:
-            return (out.first_index + out.n - 1) * out.dt
-        names = [c.name for c in self.stage.channels["keyphasor"]]
-        return float(out.data["keyphasor"][names.index("sample_time"), -1])
-
     # -- diagnostics ---------------------------------------------------------------------------
     def _update_status(self) -> None:
         """Worker: rebuild the status published by :meth:`_publish_diagnostics`."""
-        sim, pacer = self.sim, self.pacer
-        achieved = pacer.achieved()
-        state = "failed" if self._failed() else "paused" if self._paused else "running"
-        values = simulator_values(
-            state=state, sample_time=self._last_sample_time, sim=sim, pacer=pacer,
-            chunk_duration=self._chunk_sim_time, chunks=self._chunks,
-            sequence=self.streams.sequence, first_latency=self._first_latency,
-            scenario=self.scenario, nodes=self.nodes, controls=self._controls,
-            last_event=self._last_event, failure=self._failure)
-        if self._failure is not None:
-            level, message = ERROR, f"simulation failed: {self._failure.describe()}"
-        elif self._error is not None:
-            level, message = ERROR, f"internal error: {self._error}"
-        elif self._paused:
-            level, message = OK, f"paused at t = {self._last_sample_time:.3f} s"
-        elif pacer.behind:
-            level, message = WARN, (
-                f"cannot keep up: real-time factor {achieved:.2f} of target {pacer.target:g} "
-                f"(chunks of {self._chunk_sim_time:g} s computed in "
-                f"{pacer.mean_compute_time():.3f} s on average)")
-        elif self._chunks == 0:
-            level, message = OK, "computing the first chunk"
-        else:
-            level, message = OK, (f"running at t = {self._last_sample_time:.3f} s, real-time "
-                                  f"factor {fmt_measure(achieved, '.2f')}")
-        if level == WARN and self._status.level != WARN:
-            self.get_logger().warning(message, throttle_duration_sec=10.0)
-        self._status = simulator_status(sim.model.name, level, message, values,
-                                        self.get_fully_qualified_name())
+        status = self.session.status(self.get_fully_qualified_name(), self._error, self._paused)
+        if status.level == WARN and self._status.level != WARN:
+            self.get_logger().warning(status.message, throttle_duration_sec=10.0)
+        self._status = status
 
     def _publish_diagnostics(self) -> None:
         stamp = self.get_clock().now().nanoseconds * 1e-9

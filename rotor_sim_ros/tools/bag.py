@@ -26,7 +26,7 @@ import json
 import math
 import re
 import sys
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from functools import cache
 from pathlib import Path
 from types import TracebackType
@@ -66,19 +66,6 @@ def type_name(msg_type: type) -> str:
     """Return the ROS name ``pkg/msg/Type`` of a generated Python message class."""
     package = msg_type.__module__.split(".")[0]
     return f"{package}/msg/{msg_type.__name__}"
-
-
-def message_class(name: str) -> type:
-    """Return the Python class of ``pkg/msg/Type`` (or ``pkg/Type``)."""
-    parts = name.split("/")
-    if len(parts) == 2:
-        parts = [parts[0], "msg", parts[1]]
-    if len(parts) != 3:
-        raise BagError(f"message type {name!r}: expected pkg/msg/Type")
-    try:
-        return getattr(importlib.import_module(f"{parts[0]}.{parts[1]}"), parts[2])
-    except (ImportError, AttributeError) as exc:
-        raise BagError(f"message type {name!r} is not installed: {exc}") from exc
 
 
 def share_directory(package: str) -> Path:
@@ -283,7 +270,6 @@ class StreamData:
     index: np.ndarray
     data: np.ndarray
     chunks: int
-    stamps: np.ndarray = field(repr=False)
 
     @property
     def times(self) -> np.ndarray:
@@ -351,7 +337,7 @@ def read_streams(path: str | Path, t0: float | None = None, t1: float | None = N
     """Read the waveform topics of a bag, each concatenated over its chunks.
 
     A waveform topic is a ``std_msgs/msg/Float64MultiArray`` topic; its description is the
-    first message on ``<topic>/info`` whose CRC matches the chunks' ``info_id``.  Samples are
+    first message on ``<topic>/info``, and every chunk must carry its ``info_id``.  Samples are
     kept when their time is in ``[t0, t1]`` (s; ``None``: unbounded).  Other
     ``std_msgs/msg/String`` topics are returned as text (their first message).
 
@@ -399,9 +385,9 @@ def read_streams(path: str | Path, t0: float | None = None, t1: float | None = N
 def _concatenate(topic: str, chunks: list[tuple[int, Float64MultiArray]], info_text: str | None,
                  t0: float | None, t1: float | None) -> StreamData:
     info = ChannelInfo.from_json(info_text) if info_text is not None else None
-    parts, index, stamps = [], [], []
+    parts, index = [], []
     dt = 0.0
-    for stamp, msg in chunks:
+    for _, msg in chunks:
         try:
             wf = unpack_waveform(msg, info)
         except LayoutError as exc:
@@ -415,7 +401,6 @@ def _concatenate(topic: str, chunks: list[tuple[int, Float64MultiArray]], info_t
             keep &= idx * dt >= t0 - 1e-12
         if t1 is not None:
             keep &= idx * dt <= t1 + 1e-12
-        stamps.append(stamp)
         if np.any(keep):
             parts.append(wf.data[:, keep])
             index.append(idx[keep])
@@ -424,8 +409,7 @@ def _concatenate(topic: str, chunks: list[tuple[int, Float64MultiArray]], info_t
     data = np.concatenate(parts, axis=1) if parts else np.zeros((n_channels, 0))
     idx = np.concatenate(index) if index else np.zeros(0, dtype=np.int64)
     order = np.argsort(idx, kind="stable")
-    return StreamData(topic, info, dt, idx[order], data[:, order], len(chunks),
-                      np.asarray(stamps, dtype=np.int64))
+    return StreamData(topic, info, dt, idx[order], data[:, order], len(chunks))
 
 
 # -- model summary ------------------------------------------------------------------------------

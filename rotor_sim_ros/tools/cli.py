@@ -184,14 +184,11 @@ class _Interrupt:
 class OfflineSimulator:
     """The live simulator's publishing loop without a ROS graph, written to a bag.
 
-    Per chunk of ``round(chunk_duration / dt)`` integrator steps, exactly as the node: the
-    integrator chunk goes through the :class:`~rotor_sim_ros.core.output.OutputStage` and
-    :meth:`OutputStreams.pack <rotor_sim_ros.messages.streams.OutputStreams.pack>`; every
-    stream's message is written on ``/<topic>``, then ``/clock`` (the sim time of the chunk's
-    last output sample, :func:`~rotor_sim_ros.messages.diagnostics.clock_message`), then one
-    ``/diagnostics`` array with the simulator status (the node's keys, levels and measures,
-    with the node's :class:`~rotor_sim_ros.nodes.simulator_node.Pacer` at target 0: as fast as
-    possible; stamped with the sim time of the chunk end, which stands in for the node's
+    Per chunk of ``round(chunk_duration / dt)`` integrator steps, with the node's
+    :class:`~rotor_sim_ros.messages.session.SimulatorSession` (pacing target 0: as fast as
+    possible): every stream's message is written on ``/<topic>``, then ``/clock`` (the sim time
+    of the chunk's last output sample), then one ``/diagnostics`` array with the simulator
+    status (stamped with the sim time of the chunk end, which stands in for the node's
     clock).  The latched ``/<topic>/info`` descriptions come first, at time 0.  Every message
     of a chunk is logged at the sim time of the chunk's end (integer ns).
     """
@@ -201,74 +198,20 @@ class OfflineSimulator:
                  chunk_duration: float = DEFAULT_CHUNK_DURATION, seed: int = 0):
         from ..core.output import OutputStage
         from ..core.simulation import Simulation
-        from ..messages.status import Controls, Pacer, per_node
-        from ..messages.streams import OutputStreams
+        from ..messages.session import SimulatorSession
 
         self.sim = Simulation(model, scenario, method=method, dt=dt, seed=seed)
-        self.scenario = scenario
         self.stage = OutputStage(self.sim, sample_rate)
-        self.streams = OutputStreams(self.stage)
-        self.n_steps = max(1, round(chunk_duration / self.sim.dt))
-        self.chunk_sim_time = self.n_steps * self.sim.dt
-        self.nodes = tuple(int(n) for n in self.sim.system.unbalance_nodes)
-        self.controls = Controls(*per_node(self.sim.unbalance, self.nodes), float(model.speed))
-        self.pacer = Pacer(0.0, self.chunk_sim_time)
-        self.last_event = "none"
-        self.last_sample_time = 0.0
-        self.chunks = 0
-        self.first_latency: float | None = None
+        self.session = SimulatorSession(self.sim, self.stage, chunk_duration)
 
     def n_chunks(self, duration: float) -> int:
         """Chunks needed to reach ``duration`` (s): whole chunks, rounded up."""
-        return max(1, math.ceil(duration / self.chunk_sim_time - 1e-9))
-
-    def status(self, failure=None):
-        """Build the simulator status after the latest chunk (the node's keys and levels)."""
-        from ..messages.diagnostics import ERROR, OK, simulator_status
-        from ..messages.status import fmt_measure, simulator_values
-
-        sim, pacer = self.sim, self.pacer
-        achieved = pacer.achieved()
-        values = simulator_values(
-            state="failed" if failure is not None else "running",
-            sample_time=self.last_sample_time, sim=sim, pacer=pacer,
-            chunk_duration=self.chunk_sim_time, chunks=self.chunks,
-            sequence=self.streams.sequence, first_latency=self.first_latency,
-            scenario=self.scenario, nodes=self.nodes, controls=self.controls,
-            last_event=self.last_event, failure=failure)
-        if failure is not None:
-            level, message = ERROR, f"simulation failed: {failure.describe()}"
-        elif self.chunks == 0:
-            level, message = OK, "computing the first chunk"
-        else:
-            level, message = OK, (f"running at t = {self.last_sample_time:.3f} s, real-time "
-                                  f"factor {fmt_measure(achieved, '.2f')}")
-        return simulator_status(sim.model.name, level, message, values, NODE_NAME)
-
-    def _event_applied(self, event, t: float) -> None:
-        """Track an applied scenario event as the node does (controls, last event)."""
-        from dataclasses import replace
-
-        from ..messages.status import per_node
-
-        if event.set_unbalance is not None:
-            mags, phases = per_node(event.set_unbalance, self.nodes)
-            self.controls = replace(self.controls, magnitudes=mags, phases_deg=phases)
-        if event.set_speed is not None:
-            self.controls = replace(self.controls, speed=float(event.set_speed[0]))
-        self.last_event = f"{event.name} at t = {t:.6f} s (scheduled)"
+        return max(1, math.ceil(duration / self.session.chunk_sim_time - 1e-9))
 
     def _register(self, bag) -> None:
-        from diagnostic_msgs.msg import DiagnosticArray
-        from rosgraph_msgs.msg import Clock
-        from std_msgs.msg import Float64MultiArray, String
-
-        for stream in self.streams.streams:
-            bag.add_topic(f"/{stream.info_topic}", String, latched=True, depth=1)
-        for stream in self.streams.streams:
-            bag.add_topic(f"/{stream.topic}", Float64MultiArray, depth=DATA_QOS_DEPTH)
-        bag.add_topic("/clock", Clock, depth=CLOCK_QOS_DEPTH)
-        bag.add_topic("/diagnostics", DiagnosticArray, depth=DIAGNOSTICS_QOS_DEPTH)
+        for name, msg_type, latched, depth in record_topics(
+                data_topics=[s.topic for s in self.session.streams.streams]):
+            bag.add_topic(name, msg_type, latched=latched, depth=depth)
 
     def run_metadata(self, duration: float, command: str) -> dict[str, str]:
         """Return the :data:`~rotor_sim_ros.tools.bag.RUN_METADATA` record of this run."""
@@ -282,10 +225,11 @@ class OfflineSimulator:
         except PackageNotFoundError:
             package = "unknown"
         return {"model": sim.model.name, "model_source": str(sim.model.extra.get("source", "")),
-                "scenario": self.scenario.name if self.scenario else "none",
+                "scenario": sim.scenario.name if sim.scenario else "none",
                 "method": sim.method, "integrator_dt": repr(sim.dt), "seed": str(sim.seed),
                 "sample_rate": repr(self.stage.sample_rate),
-                "chunk_duration": repr(self.chunk_sim_time), "chunk_steps": str(self.n_steps),
+                "chunk_duration": repr(self.session.chunk_sim_time),
+                "chunk_steps": str(self.session.n_steps),
                 "duration_requested": repr(duration), "command": command,
                 "package_version": package, "time_base": "sim time, ns from t = 0",
                 "model_summary": json.dumps(model_summary(sim.model), sort_keys=True)}
@@ -298,69 +242,51 @@ class OfflineSimulator:
         """
         import time
 
-        from ..core.failures import SimulationFailure
         from ..messages.diagnostics import clock_message, diagnostic_array
         from .bag import RESULT_METADATA, RUN_METADATA, BagWriter
         from .progress import Progress
 
-        sim = self.sim
+        sim, session = self.sim, self.session
         n_chunks = self.n_chunks(duration)
-        meter = Progress(n_chunks * self.chunk_sim_time, enabled=progress)
+        meter = Progress(n_chunks * session.chunk_sim_time, enabled=progress)
         started = time.monotonic()
-        self.pacer.restart(started, 0.0)
-        status, failure = "complete", None
+        session.start(started)
+        status = "complete"
         with BagWriter(out, overwrite=force) as bag:
             bag.add_metadata(RUN_METADATA, self.run_metadata(duration, command))
             self._register(bag)
-            for topic, msg in self.streams.info_messages():
+            for topic, msg in session.streams.info_messages():
                 bag.write(f"/{topic}", msg, 0)
             try:
                 for _ in range(n_chunks):
                     if stop():
                         status = "interrupted"
                         break
-                    pending = {e.name: e for e in sim.pending_events}
-                    t_start = time.perf_counter()
-                    try:
-                        chunk = sim.advance(self.n_steps)
-                    except SimulationFailure as exc:
-                        failure, chunk = exc.event, exc.partial
-                    out_chunk = self.stage.process(chunk) if chunk is not None and chunk.n \
-                        else None
-                    messages = self.streams.pack(out_chunk) if out_chunk is not None else []
-                    compute_time = time.perf_counter() - t_start
+                    result = session.compute()
                     stamp = to_ns(sim.t)
-                    for topic, msg in messages:
+                    for topic, msg in result.messages:
                         bag.write(f"/{topic}", msg, stamp)
-                    if messages:
-                        self.last_sample_time = (out_chunk.first_index + out_chunk.n - 1) * \
-                            out_chunk.dt
-                        bag.write("/clock", clock_message(self.last_sample_time), stamp)
-                        self.chunks += 1
-                    now = time.monotonic()
-                    if self.first_latency is None and messages:
-                        self.first_latency = now - started
-                        self.pacer.restart(now, sim.t)
-                    else:
-                        self.pacer.record(now, sim.t, compute_time)
-                    for t, name in chunk.events if chunk is not None else ():
-                        self._event_applied(pending[name], t)
-                    bag.write("/diagnostics", diagnostic_array(sim.t, [self.status(failure)]),
-                              stamp)
+                    if result.messages:
+                        bag.write("/clock", clock_message(session.sample_time(result.out)),
+                                  stamp)
+                    session.record(result, time.monotonic())
+                    bag.write("/diagnostics",
+                              diagnostic_array(sim.t, [session.status(NODE_NAME)]), stamp)
                     meter.update(sim.t)
-                    if failure is not None:
+                    if result.failure is not None:
                         status = "failed"
                         break
             except KeyboardInterrupt:
                 status = "interrupted"
             wall = time.monotonic() - started
+            failure = session.failure
             bag.add_metadata(RESULT_METADATA, {
                 "status": status, "sim_time": repr(sim.t),
-                "last_sample_time": repr(self.last_sample_time), "chunks": str(self.chunks),
-                "wall_time_s": f"{wall:.3f}",
+                "last_sample_time": repr(session.last_sample_time),
+                "chunks": str(session.chunks), "wall_time_s": f"{wall:.3f}",
                 "failure": failure.describe() if failure is not None else ""})
         meter.finish(sim.t)
-        return RunResult(status, sim.t, wall, self.chunks, dict(bag.counts), failure)
+        return RunResult(status, sim.t, wall, session.chunks, dict(bag.counts), failure)
 
 
 def simulate_to_bag(model, scenario, out: Path, method: str = "rosw", dt: float | None = None,
@@ -379,7 +305,7 @@ def simulate_to_bag(model, scenario, out: Path, method: str = "rosw", dt: float 
                                   chunk_duration=chunk_duration, seed=seed)
     except ValueError as exc:
         raise UsageError(str(exc)) from None
-    except (RuntimeError, np_linalg_error()) as exc:
+    except RuntimeError as exc:
         raise UsageError(f"cannot set up model {model.name!r}: {exc}") from None
     with _Interrupt() as interrupt:
         return runner.run(out, duration, force=force, progress=progress,
@@ -436,11 +362,12 @@ def cmd_simulate(args: argparse.Namespace) -> int:
 
 # -- record -------------------------------------------------------------------------------------
 
-def record_topics(namespace: str = "") -> list[tuple[str, type, bool, int]]:
+def record_topics(namespace: str = "", data_topics: Sequence[str] | None = None
+                  ) -> list[tuple[str, type, bool, int]]:
     """Return the simulator's topics as ``(name, type, latched, depth)``.
 
-    The data topics and their ``/info`` are under ``namespace``; ``/clock`` and
-    ``/diagnostics`` are absolute.
+    ``data_topics``: the waveform topics (default: every output group's); they and their
+    ``/info`` are under ``namespace``; ``/clock`` and ``/diagnostics`` are absolute.
     """
     from diagnostic_msgs.msg import DiagnosticArray
     from rosgraph_msgs.msg import Clock
@@ -449,9 +376,9 @@ def record_topics(namespace: str = "") -> list[tuple[str, type, bool, int]]:
     from ..messages.streams import GROUP_TOPICS
 
     ns = "/" + namespace.strip("/") if namespace.strip("/") else ""
-    topics = [(f"{ns}/{t}/info", String, True, 1) for t in GROUP_TOPICS.values()]
-    topics += [(f"{ns}/{t}", Float64MultiArray, False, DATA_QOS_DEPTH)
-               for t in GROUP_TOPICS.values()]
+    data = list(GROUP_TOPICS.values()) if data_topics is None else list(data_topics)
+    topics = [(f"{ns}/{t}/info", String, True, 1) for t in data]
+    topics += [(f"{ns}/{t}", Float64MultiArray, False, DATA_QOS_DEPTH) for t in data]
     topics += [("/clock", Clock, False, CLOCK_QOS_DEPTH),
                ("/diagnostics", DiagnosticArray, False, DIAGNOSTICS_QOS_DEPTH)]
     return topics
@@ -560,7 +487,7 @@ def cmd_modes(args: argparse.Namespace) -> int:
     model, system = _system(args)
     try:
         modes = modal_analysis(system, speed=_speed_arg(args), n_modes=args.n_modes)
-    except (ValueError, RuntimeError, np_linalg_error()) as exc:
+    except (ValueError, RuntimeError) as exc:  # numpy's LinAlgError is a ValueError
         raise UsageError(f"modal analysis of {model.name!r} failed: {exc}") from None
     if args.json:
         print(json.dumps(modes.as_dict(), indent=2))
@@ -588,7 +515,7 @@ def cmd_coefficients(args: argparse.Namespace) -> int:
     try:
         coefs = bearing_coefficients(system, speed=_speed_arg(args),
                                      whirl_ratio=args.whirl_ratio)
-    except (ValueError, RuntimeError, np_linalg_error()) as exc:
+    except (ValueError, RuntimeError) as exc:
         raise UsageError(f"bearing coefficients of {model.name!r} failed: {exc}") from None
     if args.json:
         print(json.dumps([c.as_dict() for c in coefs], indent=2))
@@ -610,13 +537,6 @@ def cmd_coefficients(args: argparse.Namespace) -> int:
     print("force on the journal f = -K (x, y) - C (x', y'); rows/columns x (horizontal), "
           "y (vertical, up)")
     return EXIT_OK
-
-
-def np_linalg_error() -> type[Exception]:
-    """Return numpy's ``LinAlgError`` (imported lazily)."""
-    import numpy as np
-
-    return np.linalg.LinAlgError
 
 
 # -- parser -------------------------------------------------------------------------------------
