@@ -17,6 +17,7 @@ from rotor_sim_ros.monitoring.spectrum import (
     orbit_from_phasors,
     pair_matrix,
     pair_to_complex,
+    pair_to_fixed,
     power_spectrum,
 )
 
@@ -52,6 +53,20 @@ def test_window_figures_match_their_closed_forms():
     assert flat.picket_fence_bound() <= 10 ** (0.0039 / 20) - 1.0 + 1e-6
     with pytest.raises(ValueError, match="window must be one of"):
         make_window("kaiser", N)
+
+
+def test_window_sums_are_computed_once_and_match_the_direct_formulas():
+    for name in ("hann", "flattop", "rectangular"):
+        w = make_window(name, 1000)
+        v = w.values
+        assert w.sum == float(v.sum()) and w.coherent_gain == float(v.mean())
+        assert w.enbw_bins == float(v.size * np.dot(v, v) / v.sum() ** 2)
+        assert {"sum", "enbw_bins"} <= set(vars(w))  # cached on the instance
+        x = RNG.standard_normal(1000)
+        spec = np.fft.rfft(x * v)
+        power = (spec.real**2 + spec.imag**2) / v.sum() ** 2
+        power[1:-1] *= 2.0
+        np.testing.assert_allclose(power_spectrum(x, w, DT).power, power, rtol=1e-12)
 
 
 def _sines(freqs, amps, phases, n=N):
@@ -160,6 +175,8 @@ def test_elliptical_orbit_splits_into_forward_and_reverse():
     rx, ry = _pair_readings(e.real, e.imag)
     z = pair_to_complex(rx, ry, pair_matrix(45.0, 135.0))
     np.testing.assert_allclose(z, e, atol=1e-18)
+    x, y = pair_to_fixed(rx, ry, pair_matrix(45.0, 135.0))
+    assert np.array_equal(x + 1j * y, z)  # the same map, split into its parts
     amp = full_power_spectrum(z, w, DT, 1000).amplitude("peak")
     assert amp[1000 + k] == pytest.approx((a + b) / 2, rel=1e-9)
     assert amp[1000 - k] == pytest.approx((a - b) / 2, rel=1e-9)
@@ -350,6 +367,26 @@ def test_monitor_rejects_bad_chunks_without_touching_state():
     assert sum(mon.discontinuities.values()) == 0
     assert len(results) == len(ref_results)
     for a, b in zip(results, ref_results, strict=True):
+        np.testing.assert_array_equal(a.spectrum.power, b.spectrum.power)
+
+
+def test_monitor_takes_rounding_of_the_sample_interval_as_the_configured_one():
+    """Chunks within rounding of the interval are accepted and never count as a rate change."""
+    cfg = MonitorConfig(lines=400, fmax=FS / 5.12, overlap=0.0)
+    ref, mon = _monitor(cfg), _monitor(cfg)
+    assert set(mon.discontinuities) == {Continuity.GAP, Continuity.REWIND}
+    ref_results = _feed(ref, 0, 8)
+    results, omega = [], 2 * np.pi * 120.0
+    for c in range(8):
+        dt = DT * (1.0 + (-1) ** c * 8e-10)  # accepted (rel_tol 1e-9), but 1.6e-9 apart
+        phi = omega * np.arange(c * 512, (c + 1) * 512) * DT
+        results += mon.push_probes(c, c * 512, dt, np.vstack([1e-5 * np.cos(phi),
+                                                              1e-5 * np.sin(phi)]))
+        results += mon.push_keyphasor(c, c * 512, dt, np.vstack([phi, np.full_like(phi, omega)]))
+    assert sum(mon.discontinuities.values()) == 0
+    assert len(results) == len(ref_results)
+    for a, b in zip(results, ref_results, strict=True):
+        assert (a.t_start, a.t_end) == (b.t_start, b.t_end)
         np.testing.assert_array_equal(a.spectrum.power, b.spectrum.power)
 
 

@@ -4,6 +4,7 @@ import math
 
 import numpy as np
 import pytest
+import scipy.signal
 
 from rotor_sim_ros.monitoring import ConditionMonitor, MonitorConfig, ProbeSetup
 from rotor_sim_ros.monitoring.alarms import (
@@ -17,6 +18,7 @@ from rotor_sim_ros.monitoring.alarms import (
 from rotor_sim_ros.monitoring.spectrum import make_window, power_spectrum
 from rotor_sim_ros.monitoring.vectors import (
     MIN_CYCLES,
+    _hann_weights,
     direct_pkpk,
     subsynchronous_rms,
     synchronous_vectors,
@@ -159,7 +161,7 @@ def test_monitor_orbits_and_alarms_from_a_simulated_pair():
         results += mon.push_probes(c, c * size, DT, readings)
         results += mon.push_keyphasor(c, c * size, DT, np.vstack([np.full_like(phi, omega), phi]))
     r = results[-1]
-    assert r.speed_rpm == pytest.approx(9000.0)
+    assert r.speed_rpm == r.vectors.speed_rpm == pytest.approx(9000.0)
     assert r.orbits.semi_major[0, 0] == pytest.approx(a, rel=1e-6)
     assert r.orbits.semi_minor[0, 0] == pytest.approx(b, rel=1e-6)
     assert r.orbits.major_angle[0, 0] == pytest.approx(tilt, abs=1e-6)
@@ -177,3 +179,10 @@ def test_monitor_orbits_and_alarms_from_a_simulated_pair():
                 else Level.WARN if pkpk >= limit else Level.OK)
         assert status.level == want
     assert {s.level for s in r.alarms} != {Level.OK}
+
+
+def test_hann_weights_are_built_once_per_length():
+    w = _hann_weights(1000)
+    assert _hann_weights(1000) is w and not w.flags.writeable
+    assert np.array_equal(w, scipy.signal.windows.hann(1000, sym=False))
+    assert np.array_equal(w, make_window("hann", 1000).values)

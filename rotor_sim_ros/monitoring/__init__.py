@@ -38,6 +38,7 @@ from .spectrum import (
     orbit_from_phasors,
     pair_matrix,
     pair_to_complex,
+    pair_to_fixed,
     power_spectrum,
 )
 from .vectors import (
@@ -193,16 +194,18 @@ class MonitorResult:
     @property
     def speed_rpm(self) -> float:
         """Mean shaft speed over the newest block, rpm."""
-        return self.vectors.speed * 60.0 / (2.0 * math.pi)
+        return self.vectors.speed_rpm
 
 
 class ConditionMonitor:
     """Streaming pipeline: probe + keyphasor chunks in, :class:`MonitorResult` per block out.
 
     The two streams are joined by sample index (:class:`.buffer.StreamJoiner`) and cut into
-    blocks (:class:`.buffer.BlockBuffer`); a gap, rewind or rate change resets the buffer and
-    the averages (counted in :attr:`discontinuities`). Input is checked before it touches any
-    state: a chunk of the wrong shape or sample interval raises ``ValueError`` and is dropped.
+    blocks (:class:`.buffer.BlockBuffer`); a gap or rewind resets the buffer and the averages
+    (counted in :attr:`discontinuities`). Input is checked before it touches any state: a chunk
+    of the wrong shape, with non-finite samples or at another sample interval than the one the
+    monitor was built for (the block length depends on it) raises ``ValueError`` and is
+    dropped, so the buffer never sees a rate change.
     """
 
     def __init__(self, config: MonitorConfig, probes: ProbeSetup,
@@ -222,14 +225,14 @@ class ConditionMonitor:
         self._n_keyphasor = len(keyphasor_channels)
         self._angle = self._n_probes + keyphasor_channels.index(ANGLE_CHANNEL)
         self._speed = self._n_probes + keyphasor_channels.index(SPEED_CHANNEL)
-        self._matrices = probes.pair_matrices()
+        self._pairs = tuple(zip(probes.pairs, probes.pair_matrices(), strict=True))
         self._limits = config.limits()
         self._joiner = StreamJoiner(2)
         self._buffer = BlockBuffer(self._n_probes + self._n_keyphasor, self.block, self.hop)
         self._averagers = (Averager(config.averaging, config.averages),
                            Averager(config.averaging, config.averages))
         self._t_start = 0.0
-        self.discontinuities: dict[Continuity, int] = {c: 0 for c in Continuity if c.is_reset}
+        self.discontinuities: dict[Continuity, int] = {Continuity.GAP: 0, Continuity.REWIND: 0}
         self.blocks = 0
 
     @property
@@ -273,7 +276,9 @@ class ConditionMonitor:
                              f"{self.sample_interval} s")
         if not np.all(np.isfinite(data)):
             raise ValueError("non-finite samples")
-        chunk = Chunk(int(sequence), int(first_index), float(sample_interval), data)
+        # Within rounding of the configured interval: pass that on, so that neither the joiner
+        # nor the buffer can see a rate change.
+        chunk = Chunk(int(sequence), int(first_index), self.sample_interval, data)
         results = []
         for joined in self._joiner.push(stream, chunk):
             continuity, blocks = self._buffer.push(joined.sequence, joined.first_index,
@@ -291,8 +296,7 @@ class ConditionMonitor:
         angle, speed = block.data[self._angle], block.data[self._speed]
         raw = power_spectrum(x, self.window, dt, cfg.lines)
         spectrum = self._averagers[0].update(raw)
-        z = np.array([pair_to_complex(x[i], x[j], m)
-                      for (i, j), m in zip(self.probes.pairs, self._matrices, strict=True)])
+        z = np.array([pair_to_complex(x[i], x[j], m) for (i, j), m in self._pairs])
         full = full_power_spectrum(z.reshape(-1, self.block), self.window, dt, cfg.lines)
         full = self._averagers[1].update(full)
         if spectrum.n_averages == 1:
@@ -300,14 +304,10 @@ class ConditionMonitor:
         vectors = synchronous_vectors(x, angle, speed, cfg.orders)
         pkpk = direct_pkpk(x)
         subsync = subsynchronous_rms(raw, vectors.speed / (2.0 * math.pi))
-        c_x, c_y = [], []
-        for (i, j), m in zip(self.probes.pairs, self._matrices, strict=True):
-            c_x.append(m[0, 0] * vectors.phasor[i] + m[0, 1] * vectors.phasor[j])
-            c_y.append(m[1, 0] * vectors.phasor[i] + m[1, 1] * vectors.phasor[j])
-        orbits = orbit_from_phasors(np.reshape(c_x, (-1, len(cfg.orders))),
-                                    np.reshape(c_y, (-1, len(cfg.orders))))
-        rpm = vectors.speed * 60.0 / (2.0 * math.pi)
-        alarms = tuple(evaluate(float(v), rpm, self._limits) for v in pkpk)
+        c = np.reshape([pair_to_fixed(vectors.phasor[i], vectors.phasor[j], m)
+                        for (i, j), m in self._pairs], (-1, 2, len(cfg.orders)))
+        orbits = orbit_from_phasors(c[:, 0], c[:, 1])
+        alarms = tuple(evaluate(float(v), vectors.speed_rpm, self._limits) for v in pkpk)
         self.blocks += 1
         return MonitorResult(self._t_start, block.t_start, block.t_end, spectrum, full, vectors,
                              pkpk, subsync, orbits, alarms)

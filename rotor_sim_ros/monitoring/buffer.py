@@ -14,7 +14,9 @@ On any discontinuity :class:`BlockBuffer` **drops everything it holds and restar
 new chunk: a block never spans a gap, and the first block after a reset ends ``block`` samples
 after the new chunk's first sample. Nothing is interpolated or re-ordered; the caller counts
 the discontinuities and flags them (the FFT node raises a WARN diagnostic and restarts its
-averages).
+averages). :class:`~rotor_sim_ros.monitoring.ConditionMonitor` never feeds a rate change: its
+block length depends on the sample rate, so it rejects a chunk at another sample interval
+before it reaches the buffer, and it counts only ``GAP`` and ``REWIND``.
 
 Plain numpy; nothing imports ROS.
 """

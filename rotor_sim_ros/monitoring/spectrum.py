@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
+from functools import cached_property
 
 import numpy as np
 import scipy.fft
@@ -48,7 +49,10 @@ MAINLOBE_BINS = {"rectangular": 1, "hann": 2, "flattop": 5}
 
 @dataclass(frozen=True, eq=False)
 class Window:
-    """A DFT-even (periodic) window of ``len(values)`` samples and its figures of merit."""
+    """A DFT-even (periodic) window of ``len(values)`` samples and its figures of merit.
+
+    The sums are computed once per window (``values`` must not be changed afterwards).
+    """
 
     name: str
     values: np.ndarray
@@ -58,21 +62,26 @@ class Window:
         """Length in samples."""
         return int(self.values.size)
 
+    @cached_property
+    def sum(self) -> float:
+        """``Σw``, the sum of the weights."""
+        return float(self.values.sum())
+
     @property
     def coherent_gain(self) -> float:
         """``Σw / N``: the gain for a sinusoid centred on a line."""
-        return float(self.values.mean())
+        return self.sum / self.n
 
     @property
     def amplitude_correction(self) -> float:
         """Factor that restores a centred sinusoid's amplitude: ``N / Σw``."""
         return 1.0 / self.coherent_gain
 
-    @property
+    @cached_property
     def enbw_bins(self) -> float:
         """Equivalent noise bandwidth in bins: ``N·Σw² / (Σw)²``."""
         w = self.values
-        return float(w.size * np.dot(w, w) / w.sum() ** 2)
+        return float(w.size * np.dot(w, w) / self.sum ** 2)
 
     @property
     def mainlobe_bins(self) -> int:
@@ -83,7 +92,7 @@ class Window:
         """Amplitude-corrected response to a sinusoid ``offset_bins`` away from a line centre."""
         n = np.arange(self.n)
         w = self.values
-        return float(abs(np.dot(w, np.exp(-2j * np.pi * offset_bins * n / self.n))) / w.sum())
+        return float(abs(np.dot(w, np.exp(-2j * np.pi * offset_bins * n / self.n))) / self.sum)
 
     def picket_fence_bound(self, samples: int = 51) -> float:
         """Largest relative amplitude error ``|1 − response|`` of a sinusoid between lines.
@@ -186,7 +195,7 @@ def power_spectrum(x: np.ndarray, window: Window, sample_interval: float,
     n = window.n
     lines = _check_block(x, window, lines, n // 2)
     spec = scipy.fft.rfft(x * window.values, axis=-1)[..., : lines + 1]
-    power = (spec.real**2 + spec.imag**2) / window.values.sum() ** 2
+    power = (spec.real**2 + spec.imag**2) / window.sum ** 2
     k = np.arange(lines + 1)
     power *= np.where((k == 0) | (2 * k == n), 1.0, 2.0)
     return Spectrum(power, 0.0, 1.0 / (n * sample_interval), False, n, window.name,
@@ -206,7 +215,7 @@ def full_power_spectrum(z: np.ndarray, window: Window, sample_interval: float,
     lines = _check_block(z, window, lines, (n - 1) // 2)
     spec = scipy.fft.fft(z * window.values, axis=-1)
     spec = np.concatenate([spec[..., n - lines:], spec[..., : lines + 1]], axis=-1)
-    power = (spec.real**2 + spec.imag**2) / window.values.sum() ** 2
+    power = (spec.real**2 + spec.imag**2) / window.sum ** 2
     df = 1.0 / (n * sample_interval)
     return Spectrum(power, -lines * df, df, True, n, window.name, window.enbw_bins)
 
@@ -273,10 +282,20 @@ def pair_matrix(angle_x_deg: float, angle_y_deg: float) -> np.ndarray:
     return np.linalg.inv(rows)
 
 
+def pair_to_fixed(r_x: np.ndarray, r_y: np.ndarray,
+                  matrix: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Fixed-frame ``(x, y)`` from two probes' readings (see :func:`pair_matrix`).
+
+    The readings may be samples or complex phasors (the map is linear).
+    """
+    r_x, r_y = np.asarray(r_x), np.asarray(r_y)
+    return (matrix[0, 0] * r_x + matrix[0, 1] * r_y,
+            matrix[1, 0] * r_x + matrix[1, 1] * r_y)
+
+
 def pair_to_complex(r_x: np.ndarray, r_y: np.ndarray, matrix: np.ndarray) -> np.ndarray:
-    """``z = x + j·y`` in the fixed frame from two probes' readings (see :func:`pair_matrix`)."""
-    x = matrix[0, 0] * np.asarray(r_x) + matrix[0, 1] * np.asarray(r_y)
-    y = matrix[1, 0] * np.asarray(r_x) + matrix[1, 1] * np.asarray(r_y)
+    """``z = x + j·y`` in the fixed frame from two probes' readings (:func:`pair_to_fixed`)."""
+    x, y = pair_to_fixed(r_x, r_y, matrix)
     return x + 1j * y
 
 

@@ -29,6 +29,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 import scipy.signal
@@ -69,6 +70,19 @@ class SyncVectors:
         """API phase lag in degrees ``[0, 360)``, ``(C, O)``."""
         return np.degrees(self.phase_lag)
 
+    @property
+    def speed_rpm(self) -> float:
+        """Mean shaft speed over the block, rpm."""
+        return self.speed * 60.0 / (2.0 * math.pi)
+
+
+@lru_cache(maxsize=4)
+def _hann_weights(n: int) -> np.ndarray:
+    """Periodic Hann window of ``n`` samples, built once per length (read-only)."""
+    w = scipy.signal.windows.hann(n, sym=False)
+    w.flags.writeable = False
+    return w
+
 
 def synchronous_vectors(x: np.ndarray, angle: np.ndarray, speed: np.ndarray | float,
                         orders: Sequence[float] = DEFAULT_ORDERS) -> SyncVectors:
@@ -87,7 +101,7 @@ def synchronous_vectors(x: np.ndarray, angle: np.ndarray, speed: np.ndarray | fl
     valid = [i for i, o in enumerate(orders) if o * abs(revolutions) >= MIN_CYCLES]
     phasor = np.full((x.shape[0], len(orders)), np.nan + 1j * np.nan)
     if valid:
-        w = scipy.signal.windows.hann(angle.size, sym=False)
+        w = _hann_weights(angle.size)
         arg = np.outer([orders[i] for i in valid], angle)
         basis = np.vstack([np.ones((1, angle.size)), np.cos(arg), np.sin(arg)])
         weighted = basis * w
