@@ -18,6 +18,7 @@ from rotor_sim_ros import paths
 from rotor_sim_ros.core import modelfile
 from rotor_sim_ros.core.modelfile import (
     ModelFileError,
+    check_speed,
     load_model,
     load_scenario,
     model_from_dict,
@@ -393,6 +394,9 @@ def test_scenario_speed_target_is_checked_against_turbulence_range():
                                                                      "rate": 100.0}}]}
     with pytest.raises(ModelFileError, match=r"events\[1\]\.set_speed: .*must be < 100000"):
         scenario_from_dict(s, "overspeed.yaml")
+    check_speed(m, 0.99 * re_speed, "parameter", "speed")  # the live node's check
+    with pytest.raises(ModelFileError, match=r"^parameter: speed: .*must be < 100000"):
+        check_speed(m, 1.01 * re_speed, "parameter", "speed")
 
 
 # -- bad files ----------------------------------------------------------------------------------

@@ -935,11 +935,19 @@ def check_scenario(scenario: Scenario, model: Model, source: str = "<scenario>")
                            f"must be a node index in 0..{n_nodes - 1} of model {model.name!r} "
                            f"(0-based, {n_nodes} nodes)")
     for k, ev in enumerate(scenario.events):
-        if ev.set_speed is None:
-            continue
-        for s in model.tilting_pad_supports:
-            _check_reynolds(source, f"events[{k}].set_speed", s.tilting_pad, ev.set_speed[0],
-                            f"support {s.name!r} at the target speed")
+        if ev.set_speed is not None:
+            check_speed(model, ev.set_speed[0], source, f"events[{k}].set_speed")
+
+
+def check_speed(model: Model, speed: float, source: str, path: str) -> None:
+    """Check that a target speed (rad/s) keeps every turbulent film of ``model`` in range.
+
+    Raises :class:`ModelFileError` naming ``source`` and ``path`` when the film Reynolds number
+    ``ρ R Ω h / μ`` at ``h = 2 Cp`` exceeds the turbulence model's range at ``speed``.
+    """
+    for s in model.tilting_pad_supports:
+        _check_reynolds(source, path, s.tilting_pad, speed,
+                        f"support {s.name!r} at the target speed")
 
 
 def scenario_from_dict(d: Any, source: str = "<dict>", base_dir: str | Path | None = None,

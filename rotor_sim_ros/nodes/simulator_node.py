@@ -36,6 +36,7 @@ from ..core.modelfile import (
     ModelFileError,
     Scenario,
     check_scenario,
+    check_speed,
     load_model,
     load_scenario,
 )
@@ -285,12 +286,10 @@ class SimulatorNode(Node):
             speed = values["speed"]
             if not 0 < speed <= MAX_SPEED:
                 return f"speed = {speed}: must be in (0, {MAX_SPEED:g}] rad/s"
-            probe = Scenario("speed", "", None, 1.0, None,
-                             (Event(0.0, "speed", None, (speed, speed_rate)),))
             try:
-                check_scenario(probe, self.sim.model, "parameter speed")
+                check_speed(self.sim.model, speed, "parameter", "speed")
             except ModelFileError as exc:
-                return f"speed = {speed} rad/s: {exc}"
+                return str(exc)
         return None
 
     def _log_start(self, p: dict[str, object]) -> None:
