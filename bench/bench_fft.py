@@ -32,10 +32,9 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 import numpy as np  # noqa: E402
 
-from rotor_sim_ros.messages.spectrum import orbit_table, pack_result, vector_table  # noqa: E402
+from rotor_sim_ros.messages.spectrum import KINDS, result_messages  # noqa: E402
 from rotor_sim_ros.messages.waveform import ChannelInfo, pack_waveform, unpack_waveform  # noqa: E402
 from rotor_sim_ros.monitoring import ConditionMonitor, MonitorConfig, ProbeSetup  # noqa: E402
-from rotor_sim_ros.monitoring.spectrum import scale_peak  # noqa: E402
 
 OMEGA = 2 * math.pi * 9000.0 / 60.0
 
@@ -89,18 +88,7 @@ def bench_pipeline(args):
         k = unpack_waveform(k_msg, keyphasor)
         results += monitor.push_keyphasor(k.sequence, k.first_index, k.dt, k.data)
         for r in results:
-            pack_result("spectrum", blocks, r.t_start, r.t_end,
-                        r.spectrum.amplitude(config.scaling), 0, r.spectrum.n_averages)
-            pack_result("full_spectrum", blocks, r.t_start, r.t_end,
-                        r.full_spectrum.amplitude(config.scaling), 0, r.full_spectrum.n_averages)
-            pack_result("vectors", blocks, r.block_t_start, r.t_end, vector_table(
-                scale_peak(r.vectors.amplitude, config.scaling), r.vectors.phase_lag,
-                r.direct_pkpk, r.subsync_rms), 0, r.vectors.speed)
-            o = r.orbits
-            pack_result("orbits", blocks, r.block_t_start, r.t_end, orbit_table(
-                *(scale_peak(v, config.scaling) for v in (
-                    abs(o.forward), abs(o.reverse), o.semi_major, o.semi_minor)),
-                o.major_angle, o.precession), 0, r.vectors.speed)
+            result_messages(r, config.scaling, blocks, dict.fromkeys(KINDS, 0))
             blocks += 1
         if results:
             block_ms.append(1e3 * (time.perf_counter() - t0))

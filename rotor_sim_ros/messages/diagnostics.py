@@ -89,10 +89,18 @@ def simulator_status(model_name: str, level: bytes, message: str,
         The status.
 
     """
+    return status(STATUS_PREFIX + model_name, level, message, values, hardware_id)
+
+
+def status(name: str, level: bytes, message: str, values: Mapping[str, object],
+           hardware_id: str = "") -> DiagnosticStatus:
+    """Build a ``DiagnosticStatus``; values are converted with ``str``.
+
+    Raises ``ValueError`` for a level that is not ``OK``, ``WARN``, ``ERROR`` or ``STALE``.
+    """
     if level not in LEVEL_NAMES:
         raise ValueError(f"level {level!r}: allowed {sorted(LEVEL_NAMES.values())}")
-    return DiagnosticStatus(level=level, name=STATUS_PREFIX + model_name, message=message,
-                            hardware_id=hardware_id,
+    return DiagnosticStatus(level=level, name=name, message=message, hardware_id=hardware_id,
                             values=[KeyValue(key=str(k), value=str(v)) for k, v in values.items()])
 
 

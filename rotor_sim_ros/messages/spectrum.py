@@ -23,12 +23,14 @@ from __future__ import annotations
 
 import json
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
 from std_msgs.msg import Float64MultiArray, MultiArrayDimension
 
+from ..monitoring import MonitorResult
+from ..monitoring.spectrum import scale_peak
 from .waveform import LAYOUT_VERSION, LayoutError, TopicDescription, fill_float64
 
 HEADER_LEN = 8
@@ -275,3 +277,31 @@ def unpack_result(kind: str, msg: Float64MultiArray,
         raise LayoutError("non-finite header")
     return ResultFrame(kind, int(h[H_SEQ]), float(h[H_T_START]), float(h[H_T_END]),
                        raw[HEADER_LEN:].reshape(r, k), int(h[H_INFO]), float(h[H_AUX]))
+
+
+def result_messages(r: MonitorResult, scaling: str, sequence: int,
+                    info_ids: Mapping[str, int]) -> dict[str, Float64MultiArray]:
+    """Pack one analysed block as the FFT node publishes it: ``kind → message``.
+
+    ``spectrum`` and ``vectors`` always; ``full_spectrum`` and ``orbits`` when ``info_ids``
+    (the descriptions' ``info_id`` per kind) has them — the monitor has X/Y probe pairs.
+    Amplitudes in ``scaling``.
+    """
+    out = {
+        "spectrum": pack_result("spectrum", sequence, r.t_start, r.t_end,
+                                r.spectrum.amplitude(scaling), info_ids["spectrum"],
+                                r.spectrum.n_averages),
+        "vectors": pack_result("vectors", sequence, r.block_t_start, r.t_end, vector_table(
+            scale_peak(r.vectors.amplitude, scaling), r.vectors.phase_lag, r.direct_pkpk,
+            r.subsync_rms), info_ids["vectors"], r.vectors.speed),
+    }
+    if "full_spectrum" in info_ids:
+        o = r.orbits
+        out["full_spectrum"] = pack_result(
+            "full_spectrum", sequence, r.t_start, r.t_end, r.full_spectrum.amplitude(scaling),
+            info_ids["full_spectrum"], r.full_spectrum.n_averages)
+        out["orbits"] = pack_result("orbits", sequence, r.block_t_start, r.t_end, orbit_table(
+            *(scale_peak(v, scaling) for v in (abs(o.forward), abs(o.reverse), o.semi_major,
+                                                o.semi_minor)),
+            o.major_angle, o.precession), info_ids["orbits"], r.vectors.speed)
+    return out

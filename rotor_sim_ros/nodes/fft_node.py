@@ -9,9 +9,10 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from dataclasses import fields
 
 import numpy as np
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from rcl_interfaces.msg import (
     ParameterDescriptor,
     SetParametersResult,
@@ -20,15 +21,14 @@ from rclpy.node import Node
 from rclpy.parameter import Parameter
 from std_msgs.msg import Float64MultiArray, String
 
+from ..messages.diagnostics import OK, STALE, WARN, status
 from ..messages.qos import LATCHED, reliable
 from ..messages.spectrum import (
     SpectrumInfo,
     TableInfo,
     orbit_fields,
-    orbit_table,
-    pack_result,
+    result_messages,
     vector_fields,
-    vector_table,
 )
 from ..messages.waveform import ChannelInfo, LayoutError, unpack_waveform
 from ..monitoring import (
@@ -44,37 +44,36 @@ from ..monitoring.spectrum import AVERAGING, SCALINGS, WINDOWS, scale_peak
 from .entry import ConfigurationError, declare, float_range, int_range, run_node
 
 #: Parameters that make up :class:`MonitorConfig`; changing any but the limits restarts it.
-CONFIG_PARAMETERS = ("lines", "fmax", "window", "overlap", "averaging", "averages", "scaling",
-                     "orders", "alarm_limit", "danger_limit")
+CONFIG_PARAMETERS = tuple(f.name for f in fields(MonitorConfig))
+_DEFAULTS = MonitorConfig()
 LIMIT_PARAMETERS = frozenset({"alarm_limit", "danger_limit"})
-_STALE = DiagnosticStatus.STALE
 
 
 PARAMETERS = {
-    "lines": (800, ParameterDescriptor(
+    "lines": (_DEFAULTS.lines, ParameterDescriptor(
         description="spectral lines from DC to fmax (block = lines·fs/fmax samples)",
         integer_range=int_range(100, 6400))),
-    "fmax": (1000.0, ParameterDescriptor(
+    "fmax": (_DEFAULTS.fmax, ParameterDescriptor(
         description="upper frequency of the spectra, Hz (below the input's Nyquist frequency)",
         floating_point_range=float_range(1.0, 1.0e6))),
-    "window": ("hann", ParameterDescriptor(
+    "window": (_DEFAULTS.window, ParameterDescriptor(
         description=f"FFT window: {' | '.join(WINDOWS)} (flattop = HFT90D)")),
-    "overlap": (0.5, ParameterDescriptor(
+    "overlap": (_DEFAULTS.overlap, ParameterDescriptor(
         description="fraction of a block shared with the next one",
         floating_point_range=float_range(0.0, 0.9))),
-    "averaging": ("none", ParameterDescriptor(
+    "averaging": (_DEFAULTS.averaging, ParameterDescriptor(
         description=f"spectrum averaging: {' | '.join(AVERAGING)}")),
-    "averages": (8, ParameterDescriptor(
+    "averages": (_DEFAULTS.averages, ParameterDescriptor(
         description="spectra per linear average / exponential time constant in blocks",
         integer_range=int_range(1, 1000))),
-    "scaling": ("peak_to_peak", ParameterDescriptor(
+    "scaling": (_DEFAULTS.scaling, ParameterDescriptor(
         description=f"amplitude scaling on the wire (metres): {' | '.join(SCALINGS)}")),
-    "orders": ([0.5, 1.0, 2.0], ParameterDescriptor(
+    "orders": (list(_DEFAULTS.orders), ParameterDescriptor(
         description="orders of running speed for the synchronous vectors and orbits")),
-    "alarm_limit": (0.0, ParameterDescriptor(
+    "alarm_limit": (_DEFAULTS.alarm_limit, ParameterDescriptor(
         description="direct pk-pk alarm (WARN) limit, m; 0 = API 617 limit at running speed",
         floating_point_range=float_range(0.0, 0.01))),
-    "danger_limit": (0.0, ParameterDescriptor(
+    "danger_limit": (_DEFAULTS.danger_limit, ParameterDescriptor(
         description=f"direct pk-pk danger (ERROR) limit, m; 0 = {DANGER_FACTOR}× alarm limit",
         floating_point_range=float_range(0.0, 0.01))),
     "diagnostic_period": (1.0, ParameterDescriptor(
@@ -103,7 +102,7 @@ class FftNode(Node):
         self._monitor: ConditionMonitor | None = None
         self._last: MonitorResult | None = None
         # why no monitor runs: (level, text); STALE while waiting for input descriptions
-        self._problem: tuple[bytes, str] = (_STALE, "waiting for probes/info and keyphasor/info")
+        self._problem: tuple[bytes, str] = (STALE, "waiting for probes/info and keyphasor/info")
         self._warning = ""  # last input problem since the last published block
         self._counts = {"accepted": 0, "rejected": 0, "unprocessed": 0}
         self._last_rejection = ""
@@ -188,10 +187,10 @@ class FftNode(Node):
             self._monitor = ConditionMonitor(self._config, self._probes,
                                              self._keyphasor_info.channels, dt)
         except ValueError as exc:
-            self._problem = (DiagnosticStatus.WARN, f"cannot monitor this input: {exc}")
+            self._problem = (WARN, f"cannot monitor this input: {exc}")
             self.get_logger().error(self._problem[1])
             return
-        self._problem = (DiagnosticStatus.OK, "")
+        self._problem = (OK, "")
         self._publish_infos()
         m = self._monitor
         self.get_logger().info(
@@ -224,8 +223,8 @@ class FftNode(Node):
             infos["orbits"] = TableInfo("orbits", probes.pair_names,
                                         *orbit_fields(cfg.orders, unit), cfg.scaling,
                                         cfg.orders, extra=whirl)
+        self._info_ids = {kind: info.info_id for kind, info in infos.items()}
         for kind, info in infos.items():
-            self._info_ids[kind] = info.info_id
             self._info_pub[kind].publish(info.to_msg())
 
     # -- data -----------------------------------------------------------------------------------
@@ -269,26 +268,10 @@ class FftNode(Node):
             self._publish_diagnostics()
 
     def _publish(self, r: MonitorResult) -> None:
-        scaling, seq = self._config.scaling, self._sequence
+        messages = result_messages(r, self._config.scaling, self._sequence, self._info_ids)
         self._sequence += 1
-        ids = self._info_ids
-        self._pub["spectrum"].publish(pack_result(
-            "spectrum", seq, r.t_start, r.t_end, r.spectrum.amplitude(scaling),
-            ids["spectrum"], r.spectrum.n_averages))
-        table = vector_table(scale_peak(r.vectors.amplitude, scaling), r.vectors.phase_lag,
-                             r.direct_pkpk, r.subsync_rms)
-        self._pub["vectors"].publish(pack_result(
-            "vectors", seq, r.block_t_start, r.t_end, table, ids["vectors"], r.vectors.speed))
-        if self._probes.pairs:
-            self._pub["full_spectrum"].publish(pack_result(
-                "full_spectrum", seq, r.t_start, r.t_end, r.full_spectrum.amplitude(scaling),
-                ids["full_spectrum"], r.full_spectrum.n_averages))
-            o = r.orbits
-            table = orbit_table(*(scale_peak(v, scaling) for v in (
-                abs(o.forward), abs(o.reverse), o.semi_major, o.semi_minor)),
-                o.major_angle, o.precession)
-            self._pub["orbits"].publish(pack_result(
-                "orbits", seq, r.block_t_start, r.t_end, table, ids["orbits"], r.vectors.speed))
+        for kind, msg in messages.items():
+            self._pub[kind].publish(msg)
         changed = self._last is None or any(
             a.level != b.level for a, b in zip(r.alarms, self._last.alarms, strict=True))
         self._last, self._warning = r, ""
@@ -310,10 +293,8 @@ class FftNode(Node):
 
     def _status(self, name: str, level: bytes, message: str,
                 values: dict[str, object]) -> DiagnosticStatus:
-        return DiagnosticStatus(
-            level=level, name=f"{self.get_name()}: {name}", message=message,
-            hardware_id=self.get_fully_qualified_name(),
-            values=[KeyValue(key=k, value=str(v)) for k, v in values.items()])
+        return status(f"{self.get_name()}: {name}", level, message, values,
+                      self.get_fully_qualified_name())
 
     def _input_status(self) -> DiagnosticStatus:
         values = {f"chunks_{k}": v for k, v in self._counts.items()}
@@ -325,13 +306,13 @@ class FftNode(Node):
             values.update(blocks=m.blocks, block_samples=m.block, hop_samples=m.hop,
                           df_hz=f"{m.df:g}", sample_rate_hz=f"{1.0 / m.sample_interval:g}")
         if self._warning:
-            level, message = DiagnosticStatus.WARN, self._warning
+            level, message = WARN, self._warning
         elif m is None:
             level, message = self._problem
         elif self._last is None:
-            level, message = _STALE, "waiting for the first block"
+            level, message = STALE, "waiting for the first block"
         else:
-            level, message = DiagnosticStatus.OK, f"{m.blocks} blocks"
+            level, message = OK, f"{m.blocks} blocks"
         return self._status("input", level, message, values)
 
     def _probe_statuses(self) -> list[DiagnosticStatus]:
