@@ -20,18 +20,26 @@ PACKAGE = "rotor_sim_ros"
 _SOURCE_CONFIG = Path(__file__).resolve().parent.parent / "config"
 
 
-def _ament_config() -> Path | None:
-    """Return the ``config`` directory of the ament share, or ``None`` if unavailable."""
+def ament_share(package: str) -> Path | None:
+    """Return a package's share directory from the ament index, or ``None`` if unavailable.
+
+    Needs ``ament_index_python`` and the package on ``AMENT_PREFIX_PATH``.
+    """
     try:
         from ament_index_python.packages import get_package_share_directory
     except ImportError:
         return None
     try:
-        share = Path(get_package_share_directory(PACKAGE))
+        return Path(get_package_share_directory(package))
     except (LookupError, OSError, ValueError):
         return None
-    config = share / "config"
-    return config if config.is_dir() else None
+
+
+def _ament_config() -> Path | None:
+    """Return the ``config`` directory of the ament share, or ``None`` if unavailable."""
+    share = ament_share(PACKAGE)
+    config = share / "config" if share is not None else None
+    return config if config is not None and config.is_dir() else None
 
 
 def config_dir() -> Path:

@@ -38,6 +38,7 @@ from rclpy.serialization import deserialize_message, serialize_message
 from std_msgs.msg import Float64MultiArray, String
 
 from ..messages.waveform import ChannelInfo, LayoutError, unpack_waveform
+from ..paths import ament_share
 
 DELIMITER = "=" * 80
 PRIMITIVE_TYPES = frozenset({"bool", "byte", "char", "float32", "float64", "int8", "uint8",
@@ -75,11 +76,9 @@ def share_directory(package: str) -> Path:
     the package's Python module (``<prefix>/lib/pythonX.Y/site-packages/<pkg>`` →
     ``<prefix>/share/<pkg>``) and ``sys.prefix``.
     """
-    try:
-        from ament_index_python.packages import get_package_share_directory
-        return Path(get_package_share_directory(package))
-    except (ImportError, LookupError, OSError, ValueError):
-        pass
+    share = ament_share(package)
+    if share is not None:
+        return share
     candidates = []
     try:
         module = importlib.import_module(package)
