@@ -63,6 +63,13 @@ class BagError(RuntimeError):
     """A bag that cannot be written or read as expected."""
 
 
+class MissingDataError(KeyError):
+    """A topic or channel a reader asked for is not in the bag (message shown unquoted)."""
+
+    def __str__(self) -> str:
+        return str(self.args[0]) if self.args else ""
+
+
 def type_name(msg_type: type) -> str:
     """Return the ROS name ``pkg/msg/Type`` of a generated Python message class."""
     package = msg_type.__module__.split(".")[0]
@@ -294,7 +301,7 @@ class StreamData:
         try:
             return self.data[self.channels.index(name)]
         except ValueError:
-            raise KeyError(f"{self.topic}: no channel {name!r} "
+            raise MissingDataError(f"{self.topic}: no channel {name!r} "
                            f"(channels: {', '.join(self.channels)})") from None
 
     @property
@@ -320,7 +327,7 @@ class Recording:
         matches = [s for t, s in self.streams.items() if t.rsplit("/", 1)[-1] == name]
         if len(matches) == 1:
             return matches[0]
-        raise KeyError(f"{self.path}: no waveform topic {name!r} "
+        raise MissingDataError(f"{self.path}: no waveform topic {name!r} "
                        f"(topics: {', '.join(self.streams) or 'none'})")
 
     def has(self, name: str) -> bool:

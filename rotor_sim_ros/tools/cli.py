@@ -444,7 +444,7 @@ def cmd_record(args: argparse.Namespace) -> int:
 def cmd_plot(args: argparse.Namespace) -> int:
     """Run ``rotor-sim plot``."""
     from ..messages.waveform import LayoutError
-    from .bag import BagError, read_streams
+    from .bag import BagError, MissingDataError, read_streams
 
     path = Path(args.bag)
     if not path.is_file():
@@ -460,12 +460,12 @@ def cmd_plot(args: argparse.Namespace) -> int:
     empty = [t for t, s in rec.streams.items() if s.data.shape[1] == 0]
     if len(empty) == len(rec.streams):
         raise UsageError(f"{path}: no samples in the selected time range")
-    from .plots import build_figures, save_figures
+    from .plots import PlotError, build_figures, save_figures
 
     try:
         figures = build_figures(rec, probe=args.probe)
-    except (KeyError, ValueError) as exc:
-        raise UsageError(str(exc).strip("'\"")) from None
+    except (MissingDataError, PlotError) as exc:
+        raise UsageError(str(exc)) from None
     for path_written in save_figures(figures, args.out, dpi=args.dpi):
         print(path_written)
     return EXIT_OK

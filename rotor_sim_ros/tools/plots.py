@@ -34,12 +34,16 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from ..monitoring.spectrum import make_window, power_spectrum
-from .bag import Recording, StreamData, model_summary_of
+from .bag import MissingDataError, Recording, StreamData, model_summary_of
 
 UM = 1e6
 MRAD = 1e3
 ORDERS = (0.5, 1.0, 2.0, 3.0)
 SCALING_LABEL = "µm pk-pk"
+
+
+class PlotError(ValueError):
+    """A recording that cannot give a figure (e.g. too few samples for a spectrum)."""
 
 
 def _figure(width: float, height: float) -> Figure:
@@ -226,7 +230,7 @@ def probe_spectrum(rec: Recording, probe: str) -> Figure:
     probes = rec.stream("probes")
     x = probes.channel(probe)
     if x.size < 16:
-        raise ValueError(f"probe {probe!r}: {x.size} samples, too few for a spectrum")
+        raise PlotError(f"probe {probe!r}: {x.size} samples, too few for a spectrum")
     spec = power_spectrum(x - x.mean(), make_window("hann", x.size), probes.dt)
     speed = _running_speed_hz(rec)
     fmax = _fmax(speed, probes.dt)
@@ -261,7 +265,7 @@ def probe_waterfall(rec: Recording, probe: str) -> Figure:
     wanted = math.ceil(8.0 / (speed * probes.dt)) if speed else 4096
     n = max(min(wanted, x.size // 4), 32)
     if x.size < 2 * n:
-        raise ValueError(f"probe {probe!r}: {x.size} samples, too few for a waterfall")
+        raise PlotError(f"probe {probe!r}: {x.size} samples, too few for a waterfall")
     hop = n // 2
     starts = np.arange(0, x.size - n + 1, hop)
     blocks = np.stack([x[s:s + n] - x[s:s + n].mean() for s in starts])
@@ -306,11 +310,11 @@ def build_figures(rec: Recording, probe: str | None = None,
         figures["probes.png"] = probe_histories(rec)
         name = probe if probe is not None else probes.channels[0]
         if name not in probes.channels:
-            raise KeyError(f"no probe {name!r} (probes: {', '.join(probes.channels)})")
+            raise MissingDataError(f"no probe {name!r} (probes: {', '.join(probes.channels)})")
         figures[f"spectrum_{name}.png"] = probe_spectrum(rec, name)
         figures[f"waterfall_{name}.png"] = probe_waterfall(rec, name)
     elif probe is not None:
-        raise KeyError(f"no probe {probe!r}: the bag has no probes topic")
+        raise MissingDataError(f"no probe {probe!r}: the bag has no probes topic")
     if rec.has("bearing_forces"):
         figures["bearing_forces.png"] = bearing_forces(rec)
     if rec.has("pads"):
