@@ -83,6 +83,36 @@ def _record(n, y, W, o_ptr, o_idx, o_val, rec_lin, rec_pad, rec_dmp):
 
 
 @njit
+def _rk4_stages(t, h, y, S, W, ctrl, unb, threshold, stage):
+    """Stages 2–4 of a classical RK4 step of ``h`` from ``(t, y)``, given ``k1`` in ``stage[0]``.
+
+    Writes ``y + h/6 (k1 + 2 k2 + 2 k3 + k4)`` into ``stage[4]`` (``k2 … k4`` in
+    ``stage[1:4]``).  Returns ``(ok, t_stage, h_min)``; ``ok`` is false if a stage closed a
+    film (at ``t_stage``, smallest relative film ``h_min``).
+    """
+    k1, k2, k3, k4, yt = stage[0], stage[1], stage[2], stage[3], stage[4]
+    n_y = y.shape[0]
+    for i in range(n_y):
+        yt[i] = y[i] + 0.5 * h * k1[i]
+    hm = rhs(t + 0.5 * h, yt, k2, S, W, ctrl, unb)
+    if hm <= threshold:
+        return False, t + 0.5 * h, hm
+    for i in range(n_y):
+        yt[i] = y[i] + 0.5 * h * k2[i]
+    hm = rhs(t + 0.5 * h, yt, k3, S, W, ctrl, unb)
+    if hm <= threshold:
+        return False, t + 0.5 * h, hm
+    for i in range(n_y):
+        yt[i] = y[i] + h * k3[i]
+    hm = rhs(t + h, yt, k4, S, W, ctrl, unb)
+    if hm <= threshold:
+        return False, t + h, hm
+    for i in range(n_y):
+        yt[i] = y[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+    return True, t + h, 1.0
+
+
+@njit
 def rk4_advance(n_steps, i0, t_origin, dt, y, S, W, ctrl, unb, threshold, o_ptr, o_idx, o_val,
                 rec_lin, rec_pad, rec_dmp, stage):
     """Classical 4th-order Runge–Kutta, ``n_steps`` steps from step index ``i0``.
@@ -90,31 +120,17 @@ def rk4_advance(n_steps, i0, t_origin, dt, y, S, W, ctrl, unb, threshold, o_ptr,
     Returns ``(steps_done, code, t_fail, h_min_relative)``; ``y`` is advanced in place.
     ``stage`` is a ``(5, n_y)`` scratch array.
     """
-    k1, k2, k3, k4, yt = stage[0], stage[1], stage[2], stage[3], stage[4]
+    yt = stage[4]
     n_y = y.shape[0]
     for n in range(n_steps):
         t = t_origin + (i0 + n) * dt
-        h = rhs(t, y, k1, S, W, ctrl, unb)
+        h = rhs(t, y, stage[0], S, W, ctrl, unb)
         if h <= threshold:
             return n, CONTACT, t, h
         _record(n, y, W, o_ptr, o_idx, o_val, rec_lin, rec_pad, rec_dmp)
-        for i in range(n_y):
-            yt[i] = y[i] + 0.5 * dt * k1[i]
-        h = rhs(t + 0.5 * dt, yt, k2, S, W, ctrl, unb)
-        if h <= threshold:
-            return n, CONTACT, t + 0.5 * dt, h
-        for i in range(n_y):
-            yt[i] = y[i] + 0.5 * dt * k2[i]
-        h = rhs(t + 0.5 * dt, yt, k3, S, W, ctrl, unb)
-        if h <= threshold:
-            return n, CONTACT, t + 0.5 * dt, h
-        for i in range(n_y):
-            yt[i] = y[i] + dt * k3[i]
-        h = rhs(t + dt, yt, k4, S, W, ctrl, unb)
-        if h <= threshold:
-            return n, CONTACT, t + dt, h
-        for i in range(n_y):
-            yt[i] = y[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+        ok, t_stage, h = _rk4_stages(t, dt, y, S, W, ctrl, unb, threshold, stage)
+        if not ok:
+            return n, CONTACT, t_stage, h
         code = _check(yt)
         if code != OK:
             return n, code, t + dt, 1.0
@@ -326,33 +342,21 @@ def _rk4_substeps(t, dt, m, y, y_out, S, W, ctrl, unb, threshold, stage):
 
     Returns ``(ok, t_stage, h_min)``; ``ok`` is false if a stage closed a film.
     """
-    k1, k2, k3, k4, yt = stage[0], stage[1], stage[2], stage[3], stage[4]
+    yt = stage[4]
     n_y = y.shape[0]
     h = dt / m
     for i in range(n_y):
         y_out[i] = y[i]
     for sub in range(m):
         ts = t + sub * h
-        hm = rhs(ts, y_out, k1, S, W, ctrl, unb)
+        hm = rhs(ts, y_out, stage[0], S, W, ctrl, unb)
         if hm <= threshold:
             return False, ts, hm
+        ok, t_stage, hm = _rk4_stages(ts, h, y_out, S, W, ctrl, unb, threshold, stage)
+        if not ok:
+            return False, t_stage, hm
         for i in range(n_y):
-            yt[i] = y_out[i] + 0.5 * h * k1[i]
-        hm = rhs(ts + 0.5 * h, yt, k2, S, W, ctrl, unb)
-        if hm <= threshold:
-            return False, ts + 0.5 * h, hm
-        for i in range(n_y):
-            yt[i] = y_out[i] + 0.5 * h * k2[i]
-        hm = rhs(ts + 0.5 * h, yt, k3, S, W, ctrl, unb)
-        if hm <= threshold:
-            return False, ts + 0.5 * h, hm
-        for i in range(n_y):
-            yt[i] = y_out[i] + h * k3[i]
-        hm = rhs(ts + h, yt, k4, S, W, ctrl, unb)
-        if hm <= threshold:
-            return False, ts + h, hm
-        for i in range(n_y):
-            y_out[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+            y_out[i] = yt[i]
     return True, t + dt, 1.0
 
 
