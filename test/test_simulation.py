@@ -90,6 +90,17 @@ def test_contact_is_raised_with_location_and_valid_partial_data(method, dt):
     assert sim.advance(5).n == 5
 
 
+def test_jeffcott_rk4_step_is_converged_by_halving():
+    # the first 10 ms from the static equilibrium: the unloaded pads settle onto their films
+    # (the stiffest motion of the model); RK4 at the model's step against half of it
+    model = load_model(resolve_model("jeffcott"))
+    runs = [Simulation(model, method="rk4", dt=dt).advance(round(0.01 / dt))
+            for dt in (model.dt, model.dt / 2)]
+    for group in ("probes", "pads"):
+        coarse, fine = runs[0].data[group], runs[1].data[group][:, ::2]
+        assert np.max(np.abs(coarse - fine)) <= 1e-6 * np.max(np.abs(fine)), group
+
+
 def test_probe_noise_is_seeded_and_chunk_invariant():
     model = replace(load_model(resolve_model("jeffcott")), probe_noise=1e-6)
     a = Simulation(model, method="rosw", dt=1e-4, seed=7)

@@ -67,6 +67,6 @@ unbalance:
 outputs:
   record_nodes: [4]                # the disk
 integration:
-  dt: 1.0e-5
+  dt: 1.0e-6                       # RK4: its light pads need it (test_simulation.py)
   contact_threshold: 0.0
 sensor_noise: 0.0

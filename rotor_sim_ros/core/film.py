@@ -46,12 +46,12 @@ def axial_factors(n: float) -> tuple[float, float, float]:
 
 
 @njit
-def assemble(h, dh, ht, omega, ikx, ikz, dth, b1, b2, axial, periodic, sub, dia, sup, rhs):
-    """Assemble the global tridiagonal system of the film on all ``nn`` nodes.
+def assemble_matrix(h, ikx, ikz, dth, b1, axial, periodic, sub, dia, sup):
+    """Assemble the global tridiagonal matrix of eq (5) of the film on all ``nn`` nodes.
 
-    ``h, dh, ht``: ``h̄``, ``∂h̄/∂θ`` and ``∂h̄/∂t`` (1/s) at the nodes; ``ikx, ikz``: ``1/kx``,
-    ``1/kz`` at the nodes; ``axial = 3 (D/L)²``.  Row ``i`` reads
-    ``sub[i] p[i-1] + dia[i] p[i] + sup[i] p[i+1] = rhs[i]`` (indices cyclic when ``periodic``).
+    ``h``: ``h̄`` at the nodes; ``ikx, ikz``: ``1/kx``, ``1/kz`` at the nodes;
+    ``axial = 3 (D/L)²``.  Row ``i`` reads ``sub[i] p[i-1] + dia[i] p[i] + sup[i] p[i+1]``
+    (indices cyclic when ``periodic``); its load is :func:`assemble_load` of the film rate.
     """
     nn = h.shape[0]
     n_el = nn if periodic else nn - 1
@@ -59,7 +59,6 @@ def assemble(h, dh, ht, omega, ikx, ikz, dth, b1, b2, axial, periodic, sub, dia,
         sub[i] = 0.0
         dia[i] = 0.0
         sup[i] = 0.0
-        rhs[i] = 0.0
     w6 = dth / 6.0
     for e in range(n_el):
         i = e
@@ -72,18 +71,14 @@ def assemble(h, dh, ht, omega, ikx, ikz, dth, b1, b2, axial, periodic, sub, dia,
         dia[j] += a + 2.0 * c
         sup[i] += -a + c
         sub[j] += -a + c
-        fi = 0.5 * omega * dh[i] + ht[i]
-        fj = 0.5 * omega * dh[j] + ht[j]
-        rhs[i] -= b2 * w6 * (2.0 * fi + fj)
-        rhs[j] -= b2 * w6 * (fi + 2.0 * fj)
 
 
 @njit
 def assemble_load(ht, dth, b2, periodic, rhs):
-    """Assemble the load vector of eq (5) for a film-thickness rate alone.
+    """Assemble the load vector of eq (5) for the nodal film rate ``ht``.
 
-    Load vector of eq (5) for a film-thickness rate ``ht`` alone (``ω = 0``): the part of
-    :func:`assemble`'s ``rhs`` that is linear in the velocities of eq (8).
+    ``ht = ½ ω ∂h̄/∂θ + ∂h̄/∂t`` (1/s) at the nodes: wedge and squeeze terms (a damper and the
+    velocity derivatives have ``ω = 0``, the rate alone).
     """
     nn = ht.shape[0]
     n_el = nn if periodic else nn - 1
@@ -101,8 +96,8 @@ def subtract_matrix_change(du, dv, s_h, p, dth, b1, axial, periodic, rhs):
     """Subtract the first-order change of eq (5)'s matrix times ``p`` from ``rhs``.
 
     ``du``, ``dv``: ``d(h̄³/kx)/dh̄`` and ``d(h̄³/kz)/dh̄`` at the nodes; ``s_h``: the nodal
-    change of ``h̄`` per unit input.  With the element coefficients of :func:`assemble`, this is
-    the ``−(∂A/∂x) p`` of ``∂p/∂x = A⁻¹ (∂b/∂x − (∂A/∂x) p)``.
+    change of ``h̄`` per unit input.  With the element coefficients of :func:`assemble_matrix`,
+    this is the ``−(∂A/∂x) p`` of ``∂p/∂x = A⁻¹ (∂b/∂x − (∂A/∂x) p)``.
     """
     nn = p.shape[0]
     n_el = nn if periodic else nn - 1
@@ -273,19 +268,42 @@ def _solve_masked(sub, dia, sup, rhs, fixed, periodic, p, w_sub, w_dia, w_sup, w
 
 
 @njit
-def _no_pressure(sup, rhs, periodic):
-    """Tell whether the film carries no pressure at all.
-
-    True when no free node is loaded towards positive pressure and the system is an
-    M-matrix (non-positive off-diagonals), i.e. the film carries no pressure at all.
-    """
+def no_positive_load(rhs, periodic):
+    """Tell whether no free node (the pad edges are held) is loaded towards positive pressure."""
     n = rhs.shape[0]
     lo = 0 if periodic else 1
     hi = n if periodic else n - 1
     for i in range(lo, hi):
         if rhs[i] > 0.0:
             return False
-    for i in range(n if periodic else n - 1):
+    return True
+
+
+@njit
+def set_unloaded(rhs, periodic, p, fixed):
+    """Set the solution of a film without positive load on an M-matrix: ``p̃ = 0``.
+
+    The film matrix is an M-matrix (``A⁻¹ ≥ 0``), so a load with no positive entry has the
+    complementarity solution ``p̃ = 0`` (and the unconstrained one ``≤ 0``, clipped to 0).
+    Nodes without load (a film at rest) are left free in ``fixed``, so that the derivatives
+    taken with this set keep the squeeze film of the first motion.
+    """
+    n = rhs.shape[0]
+    for i in range(n):
+        p[i] = 0.0
+        fixed[i] = rhs[i] < 0.0 or (not periodic and (i == 0 or i == n - 1))
+
+
+@njit
+def _no_pressure(sup, rhs, periodic):
+    """Tell whether the film carries no pressure at all.
+
+    True when no free node is loaded towards positive pressure and the system is an
+    M-matrix (non-positive off-diagonals), i.e. the film carries no pressure at all.
+    """
+    if not no_positive_load(rhs, periodic):
+        return False
+    for i in range(rhs.shape[0] if periodic else rhs.shape[0] - 1):
         if sup[i] > 0.0:
             return False
     return True
@@ -307,13 +325,7 @@ def solve_film(sub, dia, sup, rhs, periodic, cavitation, p, fixed, ws):
     w_sub, w_dia, w_sup, w_rhs, work, z, u, dmod = ws[0], ws[1], ws[2], ws[3], ws[4], ws[5], \
         ws[6], ws[7]
     if cavitation != CAV_NONE and _no_pressure(sup, rhs, periodic):
-        # the film matrix is an M-matrix (A⁻¹ ≥ 0), so a load with no positive entry has the
-        # complementarity solution p̃ = 0 (and the unconstrained one ≤ 0, clipped to 0);
-        # nodes without load (a film at rest) are left free, so that the derivatives taken with
-        # this set keep the squeeze film of the first motion
-        for i in range(n):
-            p[i] = 0.0
-            fixed[i] = rhs[i] < 0.0 or (not periodic and (i == 0 or i == n - 1))
+        set_unloaded(rhs, periodic, p, fixed)
         return 0
     if cavitation != CAV_REYNOLDS:
         for i in range(n):

@@ -24,8 +24,8 @@ import numpy as np
 from ._jit import njit
 from .film import (
     CAVITATION_MODELS,
-    assemble,
     assemble_load,
+    assemble_matrix,
     axial_factors,
     element_weights,
     factor_fixed_set,
@@ -136,10 +136,11 @@ class DamperFilmKernel:
 
 @njit
 def damper_film_geometry(k, housing, params, node_off, trig, work):
-    """Film thickness and its derivatives on damper ``k``.
+    """Film thickness and its rate on damper ``k``.
 
-    ``h̄``, ``∂h̄/∂θ``, ``∂h̄/∂t`` (eqs (A5)–(A7)) and the laminar ``1/12`` at its nodes, in
-    ``work[8:12, :nn]``; returns the smallest ``h̄``.
+    ``h̄`` and ``∂h̄/∂t`` (eqs (A5), (A7)) in ``work[8]`` and ``work[10]``, and the laminar
+    ``1/12`` in ``work[11]``, at its nodes; returns the smallest ``h̄``.  The journal does not
+    spin in the damper (``ω = 0``), so ``∂h̄/∂θ`` (eq (A6)) has no wedge load to make.
     """
     cd = params[k, D_CD]
     x = housing[k, 0] / cd
@@ -153,7 +154,6 @@ def damper_film_geometry(k, housing, params, node_off, trig, work):
         c = trig[0, o0 + i]
         s = trig[1, o0 + i]
         work[8, i] = 1.0 - x * c - y * s
-        work[9, i] = x * s - y * c
         work[10, i] = -xd * c - yd * s
         work[11, i] = 1.0 / 12.0
         hmin = min(hmin, work[8, i])
@@ -188,7 +188,7 @@ def damper_films(housing, params, node_off, trig, weights, out, pressure, work, 
         o0 = node_off[k]
         nn = node_off[k + 1] - o0
         hmin = damper_film_geometry(k, housing, params, node_off, trig, work)
-        h, dh, ht, ik = work[8, :nn], work[9, :nn], work[10, :nn], work[11, :nn]
+        h, ht, ik = work[8, :nn], work[10, :nn], work[11, :nn]
         out[k, R_HMIN] = hmin * cd
         p = pressure[o0:o0 + nn]
         if hmin <= 0.0:
@@ -202,8 +202,9 @@ def damper_films(housing, params, node_off, trig, weights, out, pressure, work, 
         dia = work[13, :nn]
         sup = work[14, :nn]
         rhs = work[15, :nn]
-        assemble(h, dh, ht, 0.0, ik, ik, params[k, D_DTH], params[k, D_B1], params[k, D_B2],
-                 params[k, D_AXIAL], True, sub, dia, sup, rhs)
+        assemble_load(ht, params[k, D_DTH], params[k, D_B2], True, rhs)  # ω = 0: squeeze only
+        assemble_matrix(h, ik, ik, params[k, D_DTH], params[k, D_B1], params[k, D_AXIAL], True,
+                        sub, dia, sup)
         it = solve_film(sub, dia, sup, rhs, True, int(params[k, D_CAV]), p, fixed[o0:o0 + nn],
                         work[:8, :nn])
         damper_outputs(weights, o0, nn, p, out[k, :R_FY + 1])
@@ -228,7 +229,7 @@ def damper_film_derivatives(housing, params, node_off, trig, weights, fixed, out
         o0 = node_off[k]
         nn = node_off[k + 1] - o0
         hmin = damper_film_geometry(k, housing, params, node_off, trig, work)
-        h, dh, ht, ik = work[8, :nn], work[9, :nn], work[10, :nn], work[11, :nn]
+        h, ht, ik = work[8, :nn], work[10, :nn], work[11, :nn]
         for o in range(2):
             for c in range(4):
                 out[k, o, c] = 0.0
@@ -240,7 +241,8 @@ def damper_film_derivatives(housing, params, node_off, trig, weights, fixed, out
         rhs = work[15, :nn]
         dp = work[16, :nn]
         s_h = work[17, :nn]
-        assemble(h, dh, ht, 0.0, ik, ik, dth, b1, b2, axial, True, sub, dia, sup, rhs)
+        assemble_load(ht, dth, b2, True, rhs)
+        assemble_matrix(h, ik, ik, dth, b1, axial, True, sub, dia, sup)
         fx_set = fixed[o0:o0 + nn]
         fac = work[:5, :nn]
         factor_fixed_set(sub, dia, sup, fx_set, True, fac)
