@@ -34,12 +34,14 @@ from ._jit import njit
 from .film import (
     CAV_NONE,
     CAVITATION_MODELS,
-    assemble,
     assemble_load,
+    assemble_matrix,
     axial_factors,
     element_weights,
     factor_fixed_set,
+    no_positive_load,
     pack_nodes,
+    set_unloaded,
     solve_factored,
     solve_film,
     subtract_matrix_change,
@@ -273,6 +275,25 @@ class PadFilmKernel:
         return BearingForces(res[:, R_FX], res[:, R_FY], res[:, R_FP], res[:, R_MP],
                              res[:, R_FT], res[:, R_HMIN], list(self._theta), pressure)
 
+    def geometry(self, journal: np.ndarray, pads: np.ndarray
+                 ) -> list[tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]]:
+        """Film geometry of every pad (eqs (7)–(9), by :func:`pad_film_geometry`).
+
+        For journal states ``(n_bearings, 4)`` and pad states ``(n_pads, 4)`` (as
+        :meth:`evaluate`), per pad ``(θ, h, ∂h̄/∂θ, ∂h̄/∂t)``: the node angles (rad, as
+        :attr:`BearingForces.theta`), the film thickness ``h = Cp h̄`` (m, eq (7)), ``∂h̄/∂θ``
+        (eq (9)) and ``∂h̄/∂t`` (1/s, eq (8)).
+        """
+        journal = np.ascontiguousarray(journal, dtype=float).reshape(-1, 4)
+        pads = np.ascontiguousarray(pads, dtype=float).reshape(-1, 4)
+        out = []
+        for k, s in enumerate(self._slices):
+            pad_film_geometry(k, journal, pads, self.params, self.pad_bearing, self.node_off,
+                              self.trig, self.work)
+            h, dh, ht = self.work[8:11, :s.stop - s.start].copy()
+            out.append((self._theta[k], h * self.params[k, P_CP], dh, ht))
+        return out
+
 
 @njit
 def pad_film_geometry(k, journal, pads, params, pad_bearing, node_off, trig, work):
@@ -372,6 +393,15 @@ def pad_outputs(weights, o0, nn, p, out):
 
 
 @njit
+def _pad_load(k, omega, params, work, nn, rhs):
+    """Load of eq (5) on pad ``k`` from its film rate ``½ ω ∂h̄/∂θ + ∂h̄/∂t`` (in ``work[19]``)."""
+    f = work[19, :nn]
+    for i in range(nn):
+        f[i] = 0.5 * omega * work[9, i] + work[10, i]
+    assemble_load(f, params[k, P_DTH], params[k, P_B2], False, rhs)
+
+
+@njit
 def pad_films(journal, pads, omega, params, pad_bearing, node_off, trig, weights, out,
               pressure, work, fixed):
     """Batched pad films: pressure and forces of every pad (eqs (5), (7)–(13)).
@@ -393,34 +423,24 @@ def pad_films(journal, pads, omega, params, pad_bearing, node_off, trig, weights
         rhs = work[16, :nn]
         cav = int(params[k, P_CAV])
         unloaded = hmin <= 0.0
-        if not unloaded and cav != CAV_NONE and params[k, P_MMATRIX] > 0.0:
-            # a film without positive load carries no pressure (M-matrix): no need for the
-            # turbulence factors, the matrix or a solve
-            f = work[19, :nn]
-            for i in range(nn):
-                f[i] = 0.5 * omega * work[9, i] + work[10, i]
-            assemble_load(f, params[k, P_DTH], params[k, P_B2], False, rhs)
-            unloaded = True
-            for i in range(1, nn - 1):
-                if rhs[i] > 0.0:
-                    unloaded = False
-                    break
-            if unloaded:
-                fx_set = fixed[o0:o0 + nn]
-                for i in range(nn):
-                    fx_set[i] = rhs[i] < 0.0 or i == 0 or i == nn - 1
         if unloaded:
             for i in range(nn):
                 p[i] = 0.0
+        else:
+            _pad_load(k, omega, params, work, nn, rhs)
+            if cav != CAV_NONE and params[k, P_MMATRIX] > 0.0 and no_positive_load(rhs, False):
+                # a film without positive load carries no pressure (M-matrix): no need for the
+                # turbulence factors, the matrix or a solve
+                set_unloaded(rhs, False, p, fixed[o0:o0 + nn])
+                unloaded = True
+        if unloaded:
             for o in (R_FX, R_FY, R_FP, R_MP, R_FT, R_ITER):
                 out[k, o] = 0.0
             continue
         pad_film_turbulence(k, omega, params, node_off, work)
-        assemble(work[8, :nn], work[9, :nn], work[10, :nn], omega, work[11, :nn], work[12, :nn],
-                 params[k, P_DTH], params[k, P_B1], params[k, P_B2], params[k, P_AXIAL], False,
-                 sub, dia, sup, rhs)
-        it = solve_film(sub, dia, sup, rhs, False, int(params[k, P_CAV]), p, fixed[o0:o0 + nn],
-                        work[:8, :nn])
+        assemble_matrix(work[8, :nn], work[11, :nn], work[12, :nn], params[k, P_DTH],
+                        params[k, P_B1], params[k, P_AXIAL], False, sub, dia, sup)
+        it = solve_film(sub, dia, sup, rhs, False, cav, p, fixed[o0:o0 + nn], work[:8, :nn])
         pad_outputs(weights, o0, nn, p, out[k, :R_FT + 1])
         out[k, R_ITER] = it
 
@@ -503,8 +523,8 @@ def pad_film_derivatives(journal, pads, omega, params, pad_bearing, node_off, tr
                 sx, sz = inverse_kx_kz_slope(re_fac * h[i])
             du[i] = 3.0 * h2 * ikx[i] + h2 * h[i] * sx * re_fac
             dv[i] = 3.0 * h2 * ikz[i] + h2 * h[i] * sz * re_fac
-        assemble(h, work[9, :nn], work[10, :nn], omega, ikx, ikz, dth, b1, b2, axial, False,
-                 sub, dia, sup, rhs)
+        _pad_load(k, omega, params, work, nn, rhs)
+        assemble_matrix(h, ikx, ikz, dth, b1, axial, False, sub, dia, sup)
         fac = work[:5, :nn]
         factor_fixed_set(sub, dia, sup, fx_set, False, fac)
         p0 = pressure[o0:o0 + nn]
