@@ -40,8 +40,9 @@ MODELS = (("a) jeffcott", "jeffcott"), ("b) compressor TPB", "compressor8_tpb"),
 
 
 def rtf(model, method, sim_seconds, pipeline, chunk=0.05, repeats=3):
-    """Real-time factor of ``sim_seconds`` of simulation after a warm-up chunk: the best of
-    ``repeats`` consecutive stretches (the machine's other load only slows a stretch down)."""
+    """(real-time factor, dt): the real-time factor of ``sim_seconds`` of simulation after a
+    warm-up chunk, the best of ``repeats`` consecutive stretches (the machine's other load only
+    slows a stretch down), and the method's step."""
     sim = Simulation(model, method=method)
     stage = OutputStage(sim, 25600.0) if pipeline else None
     streams = OutputStreams(stage) if pipeline else None
@@ -58,7 +59,7 @@ def rtf(model, method, sim_seconds, pipeline, chunk=0.05, repeats=3):
             if pipeline:
                 streams.pack(stage.process(c))
         best = max(best, n * n_chunk * sim.dt / (time.perf_counter() - t0))
-    return best
+    return best, sim.dt
 
 
 @numba.njit(nogil=True)
@@ -137,10 +138,9 @@ def main() -> None:
     summary = {}
     for label, model in models.items():
         for method, seconds in (("rk4", 0.02), ("rosw", 0.5)):
-            core = rtf(model, method, seconds, pipeline=False)
-            node = rtf(model, method, seconds, pipeline=True)
+            core, dt = rtf(model, method, seconds, pipeline=False)
+            node, _ = rtf(model, method, seconds, pipeline=True)
             t_film, t_rhs = eval_times(model, method)
-            dt = Simulation(model, method=method).dt
             print(f"{label:24s} {method:6s} {dt:10.3e} {core:9.3f} {node:9.3f} {t_film:9.1f} "
                   f"{t_rhs:8.1f}", flush=True)
             summary[(label, method)] = node

@@ -36,6 +36,7 @@ Everything is SI inside; figures use µm, mrad, N, Hz.  Nodes are 0-based (paper
 from __future__ import annotations
 
 import argparse
+import inspect
 import math
 import sys
 import time
@@ -44,20 +45,25 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from rotor_sim_ros.core.failures import FailureEvent, SimulationFailure
 from rotor_sim_ros.core.model import Model, Unbalance
 from rotor_sim_ros.core.modelfile import Scenario, load_model, load_scenario
 from rotor_sim_ros.core.output import OutputStage
-from rotor_sim_ros.core.simulation import Chunk, Simulation
-from rotor_sim_ros.core.tilting_pad import Pad, TiltingPadBearing, pad_mass_properties
+from rotor_sim_ros.core.simulation import Chunk, Simulation, unbalance_scaled
+from rotor_sim_ros.core.tilting_pad import (
+    STEEL_DENSITY,
+    Pad,
+    PadFilmKernel,
+    TiltingPadBearing,
+    pad_mass_properties,
+)
 from rotor_sim_ros.monitoring.spectrum import make_window, power_spectrum
 from rotor_sim_ros.paths import resolve_model, resolve_scenario
 
 UM = 1e6
-SPEED_HZ = 837.76 / (2.0 * math.pi)
 DISK4, DISK5 = 13, 17          # paper disks #4 and #5 (0-based nodes)
-PAPER_PAD = 4                  # the paper's pad #4 (at 315° with the CONVENTIONS numbering)
 JUMP_LIMIT = 0.5
 """Largest plausible change of a journal (over Cb) or housing (over Cd) between two recorded
 samples: 0.5 clearance in one 156 µs step is a speed of about 0.5–1.6 m/s, far beyond the
@@ -73,7 +79,7 @@ def _map_bearings(model: Model, fn) -> Model:
 
 
 def _pads_from_geometry(brg: TiltingPadBearing, thickness: float,
-                        density: float = 7850.0) -> tuple[Pad, ...]:
+                        density: float = STEEL_DENSITY) -> tuple[Pad, ...]:
     pads = []
     for p in brg.pads:
         mass, inertia = pad_mass_properties(brg.radius, brg.pad_clearance, brg.length, p.arc,
@@ -82,7 +88,7 @@ def _pads_from_geometry(brg: TiltingPadBearing, thickness: float,
     return tuple(pads)
 
 
-def pad_thickness(model: Model, thickness: float, density: float = 7850.0) -> Model:
+def pad_thickness(model: Model, thickness: float, density: float = STEEL_DENSITY) -> Model:
     """Model whose pads are ``thickness`` (m) thick steel pads (``pad_mass_properties``).
 
     Parameters
@@ -247,9 +253,8 @@ def unbalance_scale(scenario: Scenario, factor: float) -> Scenario:
         The modified scenario.
 
     """
-    events = tuple(replace(e, set_unbalance=tuple(
-        Unbalance(u.node, u.magnitude * factor, u.phase) for u in e.set_unbalance))
-        if e.set_unbalance is not None else e for e in scenario.events)
+    events = tuple(replace(e, set_unbalance=unbalance_scaled(e.set_unbalance, factor))
+                   if e.set_unbalance is not None else e for e in scenario.events)
     return replace(scenario, events=events)
 
 
@@ -300,7 +305,7 @@ def load_case(name: str) -> tuple[Model, Scenario]:
 class RunResult:
     """One run: what happened, statistics, a resampled window and the raw tail.
 
-    ``failure`` is the contact (or ``None``: ran through to ``t_end``); ``t_last`` the sim time
+    ``failure`` is the contact (or ``None``: ran through to the end); ``t_last`` the sim time
     reached; ``wall`` the wall time of the integration (s); ``stats`` the extremes after
     ``stats_from`` (journal orbit radius over ``Cb`` per bearing, minimum pad and damper film,
     minimum pivot force); ``window`` a :class:`Chunk` resampled to ``fs`` over the requested
@@ -310,7 +315,6 @@ class RunResult:
     label: str
     method: str
     dt: float
-    t_end: float
     failure: FailureEvent | None
     t_last: float
     wall: float
@@ -319,7 +323,11 @@ class RunResult:
     tail: Chunk | None
     channels: dict
     model: Model = field(repr=False)
-    steps: int = 0
+
+    @property
+    def speed_hz(self) -> float:
+        """Running speed of the run's model, Hz."""
+        return self.model.speed / (2.0 * math.pi)
 
     @property
     def suspect(self) -> bool:
@@ -484,15 +492,14 @@ def run(model: Model, scenario: Scenario, method: str = "rosw", dt: float | None
         keep = raw.times >= raw.times[-1] - tail
         first = raw.first_index + int(np.argmax(keep))
         raw = Chunk(first, raw.dt, {g: v[:, keep] for g, v in raw.data.items()}, raw.events)
-    steps = sim.step_index
-    return RunResult(label or scenario.name, method, sim.dt, t_end, failure, sim.t,
-                     time.perf_counter() - wall0, stats, win, raw, sim.channels, model, steps)
+    return RunResult(label or scenario.name, method, sim.dt, failure, sim.t,
+                     time.perf_counter() - wall0, stats, win, raw, sim.channels, model)
 
 
 # -- film shape and contact location -----------------------------------------------------------
-def pad_film(bearing: TiltingPadBearing, pad: int, x: float, y: float, tilt: float,
-             pivot: float) -> tuple[np.ndarray, np.ndarray]:
-    """Film thickness along one pad from eq (7), dimensional.
+def pad_film(bearing: TiltingPadBearing, pad: int, x: ArrayLike, y: ArrayLike,
+             tilt: ArrayLike, pivot: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
+    """Film thickness along one pad, eq (7) (:meth:`PadFilmKernel.geometry`), dimensional.
 
     Parameters
     ----------
@@ -500,23 +507,27 @@ def pad_film(bearing: TiltingPadBearing, pad: int, x: float, y: float, tilt: flo
         The bearing.
     pad : int
         Pad number, 1-based.
-    x, y : float
-        Journal centre relative to the housing, m.
-    tilt, pivot : float
-        Pad tilt δ (rad) and pivot displacement γ (m).
+    x, y : float or array_like
+        Journal centre relative to the housing, m (one state, or one per sample).
+    tilt, pivot : float or array_like
+        Pad tilt δ (rad) and pivot displacement γ (m), broadcast against ``x``.
 
     Returns
     -------
     tuple of ndarray
-        Node angles θ (rad, leading to trailing edge) and film thickness h (m).
+        Node angles θ (rad in [0, 2π), leading to trailing edge) and film thickness h (m),
+        of shape ``x.shape + θ.shape``.
 
     """
-    p = bearing.pads[pad - 1]
-    th = bearing.node_angles(p)
-    cp, r = bearing.pad_clearance, bearing.radius
-    h = cp - x * np.cos(th) - y * np.sin(th) - (p.preload * cp - pivot) * np.cos(
-        th - p.pivot_angle) - tilt * r * np.sin(th - p.pivot_angle)
-    return th, h
+    x, y, tilt, pivot = np.broadcast_arrays(x, y, tilt, pivot)
+    kernel = PadFilmKernel((bearing,))
+    pads = np.zeros((len(bearing.pads), 4))
+    films = []
+    for state in np.stack([x, y, tilt, pivot], axis=-1).reshape(-1, 4):
+        pads[pad - 1, :2] = state[2:]
+        th, h, _, _ = kernel.geometry([state[0], state[1], 0.0, 0.0], pads)[pad - 1]
+        films.append(h)
+    return th, np.reshape(films, x.shape + th.shape)
 
 
 def pad_state(result: RunResult, chunk: Chunk, support: str, pad: int) -> dict:
@@ -526,7 +537,7 @@ def pad_state(result: RunResult, chunk: Chunk, support: str, pad: int) -> dict:
     out = {"t": chunk.times,
            "x": chunk.data["journal"][_index(ch["journal"], f"{support}_x")],
            "y": chunk.data["journal"][_index(ch["journal"], f"{support}_y")]}
-    for key in ("tilt", "pivot", "force", "moment", "h_min"):
+    for key in ("tilt", "pivot", "force"):
         out[key] = chunk.data["pads"][_index(ch["pads"], base + key)]
     return out
 
@@ -568,8 +579,8 @@ def closing_mechanism(result: RunResult) -> dict | None:
     """How the touching pad closed: its last loaded instant and the film terms at the end.
 
     The rates come from finite differences of the raw tail.  At the thinnest node of the last
-    sample the load of eq (5) is ``−(½ ω ∂h̄/∂θ + ∂h̄/∂t)`` (wedge and squeeze, 1/s); the film
-    can only build pressure where it is positive.
+    sample the load of eq (5) is ``−(½ ω ∂h̄/∂θ + ∂h̄/∂t)`` (wedge and squeeze, 1/s; eqs (9), (8)
+    by :meth:`PadFilmKernel.geometry`); the film can only build pressure where it is positive.
 
     Parameters
     ----------
@@ -598,21 +609,17 @@ def closing_mechanism(result: RunResult) -> dict | None:
     loaded = np.flatnonzero(st["force"] > 0.0)
     i_u = int(loaded[-1]) if loaded.size else 0
     i = -1
-    th, h = pad_film(brg, c["pad"], st["x"][i], st["y"][i], st["tilt"][i], st["pivot"][i])
+    pads = np.zeros((len(brg.pads), 4))
+    pads[c["pad"] - 1] = st["tilt"][i], st["pivot"][i], rate["tilt"][i], rate["pivot"][i]
+    _, h, dh_dth, dh_dt = PadFilmKernel((brg,)).geometry(
+        [st["x"][i], st["y"][i], rate["x"][i], rate["y"][i]], pads)[c["pad"] - 1]
     k = int(np.argmin(h))
-    cp, r, tp, om = brg.pad_clearance, brg.radius, pad.pivot_angle, result.model.speed
-    m = pad.preload
-    dh_dth = (st["x"][i] * math.sin(th[k]) - st["y"][i] * math.cos(th[k])) / cp + \
-        (m - st["pivot"][i] / cp) * math.sin(th[k] - tp) - st["tilt"][i] * r / cp * \
-        math.cos(th[k] - tp)
-    dh_dt = (-rate["x"][i] * math.cos(th[k]) - rate["y"][i] * math.sin(th[k]) +
-             rate["pivot"][i] * math.cos(th[k] - tp) - rate["tilt"][i] * r *
-             math.sin(th[k] - tp)) / cp
     wn = math.sqrt(pad.rot_stiffness / pad.inertia)
     return {"t_unloaded": float(t[i_u]), "tilt_unloaded": float(st["tilt"][i_u]),
             "rate_unloaded": float(rate["tilt"][i_u]), "tilt_end": float(st["tilt"][i]),
-            "rate_end": float(rate["tilt"][i]), "wedge": 0.5 * om * dh_dth,
-            "squeeze": dh_dt, "edge_speed": dh_dt * cp,
+            "rate_end": float(rate["tilt"][i]),
+            "wedge": 0.5 * result.model.speed * float(dh_dth[k]), "squeeze": float(dh_dt[k]),
+            "edge_speed": float(dh_dt[k]) * brg.pad_clearance,
             "free_swing": abs(float(rate["tilt"][i_u])) / wn, "omega_n": wn}
 
 
@@ -686,15 +693,13 @@ def spectral_peaks(f: np.ndarray, a: np.ndarray, n: int = 8, fmin: float = 2.0,
     return [(float(f[k]), float(a[k])) for k in peaks]
 
 
-def order_amplitude(f: np.ndarray, a: np.ndarray, order: float,
-                    speed_hz: float = SPEED_HZ) -> float:
+def order_amplitude(f: np.ndarray, a: np.ndarray, order: float, speed_hz: float) -> float:
     """Largest amplitude within ±2 lines of ``order`` × the running speed."""
     k = int(round(order * speed_hz / (f[1] - f[0])))
     return float(a[max(k - 2, 0):k + 3].max())
 
 
-def nonsync_ratio(f: np.ndarray, a: np.ndarray, speed_hz: float = SPEED_HZ) -> tuple[float,
-                                                                                      float]:
+def nonsync_ratio(f: np.ndarray, a: np.ndarray, speed_hz: float) -> tuple[float, float]:
     """Largest non-synchronous peak relative to 1X, and its frequency.
 
     Lines within ±3 % of any integer order (1X, 2X, ...) and below 2 Hz are excluded.
@@ -722,7 +727,7 @@ def nonsync_ratio(f: np.ndarray, a: np.ndarray, speed_hz: float = SPEED_HZ) -> t
 
 
 def per_revolution(t: np.ndarray, x: np.ndarray, y: np.ndarray, t_from: float,
-                   speed_hz: float = SPEED_HZ) -> tuple[np.ndarray, np.ndarray]:
+                   speed_hz: float) -> tuple[np.ndarray, np.ndarray]:
     """Largest orbit radius about the orbit's own centre in each revolution after ``t_from``.
 
     Parameters
@@ -824,7 +829,7 @@ def _orbit_ax(ax, x, y, title: str, lw: float = 0.6, label: str = "orbit") -> No
     ax.grid(True, lw=0.3)
 
 
-def _orders(ax, fmax: float, speed_hz: float = SPEED_HZ) -> None:
+def _orders(ax, fmax: float, speed_hz: float) -> None:
     for order in (0.5, 1.0, 2.0, 3.0, 4.0, 5.0):
         if order * speed_hz < fmax:
             ax.axvline(order * speed_hz, color="0.5", ls=":", lw=0.8)
@@ -833,7 +838,7 @@ def _orders(ax, fmax: float, speed_hz: float = SPEED_HZ) -> None:
 
 
 def _spectrum_ax(ax, x, dt, scale: float, ylabel: str, label: str, fmax: float,
-                 log: bool = False) -> None:
+                 speed_hz: float, log: bool = False) -> None:
     f, a = amplitude_spectrum(x, dt)
     sel = f <= fmax
     ax.plot(f[sel], a[sel] * scale, lw=0.8, label=label)
@@ -843,7 +848,7 @@ def _spectrum_ax(ax, x, dt, scale: float, ylabel: str, label: str, fmax: float,
     ax.set_xlabel("frequency, Hz")
     ax.set_ylabel(ylabel)
     ax.grid(True, lw=0.3)
-    _orders(ax, fmax)
+    _orders(ax, fmax, speed_hz)
 
 
 def _ch(result: RunResult, chunk: Chunk, group: str, name: str) -> np.ndarray:
@@ -895,9 +900,10 @@ def fig_contact(result: RunResult, t_event: float, title: str):
     ax2 = fig.add_subplot(gs[3:5, 0])
     st = pad_state(result, chunk, f.support, f.pad)
     n = st["t"].size
-    for frac in (0.5, 0.75, 0.9, 1.0):
-        i = min(int(frac * (n - 1)), n - 1)
-        th, h = pad_film(brg, f.pad, st["x"][i], st["y"][i], st["tilt"][i], st["pivot"][i])
+    idx = [min(int(frac * (n - 1)), n - 1) for frac in (0.5, 0.75, 0.9, 1.0)]
+    th, films = pad_film(brg, f.pad, st["x"][idx], st["y"][idx], st["tilt"][idx],
+                         st["pivot"][idx])
+    for i, h in zip(idx, films, strict=True):
         ax2.plot(np.degrees(th), h * UM, label=f"t = {st['t'][i]:.5f} s")
     p = brg.pads[f.pad - 1]
     ax2.axvline(math.degrees(p.pivot_angle), color="0.5", ls=":", lw=0.8)
@@ -917,12 +923,8 @@ def fig_contact(result: RunResult, t_event: float, title: str):
     t_ms = (chunk.times - t_event) * 1e3
     for k in range(1, len(brg.pads) + 1):
         st = pad_state(result, chunk, f.support, k)
-        lead, trail = [], []
-        for i in range(st["t"].size):
-            _, h = pad_film(brg, k, st["x"][i], st["y"][i], st["tilt"][i], st["pivot"][i])
-            lead.append(h[0])
-            trail.append(h[-1])
-        st["h_lead"], st["h_trail"] = np.array(lead), np.array(trail)
+        _, h = pad_film(brg, k, st["x"], st["y"], st["tilt"], st["pivot"])
+        st["h_lead"], st["h_trail"] = h[:, 0], h[:, -1]
         for ax3, (key, label, scale) in zip(axes, rows, strict=True):
             ax3.plot(t_ms, st[key] * scale, lw=0.9, label=f"pad {k}",
                      ls="-" if k == f.pad else "--")
@@ -1049,7 +1051,7 @@ def fig_orbits(panels: list[dict], title: str, width: float = 11.0, cols: int | 
     return fig
 
 
-def fig_spectra(rows: list[dict], title: str, fmax: float = 5.5 * SPEED_HZ):
+def fig_spectra(rows: list[dict], title: str, speed_hz: float):
     """Stacked amplitude spectra; each row: ``x, dt, scale, ylabel, label`` (+ ``log``).
 
     Parameters
@@ -1058,8 +1060,8 @@ def fig_spectra(rows: list[dict], title: str, fmax: float = 5.5 * SPEED_HZ):
         One dict per axes (several signals per axes: ``x`` a list, ``label`` a list).
     title : str
         Figure title.
-    fmax : float
-        Upper frequency, Hz.
+    speed_hz : float
+        Running speed, Hz: the orders are marked up to 5.5 × it.
 
     Returns
     -------
@@ -1067,13 +1069,15 @@ def fig_spectra(rows: list[dict], title: str, fmax: float = 5.5 * SPEED_HZ):
         The spectra (Hann window, mean removed, scaling in the labels).
 
     """
+    fmax = 5.5 * speed_hz
     fig = _figure(10.0, 2.4 * len(rows) + 0.8)
     axes = fig.subplots(len(rows), 1, squeeze=False)[:, 0]
     for ax, r in zip(axes, rows, strict=True):
         xs = r["x"] if isinstance(r["x"], list) else [r["x"]]
         labels = r["label"] if isinstance(r["label"], list) else [r["label"]]
         for x, lab in zip(xs, labels, strict=True):
-            _spectrum_ax(ax, x, r["dt"], r["scale"], r["ylabel"], lab, fmax, r.get("log", False))
+            _spectrum_ax(ax, x, r["dt"], r["scale"], r["ylabel"], lab, fmax, speed_hz,
+                         r.get("log", False))
         ax.legend(fontsize="x-small", loc="upper right")
         if r.get("title"):
             ax.set_title(r["title"], fontsize="small")
@@ -1132,6 +1136,15 @@ def tilt_variant(model: Model) -> Model:
     return pad_support(model, rot_stiffness=2260.0)
 
 
+def figure_window(t_event: float, t_end: float) -> dict:
+    """Window of the runs that feed the figures: from 0.05 s before the step, at 6400 Hz.
+
+    :func:`part_variants` records it for :data:`FIG_VARIANT` and :data:`TILT_VARIANT`, so
+    the figure parts reuse those runs.
+    """
+    return {"window": (t_event - 0.05, t_end), "fs": 6400.0}
+
+
 @dataclass
 class Study:
     """Output directory, mode, the runs done so far and the report lines."""
@@ -1139,7 +1152,22 @@ class Study:
     out: Path
     quick: bool
     figures: list[Path] = field(default_factory=list)
-    results: dict = field(default_factory=dict)
+    runs: dict = field(default_factory=dict)
+
+    def run(self, model: Model, scenario: Scenario, *args, label: str, **options) -> RunResult:
+        """:func:`run`, computed once per distinct run; a repeat is the first result relabelled.
+
+        Runs are deterministic: a run is keyed on every argument of :func:`run` (defaults
+        filled in, and the model's ``extra``, which model equality ignores) but ``label`` and
+        ``progress``.  A repeated run keeps the wall time of the first.
+        """
+        bound = inspect.signature(run).bind(model, scenario, *args, **options)
+        bound.apply_defaults()
+        key = (repr(model.extra),) + tuple(v for k, v in bound.arguments.items()
+                                           if k not in ("label", "progress"))
+        if key not in self.runs:
+            self.runs[key] = run(model, scenario, *args, label=label, **options)
+        return replace(self.runs[key], label=label)
 
     def emit(self, line: str = "") -> None:
         """Print one report line."""
@@ -1164,7 +1192,7 @@ def _outcome(r: RunResult, t_event: float) -> list[str]:
     else:
         dt_ms = 1e3 * (r.failure.time - t_event)
         what = (f"contact at {r.failure.time:.5f} s ({dt_ms:.2f} ms, "
-                f"{dt_ms * 1e-3 * SPEED_HZ:.2f} rev after the step)")
+                f"{dt_ms * 1e-3 * r.speed_hz:.2f} rev after the step)")
         c = contact_location(r)
         where = (f"{r.failure.location}, {c['edge']} edge (θ = {c['theta_deg']:.1f}°)" if c
                  else r.failure.location)
@@ -1185,7 +1213,7 @@ def case1_model(study: Study) -> tuple[Model, Scenario, float]:
     return model, sc, sc.events[0].time
 
 
-def case2_model(study: Study, dampers: bool) -> tuple[Model, Scenario, float]:
+def case2_model(dampers: bool) -> tuple[Model, Scenario, float]:
     """CASE 2 model and scenario with or without the dampers, and the step time."""
     model, sc = load_case("case2_32x_sfd" if dampers else "case2_32x_tpb")
     return model, sc, sc.events[0].time
@@ -1265,8 +1293,7 @@ def part_case1(study: Study) -> None:
     model, sc, te = case1_model(study)
     t_end = te + (0.06 if study.quick else 6.0)
     study.emit(f"## CASE 1 as in the paper (rosw, step at {te:g} s, to {t_end:g} s)\n")
-    r = run(model, sc, "rosw", t_end=t_end, label="CASE 1 rosw")
-    study.results["case1_rosw"] = r
+    r = study.run(model, sc, "rosw", t_end=t_end, label="CASE 1 rosw")
     study.table(["run", "outcome", "where", "max orbit % Cb", "min film µm", "wall s"],
                 [[r.label] + _outcome(r, te)])
     c = contact_location(r)
@@ -1289,25 +1316,24 @@ def part_steps(study: Study, case: str) -> None:
         cases = [("CASE 1", model, sc)]
     else:
         dts = [8e-6, 4e-6] if study.quick else [8e-6, 4e-6, 2e-6, 1e-6, 5e-7]
-        m_t, s_t, te = case2_model(study, False)
-        m_s, s_s, _ = case2_model(study, True)
+        m_t, s_t, te = case2_model(False)
+        m_s, s_s, _ = case2_model(True)
         cases = [("CASE 2 TPB only", m_t, s_t), ("CASE 2 TPB + SFD", m_s, s_s)]
     study.emit(f"## {case.upper()}: contact vs time step (RK4 from t = 0, full 144/140-DOF "
                f"model; rosw for comparison)\n")
     rows = []
     for name, model, sc in cases:
-        runs = [run(model, sc, "rosw", t_end=te + 0.1, label=f"{name} rosw")]
+        runs = [study.run(model, sc, "rosw", t_end=te + 0.1, label=f"{name} rosw")]
         for dt in dts:
             if "TPB only" in name and dt < 1e-6:
                 continue
-            runs.append(run(model, sc, "rk4", dt, t_end=te + 0.1, tail=0.02,
-                            label=f"{name} rk4 {dt * 1e6:g} µs", progress=True))
+            runs.append(study.run(model, sc, "rk4", dt, t_end=te + 0.1, tail=0.02,
+                                  label=f"{name} rk4 {dt * 1e6:g} µs", progress=True))
         for r in runs:
             rows.append([name, f"{r.method} {r.dt * 1e6:.3g} µs"] + _outcome(r, te))
             study.emit(f"  {r.describe()}")
             if r.failure is not None:
                 study.emit(f"    {describe_closing(r)}")
-        study.results[f"steps_{name}"] = runs
         tag = {"CASE 1": "case1", "CASE 2 TPB only": "case2_tpb",
                "CASE 2 TPB + SFD": "case2_sfd"}[name]
         _save(fig_step_convergence(runs, te, f"{name}: smallest pad film after the step, "
@@ -1326,12 +1352,12 @@ def part_variants(study: Study, case: str) -> None:
         if study.quick:
             variants = variants[:3]
     else:
-        model, sc, te = case2_model(study, True)
+        model, sc, te = case2_model(True)
         variants = case2_variants(model, sc)
         post = 0.06 if study.quick else 0.8
         if study.quick:
             variants = variants[:3]
-        m_t, s_t, _ = case2_model(study, False)
+        m_t, s_t, _ = case2_model(False)
         variants += [("TPB only, as in the paper", m_t, s_t),
                      (f"TPB only, {FIG_VARIANT}", fig_variant(m_t), s_t),
                      (f"TPB only, {TILT_VARIANT}", tilt_variant(m_t), s_t)]
@@ -1339,7 +1365,10 @@ def part_variants(study: Study, case: str) -> None:
     rows = []
     for label, m, s in variants:
         t_ev = s.events[0].time if s.events else 0.0
-        r = run(m, s, "rosw", t_end=_variant_end(s, post), label=label)
+        t_end = _variant_end(s, post)
+        figure = figure_window(t_ev, t_end) if label.endswith((FIG_VARIANT, TILT_VARIANT)) \
+            else {}
+        r = study.run(m, s, "rosw", t_end=t_end, label=label, **figure)
         rows.append([label] + _outcome(r, t_ev) + (
             [f"{r.stats['sfd_hmin'] * UM:.0f}"] if "sfd_hmin" in r.stats else ["—"]))
         study.emit(f"  {r.describe()}")
@@ -1360,8 +1389,8 @@ def part_checks(study: Study, case: str) -> None:
         keep = ("as in the paper (25.4 mm pads)", "pad tilt stiffness ×5", TILT_VARIANT,
                 FIG_VARIANT, "step 6× API per disk (1.23e-2)")
     else:
-        model, sc, _ = case2_model(study, True)
-        m_t, s_t, _ = case2_model(study, False)
+        model, sc, _ = case2_model(True)
+        m_t, s_t, _ = case2_model(False)
         te = sc.events[0].time
         variants = case2_variants(model, sc) + [
             (f"TPB only, {FIG_VARIANT}", fig_variant(m_t), s_t)]
@@ -1372,7 +1401,7 @@ def part_checks(study: Study, case: str) -> None:
     rows = []
     for label, m, s in variants:
         for method, step in (("rosw", None), ("rk4", dt)):
-            r = run(m, s, method, step, t_end=te + post, label=label, progress=True)
+            r = study.run(m, s, method, step, t_end=te + post, label=label, progress=True)
             rows.append([label, f"{r.method} {r.dt * 1e6:.3g} µs"] + _outcome(r, te))
     if case == "case1" and not study.quick:
         # the CASE 1 variant with the dampers, where the fast method failed: the reference
@@ -1380,8 +1409,8 @@ def part_checks(study: Study, case: str) -> None:
         model, sc, te0 = case1_model(study)
         m = record_all_nodes(load_model(resolve_model("compressor8_tpb_sfd")))
         for method, step in (("rosw", None), ("rk4", dt)):
-            r = run(m, sc, method, step, t_end=te0 + 0.1, label="with the Table 2 dampers",
-                    progress=True)
+            r = study.run(m, sc, method, step, t_end=te0 + 0.1,
+                          label="with the Table 2 dampers", progress=True)
             rows.append([f"with the Table 2 dampers (step at {te0:g} s)",
                          f"{r.method} {r.dt * 1e6:.3g} µs"] + _outcome(r, te0))
             study.emit(f"  {r.describe()}; smallest damper film "
@@ -1391,15 +1420,16 @@ def part_checks(study: Study, case: str) -> None:
                  "wall s"], rows)
 
 
-def _spectrum_summary(x: np.ndarray, dt: float, scale: float, unit: str) -> str:
+def _spectrum_summary(x: np.ndarray, dt: float, scale: float, unit: str,
+                      speed_hz: float) -> str:
     f, a = amplitude_spectrum(x, dt)
-    ratio, fn = nonsync_ratio(f, a)
-    peaks = ", ".join(f"{fp:.1f} Hz ({fp / SPEED_HZ:.3f}X) {ap * scale:.3g}"
+    ratio, fn = nonsync_ratio(f, a, speed_hz)
+    peaks = ", ".join(f"{fp:.1f} Hz ({fp / speed_hz:.3f}X) {ap * scale:.3g}"
                       for fp, ap in spectral_peaks(f, a, n=6))
-    amp = [order_amplitude(f, a, k) * scale for k in (1.0, 2.0, 3.0)]
+    amp = [order_amplitude(f, a, k, speed_hz) * scale for k in (1.0, 2.0, 3.0)]
     return (f"1X {amp[0]:.3g} {unit}, 2X {amp[1]:.3g}, 3X {amp[2]:.3g};"
             f" largest non-synchronous line {100 * ratio:.1f} % of 1X at {fn:.1f} Hz "
-            f"({fn / SPEED_HZ:.3f}X); peaks: {peaks}")
+            f"({fn / speed_hz:.3f}X); peaks: {peaks}")
 
 
 def _window(r: RunResult, t0: float, t1: float) -> Chunk:
@@ -1409,7 +1439,7 @@ def _window(r: RunResult, t0: float, t1: float) -> Chunk:
                                                              w.data.items()})
 
 
-def whole_revolutions(chunk: Chunk, speed_hz: float = SPEED_HZ) -> Chunk:
+def whole_revolutions(chunk: Chunk, speed_hz: float) -> Chunk:
     """Keep the last whole number of revolutions of a uniformly sampled chunk.
 
     Spectra over whole revolutions put every running-speed order on a line (no scalloping).
@@ -1451,7 +1481,8 @@ def _settle(study: Study, r: RunResult, te: float, support: str, label: str) -> 
         if not w.data[group].size:
             continue
         cx, cy, what = (c.format(s=support) for c in (cx, cy, what))
-        starts, rad = per_revolution(w.times, _ch(r, w, group, cx), _ch(r, w, group, cy), te)
+        starts, rad = per_revolution(w.times, _ch(r, w, group, cx), _ch(r, w, group, cy), te,
+                                     r.speed_hz)
         ts = settling_time(starts, rad, te)
         tail = rad[starts >= starts[-1] - 0.1] if rad.size else rad
         study.emit(f"{label}: {what}, largest radius about its centre per revolution over the "
@@ -1473,37 +1504,39 @@ def part_through1(study: Study) -> None:
                f"{a0:g}–{a1:g} s, the paper's 7–9 s)\n")
     runs = {}
     for label, m in ((FIG_VARIANT, fig_variant(model)), (TILT_VARIANT, tilt_variant(model))):
-        r = run(m, sc, "rosw", t_end=t_end, window=(te - 0.05, t_end), fs=6400.0, label=label)
+        r = study.run(m, sc, "rosw", t_end=t_end, label=label, **figure_window(te, t_end))
         runs[label] = r
         study.emit(f"{r.describe()}")
         if not r.through:
             continue
-        w = whole_revolutions(_window(r, a0, a1))
+        w = whole_revolutions(_window(r, a0, a1), r.speed_hz)
         for sup in ("left", "right"):
             for comp in ("x", "y"):
                 study.emit(f"  journal {sup}_{comp} (µm pk-pk): " + _spectrum_summary(
-                    _ch(r, w, "journal", f"{sup}_{comp}"), w.dt, 2 * UM, "µm pk-pk"))
+                    _ch(r, w, "journal", f"{sup}_{comp}"), w.dt, 2 * UM, "µm pk-pk",
+                    r.speed_hz))
         study.emit("  shaft " + node_scan(r, w))
         study.emit("  disk #5 x (µm pk-pk): " + _spectrum_summary(
-            _ch(r, w, "nodes", f"node{DISK5}_x"), w.dt, 2 * UM, "µm pk-pk"))
+            _ch(r, w, "nodes", f"node{DISK5}_x"), w.dt, 2 * UM, "µm pk-pk", r.speed_hz))
         study.emit("  left pad 4 force (N 0-pk): " + _spectrum_summary(
-            _ch(r, w, "pads", "left_pad4_force"), w.dt, 1.0, "N 0-pk"))
+            _ch(r, w, "pads", "left_pad4_force"), w.dt, 1.0, "N 0-pk", r.speed_hz))
         fp = _ch(r, w, "pads", "left_pad4_force")
         study.emit(f"  left pad 4 force {fp.min():.0f}–{fp.max():.0f} N, unloaded (F_p = 0) "
                    f"{100 * np.mean(fp <= 0.0):.1f} % of the time")
         _settle(study, r, te, "left", f"  {label}")
         study.emit()
-    study.results["through1"] = runs
     order = [v for v in (TILT_VARIANT, FIG_VARIANT) if runs[v].through]
     if not order:
         return
     name = "CASE 1 variants that run through, fast method"
-    _save(fig_rotor_orbits([(runs[v], t_end - 3.0 / SPEED_HZ, t_end, v) for v in order],
+    _save(fig_rotor_orbits([(runs[v], t_end - 3.0 / runs[v].speed_hz, t_end, v)
+                            for v in order],
                            f"{name}: shaft orbits, last 3 revolutions before {t_end:g} s "
                            "(paper Fig. 11)"), study.out, "case1_fig11_rotor_orbits.png",
           study.figures, dpi=75)
-    ws = {v: whole_revolutions(_window(runs[v], a0, a1)) for v in order}
-    brg = runs[order[0]].model.supports[0]
+    ws = {v: whole_revolutions(_window(runs[v], a0, a1), runs[v].speed_hz) for v in order}
+    brg = runs[order[0]].model.supports[0].tilting_pad
+    speed_hz = runs[order[0]].speed_hz
     panels = []
     for v in order:
         r, w = runs[v], ws[v]
@@ -1511,7 +1544,8 @@ def part_through1(study: Study) -> None:
             {"x": _ch(r, w, "nodes", f"node{DISK5}_x"), "y": _ch(r, w, "nodes", f"node{DISK5}_y"),
              "title": f"{v}: disk #5 (paper node {DISK5 + 1}), {a0:g}–{a1:g} s (Fig. 12)"},
             {"x": _ch(r, w, "journal", "left_x"), "y": _ch(r, w, "journal", "left_y"),
-             "circle": brg.tilting_pad.bearing_clearance, "circle_label": "Cb = 152.4 µm",
+             "circle": brg.bearing_clearance,
+             "circle_label": f"Cb = {brg.bearing_clearance * UM:.1f} µm",
              "title": f"{v}: journal in the left bearing (paper node 5) (Fig. 13)"}]
     _save(fig_orbits(panels, name, width=11.0, cols=2), study.out,
           "case1_fig12_13_orbits.png", study.figures)
@@ -1522,7 +1556,7 @@ def part_through1(study: Study) -> None:
          "log": True, "title": f"{v}: journal centre in the left bearing (relative to the "
                                "housing)"} for v in order],
         f"{name}: FFT of the shaft centre in the left bearing, {a0:g}–{a1:g} s, Hann window "
-        "(paper Fig. 14)"), study.out, "case1_fig14_journal_fft.png", study.figures)
+        "(paper Fig. 14)", speed_hz), study.out, "case1_fig14_journal_fft.png", study.figures)
     rows = []
     for v in order:
         r = runs[v]
@@ -1542,19 +1576,18 @@ def part_through1(study: Study) -> None:
         {"x": _ch(runs[v], ws[v], "pads", "left_pad4_force"), "dt": ws[v].dt, "scale": 1e-3,
          "ylabel": "kN 0-pk (log)", "label": "left pad 4 F_p", "log": True,
          "title": f"{v}: pivot force of pad 4, left bearing"} for v in order],
-        f"{name}: FFT of bearing pad #4 force, {a0:g}–{a1:g} s, Hann window (paper Fig. 16)"),
-        study.out, "case1_fig16_pad4_force_fft.png", study.figures)
+        f"{name}: FFT of bearing pad #4 force, {a0:g}–{a1:g} s, Hann window (paper Fig. 16)",
+        speed_hz), study.out, "case1_fig16_pad4_force_fft.png", study.figures)
 
 
 def part_case2(study: Study) -> None:
     """CASE 2 as in the paper, with and without dampers (fast method)."""
     rows = []
     for dampers in (False, True):
-        model, sc, te = case2_model(study, dampers)
+        model, sc, te = case2_model(dampers)
         name = "TPB + SFD" if dampers else "TPB only"
-        r = run(model, sc, "rosw", t_end=te + (0.1 if study.quick else 0.8),
-                label=f"CASE 2 {name}")
-        study.results[f"case2_{'sfd' if dampers else 'tpb'}"] = r
+        r = study.run(model, sc, "rosw", t_end=te + (0.1 if study.quick else 0.8),
+                      label=f"CASE 2 {name}")
         rows.append([f"CASE 2 {name}"] + _outcome(r, te))
         c = contact_location(r)
         if c:
@@ -1564,12 +1597,14 @@ def part_case2(study: Study) -> None:
                   study.out, f"case2_{'sfd' if dampers else 'tpb'}_contact.png", study.figures)
     study.emit("## CASE 2 as in the paper (rosw)\n")
     study.table(["run", "outcome", "where", "max orbit % Cb", "min film µm", "wall s"], rows)
-    r = study.results["case2_sfd"]
+    # r: the run with the dampers (the last of the loop)
     if r.tail is not None and r.tail.data["dampers"].size:
-        d = r.tail.data["dampers"]
-        study.emit(f"housings at the step: y = {d[1, 0] * UM:.0f} µm (left), "
-                   f"{d[6, 0] * UM:.0f} µm (right); damper film {d[4, 0] * UM:.1f} µm of "
-                   "508 µm\n")
+        y = {sup: _ch(r, r.tail, "dampers", f"{sup}_housing_y")[0] for sup in ("left", "right")}
+        h = _ch(r, r.tail, "dampers", "left_sfd_h_min")[0]
+        cd = r.model.supports[0].damper.clearance
+        study.emit(f"housings at the step: y = {y['left'] * UM:.0f} µm (left), "
+                   f"{y['right'] * UM:.0f} µm (right); damper film {h * UM:.1f} µm of "
+                   f"{cd * UM:.0f} µm\n")
 
 
 def node_scan(r: RunResult, w: Chunk) -> str:
@@ -1592,22 +1627,22 @@ def node_scan(r: RunResult, w: Chunk) -> str:
     worst, worst2 = (0.0, "", math.nan), (0.0, "")
     for c in r.channels["nodes"]:
         f, a = amplitude_spectrum(_ch(r, w, "nodes", c.name), w.dt)
-        ratio, fn = nonsync_ratio(f, a)
+        ratio, fn = nonsync_ratio(f, a, r.speed_hz)
         if ratio > worst[0]:
             worst = (ratio, c.name, fn)
-        r2 = order_amplitude(f, a, 2.0) / order_amplitude(f, a, 1.0)
+        r2 = order_amplitude(f, a, 2.0, r.speed_hz) / order_amplitude(f, a, 1.0, r.speed_hz)
         if r2 > worst2[0]:
             worst2 = (r2, c.name)
     return (f"over all {len(r.channels['nodes']) // 2} shaft nodes: largest non-synchronous line "
             f"{100 * worst[0]:.1f} % of 1X ({worst[1]}, {worst[2]:.1f} Hz = "
-            f"{worst[2] / SPEED_HZ:.3f}X), largest 2X {100 * worst2[0]:.1f} % of 1X "
+            f"{worst[2] / r.speed_hz:.3f}X), largest 2X {100 * worst2[0]:.1f} % of 1X "
             f"({worst2[1]})")
 
 
 def _through2_numbers(study: Study, r: RunResult, s0: float, t_end: float) -> Chunk:
     """Print the CASE 2 statement numbers of one run; returns its whole-revolution window."""
     study.emit(f"  {r.label}, {s0:g}–{t_end:g} s:")
-    w = whole_revolutions(_window(r, s0, t_end))
+    w = whole_revolutions(_window(r, s0, t_end), r.speed_hz)
     for lab, grp, ch, scale, unit in (
             ("journal right_x", "journal", "right_x", 2 * UM, "µm pk-pk"),
             ("disk #5 x", "nodes", f"node{DISK5}_x", 2 * UM, "µm pk-pk"),
@@ -1619,16 +1654,19 @@ def _through2_numbers(study: Study, r: RunResult, s0: float, t_end: float) -> Ch
             ("right pad 4 force", "pads", "right_pad4_force", 1.0, "N 0-pk"),
             ("right pad 4 pivot", "pads", "right_pad4_pivot", UM, "µm 0-pk"),
             ("right pad 4 tilt", "pads", "right_pad4_tilt", 1e3, "mrad 0-pk")):
-        study.emit(f"  {lab}: " + _spectrum_summary(_ch(r, w, grp, ch), w.dt, scale, unit))
+        study.emit(f"  {lab}: " + _spectrum_summary(_ch(r, w, grp, ch), w.dt, scale, unit,
+                                                    r.speed_hz))
     study.emit("  shaft " + node_scan(r, w))
     for sup in ("left", "right"):
         hx = _ch(r, w, "dampers", f"{sup}_housing_x")
         hy = _ch(r, w, "dampers", f"{sup}_housing_y")
         hm = _ch(r, w, "dampers", f"{sup}_sfd_h_min")
+        cd = next(s for s in r.model.supports if s.name == sup).damper.clearance
         study.emit(f"  housing '{sup}' {s0:g}–{t_end:g} s: mean ({hx.mean() * UM:.0f}, "
                    f"{hy.mean() * UM:.0f}) µm, orbit radius about its mean up to "
                    f"{np.hypot(hx - hx.mean(), hy - hy.mean()).max() * UM:.0f} µm, lowest "
-                   f"y {hy.min() * UM:.0f} µm, damper film ≥ {hm.min() * UM:.0f} µm of 508")
+                   f"y {hy.min() * UM:.0f} µm, damper film ≥ {hm.min() * UM:.0f} µm of "
+                   f"{cd * UM:.0f}")
     for k in range(1, 5):
         fp = _ch(r, w, "pads", f"right_pad{k}_force")
         gm = _ch(r, w, "pads", f"right_pad{k}_pivot")
@@ -1641,8 +1679,8 @@ def _through2_numbers(study: Study, r: RunResult, s0: float, t_end: float) -> Ch
 
 def part_through2(study: Study) -> None:
     """CASE 2 figures (paper Figs. 17–24) from the variant that runs through."""
-    model, sc, te = case2_model(study, True)
-    m_t, s_t, _ = case2_model(study, False)
+    model, sc, te = case2_model(True)
+    m_t, s_t, _ = case2_model(False)
     t_end = te + (0.1 if study.quick else 0.8)
     s0 = te + (0.05 if study.quick else 0.3)
     study.emit(f"## CASE 2 figures: '{FIG_VARIANT}' with the dampers (rosw, to {t_end:g} s; "
@@ -1650,11 +1688,10 @@ def part_through2(study: Study) -> None:
     runs = {}
     for label, fn in ((FIG_VARIANT, fig_variant), (TILT_VARIANT, tilt_variant)):
         for lab, m, s in (("with SFD", fn(model), sc), ("TPB only", fn(m_t), s_t)):
-            rr = run(m, s, "rosw", t_end=t_end, window=(te - 0.05, t_end), fs=6400.0,
-                     label=f"{label}, {lab}")
+            rr = study.run(m, s, "rosw", t_end=t_end, label=f"{label}, {lab}",
+                           **figure_window(te, t_end))
             runs[(label, lab)] = rr
             study.emit(rr.describe())
-    study.results["through2"] = runs
     settle = {}
     for (label, lab), rr in runs.items():
         if rr.through:
@@ -1666,7 +1703,7 @@ def part_through2(study: Study) -> None:
     if not r.through:
         return
     w = _through2_numbers(study, r, s0, t_end)
-    snap = [(rr, te + 0.3 - 2.0 / SPEED_HZ, te + 0.3, f"{v}, with SFD")
+    snap = [(rr, te + 0.3 - 2.0 / rr.speed_hz, te + 0.3, f"{v}, with SFD")
             for v in (FIG_VARIANT, TILT_VARIANT)
             if (rr := runs[(v, "with SFD")]).through]
     _save(fig_rotor_orbits(snap,
@@ -1678,14 +1715,15 @@ def part_through2(study: Study) -> None:
     full = _window(r, te, t_end)
     _save(fig_orbits([
         {"x": _ch(r, full, "journal", f"{sup}_x"), "y": _ch(r, full, "journal", f"{sup}_y"),
-         "circle": brg.bearing_clearance, "circle_label": "Cb = 152.4 µm",
+         "circle": brg.bearing_clearance,
+         "circle_label": f"Cb = {brg.bearing_clearance * UM:.1f} µm",
          "title": f"journal in bearing '{sup}' (paper node {node}), {te:g}–{t_end:g} s"}
         for sup, node in (("left", 5), ("right", 27))],
         f"CASE 2 with SFD, {FIG_VARIANT}: bearing response (paper Fig. 18)"), study.out,
         "case2_fig18_journal_orbits.png", study.figures)
     panels = [{"x": _ch(r, full, "dampers", f"{sup}_housing_x"),
                "y": _ch(r, full, "dampers", f"{sup}_housing_y"), "circle": dmp.clearance,
-               "circle_label": "Cd = 508 µm",
+               "circle_label": f"Cd = {dmp.clearance * UM:.0f} µm",
                "title": f"housing in damper '{sup}', {te:g}–{t_end:g} s"}
               for sup in ("left", "right")]
     panels += [{"x": _ch(r, w, "dampers", f"{sup}_housing_x"),
@@ -1702,7 +1740,8 @@ def part_through2(study: Study) -> None:
          "dt": w.dt, "scale": 1e-3, "ylabel": "kN 0-pk", "label": ["F_x", "F_y"], "log": True,
          "title": "squeeze-film force on the housing, right damper (paper Fig. 21)"}],
         f"CASE 2 with SFD, {FIG_VARIANT}: FFT of the nonlinear forces at paper node 27, "
-        f"{s0:g}–{t_end:g} s, Hann window"), study.out, "case2_fig20_21_force_fft.png",
+        f"{s0:g}–{t_end:g} s, Hann window", r.speed_hz), study.out,
+        "case2_fig20_21_force_fft.png",
         study.figures)
     _save(fig_spectra([
         {"x": _ch(r, w, "pads", "right_pad4_force"), "dt": w.dt, "scale": 1e-3,
@@ -1715,9 +1754,10 @@ def part_through2(study: Study) -> None:
          "ylabel": "mrad 0-pk", "label": "δ", "log": True,
          "title": "tilt of pad 4 (paper Fig. 24)"}],
         f"CASE 2 with SFD, {FIG_VARIANT}: FFT of bearing pad #4 at paper node 27, "
-        f"{s0:g}–{t_end:g} s, Hann window"), study.out, "case2_fig22_24_pad4_fft.png",
+        f"{s0:g}–{t_end:g} s, Hann window", r.speed_hz), study.out,
+        "case2_fig22_24_pad4_fft.png",
         study.figures)
-    z0 = t_end - 4.0 / SPEED_HZ
+    z0 = t_end - 4.0 / r.speed_hz
     zw = _window(r, z0, t_end)
     _save(fig_histories([
         {"t": zw.times, "y": [_ch(r, zw, "pads", f"right_pad{k}_force") * 1e-3

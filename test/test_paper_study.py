@@ -16,6 +16,8 @@ from rotor_sim_ros.core.simulation import unbalance_scaled  # noqa: E402
 from rotor_sim_ros.core.tilting_pad import pad_mass_properties  # noqa: E402
 from rotor_sim_ros.paths import resolve_model  # noqa: E402
 
+SPEED_HZ = 837.76 / (2 * math.pi)      # the compressor's 8000 rpm
+
 
 @pytest.fixture(scope="module")
 def case1():
@@ -108,16 +110,32 @@ def test_short_runs_contact_and_window(case1):
     assert r.window.data["nodes"].shape[0] == 62
     assert 0.0 < r.stats["orbit_max"] < 1.0 and r.stats["pad_hmin"] > 50e-6
     assert "ran through" in r.describe()
+    assert r.speed_hz == pytest.approx(SPEED_HZ)
+
+
+def test_study_computes_each_distinct_run_once(tmp_path):
+    jeffcott = load_model(resolve_model("jeffcott"))
+    sc = Scenario("api", "", None, 1.0, None, ())
+    study = ps.Study(tmp_path, quick=True)
+    a = study.run(jeffcott, sc, "rosw", t_end=0.005, label="a")
+    # the same run (a default passed explicitly, the progress report aside) under a new label
+    b = study.run(jeffcott, sc, "rosw", None, t_end=0.005, tail=0.02, label="b", progress=True)
+    assert (a.label, b.label) == ("a", "b") and b.stats is a.stats and len(study.runs) == 1
+    assert b.wall == a.wall
+    c = study.run(jeffcott, sc, "rosw", t_end=0.005, label="c", window=(0.0, 0.005))
+    d = study.run(ps.record_all_nodes(jeffcott), sc, "rosw", t_end=0.005, label="d")
+    assert len(study.runs) == 3 and c.window is not None and a.window is None
+    assert d.channels["nodes"] != a.channels["nodes"]
 
 
 def test_spectrum_helpers():
     dt = 1.0 / 6400.0
     t = np.arange(48 * 266) * dt       # 266 whole revolutions: 1X on a line
-    f1 = ps.SPEED_HZ
+    f1 = SPEED_HZ
     x = 3.0 * np.sin(2 * np.pi * f1 * t) + 0.3 * np.sin(2 * np.pi * 0.5 * f1 * t)
     f, a = ps.amplitude_spectrum(x, dt)
-    assert ps.order_amplitude(f, a, 1.0) == pytest.approx(3.0, rel=0.02)
-    ratio, fn = ps.nonsync_ratio(f, a)
+    assert ps.order_amplitude(f, a, 1.0, f1) == pytest.approx(3.0, rel=0.02)
+    ratio, fn = ps.nonsync_ratio(f, a, f1)
     assert ratio == pytest.approx(0.1, rel=0.05) and fn == pytest.approx(0.5 * f1, abs=1.0)
     assert ps.spectral_peaks(f, a, n=2)[0][0] == pytest.approx(f1, abs=1.0)
 
@@ -126,8 +144,8 @@ def test_per_revolution_and_settling():
     dt = 1.0 / 6400.0
     t = np.arange(int(0.5 / dt)) * dt
     r = 1e-4 * (1.0 + 2.0 * np.exp(-t / 0.02))
-    ph = 2 * np.pi * ps.SPEED_HZ * t
-    starts, rad = ps.per_revolution(t, r * np.cos(ph), r * np.sin(ph), 0.0)
+    ph = 2 * np.pi * SPEED_HZ * t
+    starts, rad = ps.per_revolution(t, r * np.cos(ph), r * np.sin(ph), 0.0, SPEED_HZ)
     assert rad[-1] == pytest.approx(1e-4, rel=0.01)
     ts = ps.settling_time(starts, rad, 0.0)
     assert 0.02 * math.log(2.0 / 0.05) - 0.01 < ts < 0.02 * math.log(2.0 / 0.05) + 0.01

@@ -188,3 +188,30 @@ def test_compiled_pad_kernel_equals_python_reference():
         fn(journal, pads, OMEGA, *k.args(), res, pres, k.work.copy(), k.fixed.copy())
         outs.append(res)
     assert np.allclose(outs[0], outs[1], rtol=1e-12, atol=1e-12)
+
+
+def test_film_geometry_follows_eqs_7_to_9():
+    from rotor_sim_ros.core.tilting_pad import PadFilmKernel
+
+    # centred journal, untilted pads without preload: h = Cp, no wedge, no squeeze
+    kern = PadFilmKernel((table1_bearing(),))
+    for th, h, dh, ht in kern.geometry(np.zeros((1, 4)), np.zeros((4, 4))):
+        assert th.size == 31 and np.allclose(h, CP, rtol=1e-14)
+        assert np.all(dh == 0.0) and np.all(ht == 0.0)
+    # any state against eqs (7)–(9) written out dimensionally
+    brg = table1_bearing(preload=0.2)
+    kern = PadFilmKernel((brg,))
+    x, y, xd, yd = 0.1 * CP, -0.3 * CP, 0.01, -0.02
+    pads = np.array([[(-1) ** k * 1e-4, 1e-6 * k, 0.05 * k, 1e-3] for k in range(4)])
+    geo = kern.geometry(np.array([[x, y, xd, yd]]), pads)
+    for pad, (dl, gm, dld, gmd), (th, h, dh, ht) in zip(brg.pads, pads, geo, strict=True):
+        assert np.allclose(np.unwrap(th), brg.node_angles(pad), rtol=0, atol=1e-12)
+        c, s = np.cos(th), np.sin(th)
+        cp, sp = np.cos(th - pad.pivot_angle), np.sin(th - pad.pivot_angle)
+        m = pad.preload
+        assert np.allclose(h, CP - x * c - y * s - (m * CP - gm) * cp - dl * R * sp,
+                           rtol=1e-12, atol=1e-18)
+        assert np.allclose(dh, (x * s - y * c + (m * CP - gm) * sp - dl * R * cp) / CP,
+                           rtol=1e-12, atol=1e-15)
+        assert np.allclose(ht, (-xd * c - yd * s + gmd * cp - dld * R * sp) / CP,
+                           rtol=1e-12, atol=1e-9)
