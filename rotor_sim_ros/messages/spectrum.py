@@ -27,11 +27,11 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
-from std_msgs.msg import Float64MultiArray, MultiArrayDimension
+from std_msgs.msg import Float64MultiArray
 
 from ..monitoring import MonitorResult
 from ..monitoring.spectrum import scale_peak
-from .waveform import LAYOUT_VERSION, LayoutError, TopicDescription, fill_float64
+from .waveform import LAYOUT_VERSION, LayoutError, TopicDescription, pack_array
 
 HEADER_LEN = 8
 H_VERSION, H_SEQ, H_T_START, H_T_END, H_ROWS, H_COLS, H_INFO, H_AUX = range(HEADER_LEN)
@@ -230,18 +230,9 @@ def pack_result(kind: str, sequence: int, t_start: float, t_end: float, values: 
     if kind not in KINDS:
         raise LayoutError(f"kind {kind!r} is not one of {list(KINDS)}")
     values = np.asarray(values, dtype=np.float64)
-    if values.ndim != 2:
-        raise LayoutError(f"values must be 2-D (rows, columns), got {values.shape}")
-    r, k = values.shape
-    header = np.array([LAYOUT_VERSION, sequence, t_start, t_end, r, k, info_id, aux],
-                      dtype=np.float64)
-    msg = Float64MultiArray()
-    rows, cols = KINDS[kind]
-    msg.layout.dim = [MultiArrayDimension(label=rows, size=r, stride=r * k),
-                      MultiArrayDimension(label=cols, size=k, stride=k)]
-    msg.layout.data_offset = HEADER_LEN
-    msg.data = fill_float64(np.concatenate([header, values.ravel()]))
-    return msg
+    r, k = values.shape if values.ndim == 2 else (0, 0)
+    header = [LAYOUT_VERSION, sequence, t_start, t_end, r, k, info_id, aux]
+    return pack_array(KINDS[kind], header, values)
 
 
 def unpack_result(kind: str, msg: Float64MultiArray,

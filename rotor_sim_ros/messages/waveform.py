@@ -121,32 +121,35 @@ class WaveformChunk:
         return (self.first_index + np.arange(self.data.shape[1])) * self.dt
 
 
-def fill_float64(values: np.ndarray) -> array.array:
-    """Pack a waveform chunk.
+def pack_array(labels: tuple[str, str], header: list[float],
+               values: np.ndarray) -> Float64MultiArray:
+    """Pack ``header`` then ``values[r, k]`` (row-major) into a ``Float64MultiArray``.
 
-    Fast path for ``msg.data``: an ``array.array('d')`` built from the buffer (assigning a
-    numpy array directly copies element by element).
+    ``layout.dim = (labels[0], r, r·k), (labels[1], k, k)`` and ``data_offset = len(header)``.
+    ``msg.data`` is an ``array.array('d')`` filled from the buffer, once: assigning a numpy
+    array directly copies element by element (about 100× slower).
     """
-    a = array.array("d")
-    a.frombytes(memoryview(np.ascontiguousarray(values, dtype=np.float64)).cast("B"))
-    return a
+    values = np.ascontiguousarray(values, dtype=np.float64)
+    if values.ndim != 2:
+        raise LayoutError(f"values must be 2-D ({labels[0]}, {labels[1]}), got {values.shape}")
+    r, k = values.shape
+    msg = Float64MultiArray()
+    msg.layout.dim = [MultiArrayDimension(label=labels[0], size=r, stride=r * k),
+                      MultiArrayDimension(label=labels[1], size=k, stride=k)]
+    msg.layout.data_offset = len(header)
+    data = array.array("d", header)
+    data.frombytes(memoryview(values).cast("B"))
+    msg.data = data
+    return msg
 
 
 def pack_waveform(sequence: int, first_index: int, dt: float, data: np.ndarray,
                   info_id: int) -> Float64MultiArray:
     """Pack ``data[c, n]`` (channels × samples) into a ``Float64MultiArray``."""
     data = np.asarray(data, dtype=np.float64)
-    if data.ndim != 2:
-        raise LayoutError(f"waveform data must be 2-D (channels, samples), got {data.shape}")
-    c, n = data.shape
-    header = np.array([LAYOUT_VERSION, sequence, first_index, dt, first_index * dt, c, n,
-                       info_id], dtype=np.float64)
-    msg = Float64MultiArray()
-    msg.layout.dim = [MultiArrayDimension(label="channel", size=c, stride=c * n),
-                      MultiArrayDimension(label="sample", size=n, stride=n)]
-    msg.layout.data_offset = HEADER_LEN
-    msg.data = fill_float64(np.concatenate([header, data.ravel()]))
-    return msg
+    c, n = data.shape if data.ndim == 2 else (0, 0)
+    header = [LAYOUT_VERSION, sequence, first_index, dt, first_index * dt, c, n, info_id]
+    return pack_array(("channel", "sample"), header, data)
 
 
 def unpack_waveform(msg: Float64MultiArray, info: ChannelInfo | None = None) -> WaveformChunk:
