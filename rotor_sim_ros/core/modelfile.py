@@ -365,6 +365,18 @@ class _Section:
                                                    f"{second!r}: {expect})")
         return given[0] if given else None
 
+    def angle(self, key: str, expect: str, default: float | None = None) -> float:
+        """Return an angle given as ``<key>_deg`` (degrees) or ``<key>`` (rad), in radians.
+
+        Required unless ``default`` (rad) is given; ``expect`` describes it in errors.
+        """
+        which = self.either(f"{key}_deg", key, default is None, expect)
+        if which is None:
+            return default
+        if which == key:
+            return self.number(key, "rad")
+        return math.radians(self.number(which, "deg"))
+
 
 def _unique(src: str, entries: Sequence[tuple[str, Any]], what: str) -> None:
     """Reject repeated values; ``entries`` are ``(field path, value)``."""
@@ -729,9 +741,7 @@ def _unbalances(sec: _Section, key: str, n_nodes: int | None) -> tuple[Unbalance
         u = _Section(sec.src, path, raw, _UNBALANCE_KEYS)
         node = u.node("node", n_nodes)
         magnitude = u.number("magnitude", "kg·m", NON_NEGATIVE)
-        which = u.either("phase_deg", "phase", False, "deg or rad, default 0")
-        phase = math.radians(u.number("phase_deg", "deg")) if which == "phase_deg" else \
-            u.number("phase", "rad", ANY, 0.0)
+        phase = u.angle("phase", "deg or rad, default 0", default=0.0)
         nodes.append((u.sub("node"), node))
         result.append(Unbalance(node, magnitude, phase))
     _unique(sec.src, nodes, "unbalance node (one entry per node)")
@@ -752,9 +762,7 @@ def _probes(top: _Section, n_nodes: int, supports: tuple[Support, ...]) -> tuple
         p = _Section(src, path, raw, _PROBE_KEYS)
         name = p.token("name")
         node = p.node("node", n_nodes)
-        which = p.either("angle_deg", "angle", True, "from +x towards +y, deg or rad")
-        angle = math.radians(p.number("angle_deg", "deg")) if which == "angle_deg" else \
-            p.number("angle", "rad")
+        angle = p.angle("angle", "from +x towards +y, deg or rad")
         mount = p.choice("mount", PROBE_MOUNTS, "casing")
         support = None
         if mount == "housing":
