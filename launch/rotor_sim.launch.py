@@ -1,10 +1,11 @@
 """Launch the simulator and the FFT node with the package's ``config/simulator.yaml``.
 
 ``ros2 launch rotor_sim_ros rotor_sim.launch.py [model:=M] [scenario:=S] [method:=rosw|rk4]``.
-The arguments override the parameter file; their defaults are the file's values (``model``
-'' runs the scenario's model, else compressor8_tpb; see docs/topics.md).
+The arguments override the parameter file; their defaults are read from it (``model`` ''
+runs the scenario's model, else compressor8_tpb; see docs/topics.md).
 """
 
+import yaml
 from launch import LaunchDescription
 from launch.actions import DeclareLaunchArgument
 from launch.substitutions import LaunchConfiguration, PathJoinSubstitution
@@ -12,20 +13,24 @@ from launch_ros.actions import Node
 from launch_ros.parameter_descriptions import ParameterValue
 from launch_ros.substitutions import FindPackageShare
 
+from rotor_sim_ros.paths import config_dir
+
 PACKAGE = "rotor_sim_ros"
 ARGUMENTS = {
-    "model": ("", "model name in config/models or path; '' = the scenario's, else "
-                  "compressor8_tpb"),
-    "scenario": ("api_baseline", "scenario name in config/scenarios or path; '' for none"),
-    "method": ("rosw", "integration method: rosw (fast) or rk4 (the paper's)"),
+    "model": "model name in config/models or path; '' = the scenario's, else compressor8_tpb",
+    "scenario": "scenario name in config/scenarios or path; '' for none",
+    "method": "integration method: rosw (fast) or rk4 (the paper's)",
 }
 
 
 def generate_launch_description() -> LaunchDescription:
     """Return the simulator and FFT nodes with their launch arguments."""
     config = PathJoinSubstitution([FindPackageShare(PACKAGE), "config", "simulator.yaml"])
-    arguments = [DeclareLaunchArgument(name, default_value=default, description=description)
-                 for name, (default, description) in ARGUMENTS.items()]
+    with open(config_dir() / "simulator.yaml") as f:
+        defaults = yaml.safe_load(f)["simulator"]["ros__parameters"]
+    arguments = [DeclareLaunchArgument(name, default_value=str(defaults[name]),
+                                       description=description)
+                 for name, description in ARGUMENTS.items()]
     # value_type=str: no YAML type guessing ('' stays an empty string, not null)
     overrides = {name: ParameterValue(LaunchConfiguration(name), value_type=str)
                  for name in ARGUMENTS}

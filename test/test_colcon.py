@@ -11,9 +11,11 @@ import os
 import py_compile
 import subprocess
 import sys
+import types
 from pathlib import Path
 
 import pytest
+import yaml
 
 rclpy = pytest.importorskip("rclpy")
 
@@ -147,3 +149,36 @@ def test_launch_file_builds_a_launch_description():
     assert isinstance(description, launch.LaunchDescription)
     names = {getattr(e, "name", None) for e in description.entities}
     assert {"model", "scenario", "method"} <= names
+
+
+def test_launch_arguments_default_to_the_parameter_file(monkeypatch):
+    # launch / launch_ros replaced by recorders: what the launch file builds, without ROS
+    class Recorder:
+        def __init__(self, *args, **kwargs):
+            self.args, self.kwargs = args, kwargs
+
+    fakes = {"launch": {"LaunchDescription": Recorder},
+             "launch.actions": {"DeclareLaunchArgument": Recorder},
+             "launch.substitutions": {"LaunchConfiguration": Recorder,
+                                      "PathJoinSubstitution": Recorder},
+             "launch_ros.actions": {"Node": Recorder},
+             "launch_ros.parameter_descriptions": {"ParameterValue": Recorder},
+             "launch_ros.substitutions": {"FindPackageShare": Recorder}}
+    for name, attrs in {"launch_ros": {}, **fakes}.items():
+        module = types.ModuleType(name)
+        module.__dict__.update(attrs)
+        monkeypatch.setitem(sys.modules, name, module)
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("rotor_sim_launch_stubbed",
+                                                  REPO / "launch" / "rotor_sim.launch.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    (entities,) = module.generate_launch_description().args
+    declared = {e.args[0]: e.kwargs["default_value"] for e in entities if not e.kwargs.get(
+        "executable")}
+    with open(REPO / "config" / "simulator.yaml") as f:
+        params = yaml.safe_load(f)["simulator"]["ros__parameters"]
+    assert declared == {name: str(params[name]) for name in ("model", "scenario", "method")}
+    nodes = {e.kwargs["executable"] for e in entities if e.kwargs.get("executable")}
+    assert nodes == {"simulator", "fft"}
