@@ -31,9 +31,15 @@ from std_msgs.msg import Float64MultiArray
 
 from ..monitoring import MonitorResult
 from ..monitoring.spectrum import scale_peak
-from .waveform import LAYOUT_VERSION, LayoutError, TopicDescription, pack_array
+from .waveform import (
+    HEADER_LEN,
+    LAYOUT_VERSION,
+    LayoutError,
+    TopicDescription,
+    pack_array,
+    unpack_array,
+)
 
-HEADER_LEN = 8
 H_VERSION, H_SEQ, H_T_START, H_T_END, H_ROWS, H_COLS, H_INFO, H_AUX = range(HEADER_LEN)
 
 #: Dimension labels (rows, columns) of each message kind.
@@ -244,18 +250,8 @@ def unpack_result(kind: str, msg: Float64MultiArray,
     """
     if kind not in KINDS:
         raise LayoutError(f"kind {kind!r} is not one of {list(KINDS)}")
-    dims = msg.layout.dim
-    if len(dims) != 2 or (dims[0].label, dims[1].label) != KINDS[kind]:
-        raise LayoutError(f"expected dims {KINDS[kind]}")
-    if msg.layout.data_offset != HEADER_LEN:
-        raise LayoutError(f"data_offset {msg.layout.data_offset}, expected {HEADER_LEN}")
-    raw = np.asarray(msg.data, dtype=np.float64)
-    r, k = int(dims[0].size), int(dims[1].size)
-    if raw.size != HEADER_LEN + r * k:
-        raise LayoutError(f"{raw.size} values for {r} rows × {k} columns + header")
-    h = raw[:HEADER_LEN]
-    if h[H_VERSION] != LAYOUT_VERSION or h[H_ROWS] != r or h[H_COLS] != k:
-        raise LayoutError("header does not match the layout")
+    h, values = unpack_array(msg, KINDS[kind], (H_ROWS, H_COLS))
+    r, k = values.shape
     if info is not None:
         cols = info.n_bins if isinstance(info, SpectrumInfo) else len(info.fields)
         if info.kind != kind or len(info.channels) != r or cols != k:
@@ -266,8 +262,8 @@ def unpack_result(kind: str, msg: Float64MultiArray,
                               f"({info.info_id})")
     if not all(math.isfinite(v) for v in h):
         raise LayoutError("non-finite header")
-    return ResultFrame(kind, int(h[H_SEQ]), float(h[H_T_START]), float(h[H_T_END]),
-                       raw[HEADER_LEN:].reshape(r, k), int(h[H_INFO]), float(h[H_AUX]))
+    return ResultFrame(kind, int(h[H_SEQ]), float(h[H_T_START]), float(h[H_T_END]), values,
+                       int(h[H_INFO]), float(h[H_AUX]))
 
 
 def result_messages(r: MonitorResult, scaling: str, sequence: int,

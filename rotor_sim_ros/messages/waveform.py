@@ -152,6 +152,28 @@ def pack_waveform(sequence: int, first_index: int, dt: float, data: np.ndarray,
     return pack_array(("channel", "sample"), header, data)
 
 
+def unpack_array(msg: Float64MultiArray, labels: tuple[str, str],
+                 counts_at: tuple[int, int]) -> tuple[np.ndarray, np.ndarray]:
+    """Check the layout of a :func:`pack_array` message; return ``(header, values[r, k])``.
+
+    The header is ``data[:8]``, its first value the layout version and ``header[counts_at]``
+    the row and column counts; raises :class:`LayoutError` on any mismatch.
+    """
+    dims = msg.layout.dim
+    if len(dims) != 2 or (dims[0].label, dims[1].label) != labels:
+        raise LayoutError(f"expected dims {labels}")
+    if msg.layout.data_offset != HEADER_LEN:
+        raise LayoutError(f"data_offset {msg.layout.data_offset}, expected {HEADER_LEN}")
+    raw = np.asarray(msg.data, dtype=np.float64)
+    r, k = int(dims[0].size), int(dims[1].size)
+    if raw.size != HEADER_LEN + r * k:
+        raise LayoutError(f"{raw.size} values for {r} {labels[0]} × {k} {labels[1]} + header")
+    h = raw[:HEADER_LEN]
+    if h[0] != LAYOUT_VERSION or h[counts_at[0]] != r or h[counts_at[1]] != k:
+        raise LayoutError("header does not match the layout")
+    return h, raw[HEADER_LEN:].reshape(r, k)
+
+
 def unpack_waveform(msg: Float64MultiArray, info: ChannelInfo | None = None) -> WaveformChunk:
     """Unpack and check a waveform chunk.
 
@@ -159,19 +181,9 @@ def unpack_waveform(msg: Float64MultiArray, info: ChannelInfo | None = None) -> 
     (layout, sizes, header; channel count and ``info_id`` against ``info``) or on non-finite
     samples.
     """
-    dims = msg.layout.dim
-    if len(dims) != 2 or dims[0].label != "channel" or dims[1].label != "sample":
-        raise LayoutError("expected dims ('channel', 'sample')")
-    if msg.layout.data_offset != HEADER_LEN:
-        raise LayoutError(f"data_offset {msg.layout.data_offset}, expected {HEADER_LEN}")
-    raw = np.asarray(msg.data, dtype=np.float64)
-    c, n = int(dims[0].size), int(dims[1].size)
-    if raw.size != HEADER_LEN + c * n:
-        raise LayoutError(f"{raw.size} values for {c} channels × {n} samples + header")
-    h = raw[:HEADER_LEN]
-    if h[H_VERSION] != LAYOUT_VERSION or h[H_NCH] != c or h[H_NS] != n:
-        raise LayoutError("header does not match the layout")
-    if not np.all(np.isfinite(raw)):
+    h, data = unpack_array(msg, ("channel", "sample"), (H_NCH, H_NS))
+    c = data.shape[0]
+    if not (np.all(np.isfinite(h)) and np.all(np.isfinite(data))):
         raise LayoutError("non-finite values in the chunk")
     if info is not None and len(info.channels) != c:
         raise LayoutError(f"{c} channels, the description lists {len(info.channels)}")
@@ -180,5 +192,4 @@ def unpack_waveform(msg: Float64MultiArray, info: ChannelInfo | None = None) -> 
                           f"({info.info_id})")
     if not h[H_DT] > 0:
         raise LayoutError(f"sample interval {h[H_DT]} must be > 0")
-    return WaveformChunk(int(h[H_SEQ]), int(h[H_FIRST]), float(h[H_DT]),
-                         raw[HEADER_LEN:].reshape(c, n), int(h[H_INFO]))
+    return WaveformChunk(int(h[H_SEQ]), int(h[H_FIRST]), float(h[H_DT]), data, int(h[H_INFO]))
