@@ -22,19 +22,29 @@ Clearances and disk names come from the bag's ``rotor_sim_ros`` metadata record
 (:func:`~rotor_sim_ros.tools.bag.model_summary`) or, failing that, from the shipped model named
 in the streams' descriptions; without either the circles are left out and the title says so.
 All data on the wire are SI; the conversion to display units happens here only.
+
+The axes helpers (:func:`new_figure`, :func:`circle`, :func:`orbit_axes`, :func:`mark_orders`,
+:func:`spectrum_axes`, :func:`save_figures`) serve the figures of the paper study
+(:mod:`rotor_sim_ros.study.figures`) too; the bag reader is imported only by
+:func:`build_figures`, so that they do not need ROS.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
+from matplotlib.axes import Axes
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from ..monitoring.spectrum import make_window, power_spectrum
-from .bag import MissingDataError, Recording, StreamData, model_summary_of
+
+if TYPE_CHECKING:
+    from .bag import Recording, StreamData
 
 UM = 1e6
 MRAD = 1e3
@@ -46,36 +56,47 @@ class PlotError(ValueError):
     """A recording that cannot give a figure (e.g. too few samples for a spectrum)."""
 
 
-def _figure(width: float, height: float) -> Figure:
+def new_figure(width: float, height: float) -> Figure:
+    """Empty figure of ``width`` × ``height`` inches, constrained layout, on an Agg canvas."""
     fig = Figure(figsize=(width, height), layout="constrained")
     FigureCanvasAgg(fig)
     return fig
 
 
-def _circle(ax, radius_um: float, label: str, style: str = "-") -> None:
+def circle(ax: Axes, radius_um: float, label: str, style: str = "-",
+           color: str = "0.4") -> None:
+    """Draw a clearance circle of ``radius_um`` (µm) about the origin."""
     th = np.linspace(0.0, 2.0 * math.pi, 361)
-    ax.plot(radius_um * np.cos(th), radius_um * np.sin(th), style, color="0.4", lw=1.0,
+    ax.plot(radius_um * np.cos(th), radius_um * np.sin(th), style, color=color, lw=1.0,
             label=label)
 
 
-def _orbit_axes(ax, x: np.ndarray, y: np.ndarray, title: str) -> None:
-    ax.plot(x * UM, y * UM, lw=0.8, label="orbit")
-    if x.size:
+def orbit_axes(ax: Axes, x: np.ndarray, y: np.ndarray, title: str, lw: float = 0.8,
+               ends: bool = True, legend: bool = True, **title_style: str) -> None:
+    """Draw an orbit ``x, y`` (m) in µm on equal axes.
+
+    ``ends`` marks the first and last sample, ``legend`` adds the legend and ``title_style``
+    goes to the title (e.g. ``fontsize="small"``).
+    """
+    x, y = np.asarray(x), np.asarray(y)
+    ax.plot(x * UM, y * UM, lw=lw, label="orbit")
+    if ends and x.size:
         ax.plot(x[0] * UM, y[0] * UM, "o", ms=4, color="tab:green", label="start")
         ax.plot(x[-1] * UM, y[-1] * UM, "s", ms=4, color="tab:red", label="end")
     ax.set_xlabel("x (horizontal), µm")
     ax.set_ylabel("y (vertical, up), µm")
-    ax.set_title(title)
+    ax.set_title(title, **title_style)
     ax.set_aspect("equal", adjustable="datalim")
     ax.grid(True, lw=0.3)
-    ax.legend(loc="upper right", fontsize="x-small")
+    if legend:
+        ax.legend(loc="upper right", fontsize="x-small")
 
 
 def _orbit_grid(n: int) -> tuple[Figure, list]:
     """Make a figure of ``n`` orbit axes, two per row."""
     cols = max(min(n, 2), 1)
     rows = max(math.ceil(n / cols), 1)
-    fig = _figure(5.5 * cols, 5.0 * rows)
+    fig = new_figure(5.5 * cols, 5.0 * rows)
     return fig, [fig.add_subplot(rows, cols, i + 1) for i in range(n)]
 
 
@@ -93,13 +114,13 @@ def bearing_orbits(rec: Recording, summary: dict) -> Figure:
     for ax, s in zip(axes, supports, strict=True):
         b = bearings.get(s)
         if b is not None:
-            _circle(ax, b["bearing_clearance"] * UM,
+            circle(ax, b["bearing_clearance"] * UM,
                     f"bearing clearance Cb = {b['bearing_clearance'] * UM:.1f} µm")
             if abs(b["pad_clearance"] - b["bearing_clearance"]) > 1e-12:
-                _circle(ax, b["pad_clearance"] * UM,
+                circle(ax, b["pad_clearance"] * UM,
                         f"pad clearance Cp = {b['pad_clearance'] * UM:.1f} µm", "--")
         where = "" if b is not None else " (clearance unknown)"
-        _orbit_axes(ax, journal.channel(f"{s}_x"), journal.channel(f"{s}_y"),
+        orbit_axes(ax, journal.channel(f"{s}_x"), journal.channel(f"{s}_y"),
                     f"journal in bearing '{s}' (relative to housing){where}")
     fig.suptitle(f"Shaft orbits at the bearings, {_time_span(journal)}")
     return fig
@@ -114,7 +135,7 @@ def node_orbits(rec: Recording, summary: dict) -> Figure:
     for ax, n in zip(axes, names, strict=True):
         node = int(n.removeprefix("node"))
         label = f"node {node}" + (f" ({disks[node]})" if node in disks else "")
-        _orbit_axes(ax, nodes.channel(f"{n}_x"), nodes.channel(f"{n}_y"), label)
+        orbit_axes(ax, nodes.channel(f"{n}_x"), nodes.channel(f"{n}_y"), label)
     fig.suptitle(f"Shaft orbits at the recorded nodes (absolute), {_time_span(nodes)}")
     return fig
 
@@ -128,10 +149,10 @@ def housing_orbits(rec: Recording, summary: dict) -> Figure:
     for ax, s in zip(axes, supports, strict=True):
         d = info.get(s)
         if d is not None:
-            _circle(ax, d["clearance"] * UM,
+            circle(ax, d["clearance"] * UM,
                     f"damper clearance Cd = {d['clearance'] * UM:.1f} µm")
         where = "" if d is not None else " (clearance unknown)"
-        _orbit_axes(ax, dampers.channel(f"{s}_housing_x"), dampers.channel(f"{s}_housing_y"),
+        orbit_axes(ax, dampers.channel(f"{s}_housing_x"), dampers.channel(f"{s}_housing_y"),
                     f"housing in damper '{s}'{where}")
     fig.suptitle(f"Squeeze-film damper housing orbits, {_time_span(dampers)}")
     return fig
@@ -141,7 +162,7 @@ def probe_histories(rec: Recording) -> Figure:
     """Time history of every probe, titled with its peak-to-peak value."""
     probes = rec.stream("probes")
     n = len(probes.channels)
-    fig = _figure(10.0, 2.2 * n + 1.0)
+    fig = new_figure(10.0, 2.2 * n + 1.0)
     axes = fig.subplots(n, 1, sharex=True, squeeze=False)[:, 0]
     t = probes.times
     for ax, name, values in zip(axes, probes.channels, probes.data, strict=True):
@@ -160,7 +181,7 @@ def bearing_forces(rec: Recording) -> Figure:
     """Film force on the journal per bearing, x and y components."""
     forces = rec.stream("bearing_forces")
     supports = [c[:-3] for c in forces.channels if c.endswith("_fx")]
-    fig = _figure(10.0, 2.6 * len(supports) + 1.0)
+    fig = new_figure(10.0, 2.6 * len(supports) + 1.0)
     axes = fig.subplots(len(supports), 1, sharex=True, squeeze=False)[:, 0]
     for ax, s in zip(axes, supports, strict=True):
         ax.plot(forces.times, forces.channel(f"{s}_fx"), lw=0.7, label="F_x")
@@ -184,7 +205,7 @@ def pad_histories(rec: Recording, support: str) -> Figure:
             ("tilt", "tilt δ, mrad", MRAD),
             ("pivot", "pivot displacement γ, µm", UM),
             ("h_min", "minimum film, µm", UM))
-    fig = _figure(10.0, 10.0)
+    fig = new_figure(10.0, 10.0)
     axes = fig.subplots(len(rows), 1, sharex=True)
     for ax, (key, label, scale) in zip(axes, rows, strict=True):
         for k in pad_ids:
@@ -207,15 +228,30 @@ def _running_speed_hz(rec: Recording) -> float | None:
     return float(np.mean(kp.channel("shaft_speed"))) / (2.0 * math.pi)
 
 
-def _mark_orders(ax, speed_hz: float | None, fmax: float, color: str = "0.3") -> None:
+def mark_orders(ax: Axes, speed_hz: float | None, fmax: float, color: str = "0.3",
+                orders: Sequence[float] = ORDERS) -> None:
+    """Mark the running-speed ``orders`` below ``fmax`` (Hz) on a spectrum's axes."""
     if speed_hz is None or speed_hz <= 0:
         return
-    for order in ORDERS:
+    for order in orders:
         f = order * speed_hz
         if f < fmax:
             ax.axvline(f, color=color, ls=":", lw=0.8, alpha=0.7)
             ax.text(f, 0.99, f" {order:g}X", transform=ax.get_xaxis_transform(),
                     va="top", fontsize="x-small", color=color)
+
+
+def spectrum_axes(ax: Axes, f: np.ndarray, amp: np.ndarray, label: str, ylabel: str,
+                  fmax: float, speed_hz: float | None,
+                  orders: Sequence[float] = ORDERS) -> None:
+    """Draw an amplitude spectrum up to ``fmax`` (Hz) with the running-speed orders marked."""
+    sel = f <= fmax
+    ax.plot(f[sel], amp[sel], lw=0.8, label=label)
+    mark_orders(ax, speed_hz, fmax, orders=orders)
+    ax.set_xlabel("frequency, Hz")
+    ax.set_ylabel(ylabel)
+    ax.set_xlim(0.0, fmax)
+    ax.grid(True, lw=0.3)
 
 
 def _fmax(speed_hz: float | None, dt: float) -> float:
@@ -234,16 +270,10 @@ def probe_spectrum(rec: Recording, probe: str) -> Figure:
     spec = power_spectrum(x - x.mean(), make_window("hann", x.size), probes.dt)
     speed = _running_speed_hz(rec)
     fmax = _fmax(speed, probes.dt)
-    f = spec.frequencies
-    sel = f <= fmax
-    fig = _figure(10.0, 4.5)
+    fig = new_figure(10.0, 4.5)
     ax = fig.add_subplot()
-    ax.plot(f[sel], spec.amplitude("peak_to_peak")[sel] * UM, lw=0.8, label=probe)
-    _mark_orders(ax, speed, fmax)
-    ax.set_xlabel("frequency, Hz")
-    ax.set_ylabel(f"amplitude, {SCALING_LABEL}")
-    ax.set_xlim(0.0, fmax)
-    ax.grid(True, lw=0.3)
+    spectrum_axes(ax, spec.frequencies, spec.amplitude("peak_to_peak") * UM, probe,
+                  f"amplitude, {SCALING_LABEL}", fmax, speed)
     ax.legend(loc="upper right", fontsize="x-small")
     run = f", running speed {speed * 60:.0f} rpm" if speed else ""
     ax.set_title(f"Spectrum of probe {probe}: {SCALING_LABEL}, Hann window, "
@@ -275,12 +305,12 @@ def probe_waterfall(rec: Recording, probe: str) -> Figure:
     sel = f <= fmax
     amp = spec.amplitude("peak_to_peak")[:, sel] * UM
     centres = t[starts + n // 2]
-    fig = _figure(10.0, 6.0)
+    fig = new_figure(10.0, 6.0)
     ax = fig.add_subplot()
     mesh = ax.pcolormesh(f[sel], centres, amp, shading="nearest", cmap="viridis")
     cbar = fig.colorbar(mesh, ax=ax)
     cbar.set_label(f"amplitude, {SCALING_LABEL}")
-    _mark_orders(ax, speed, fmax, color="w")
+    mark_orders(ax, speed, fmax, color="w")
     ax.set_xlabel("frequency, Hz")
     ax.set_ylabel("time (block centre), s")
     ax.set_xlim(0.0, f[sel][-1])
@@ -297,6 +327,8 @@ def build_figures(rec: Recording, probe: str | None = None,
     ``probe`` selects the probe of the spectrum and waterfall (default: the first);
     ``summary`` overrides the model summary found with the recording.
     """
+    from .bag import MissingDataError, model_summary_of
+
     summary = model_summary_of(rec) if summary is None else summary
     figures: dict[str, Figure] = {}
     if rec.has("journal"):
