@@ -1,6 +1,8 @@
 """Smoke tests of the building blocks of the paper study (variants, runs, analysis, report)."""
 
 import math
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -156,3 +158,11 @@ def test_a_step_jump_marks_a_run_not_physical(case1):
     assert r.suspect and "NOT PHYSICAL" in r.describe()
     assert "NOT PHYSICAL" in report.outcome(r, 0.0)[0]
 
+
+def test_the_study_is_an_offline_tool():
+    # the study and the plot helpers it uses import neither rclpy nor the ROS messages
+    code = ("import sys, rotor_sim_ros.study.cli; "
+            "print(sorted(m for m in sys.modules if m.split('.')[0] in ('rclpy', 'std_msgs')))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True).stdout
+    assert out.strip() == "[]"
