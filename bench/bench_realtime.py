@@ -27,8 +27,9 @@ import numba
 import numpy as np
 
 from rotor_sim_ros.core.dynamics import rhs
-from rotor_sim_ros.core.modelfile import Event, Scenario, load_model
+from rotor_sim_ros.core.modelfile import load_model
 from rotor_sim_ros.core.output import OutputStage
+from rotor_sim_ros.core.scenario import Event, Scenario
 from rotor_sim_ros.core.simulation import Simulation, unbalance_scaled
 from rotor_sim_ros.core.squeeze_film import damper_films
 from rotor_sim_ros.core.tilting_pad import pad_films

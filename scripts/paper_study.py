@@ -49,8 +49,10 @@ from numpy.typing import ArrayLike
 
 from rotor_sim_ros.core.failures import FailureEvent, SimulationFailure
 from rotor_sim_ros.core.model import Model, Unbalance
-from rotor_sim_ros.core.modelfile import Scenario, load_model, load_scenario
+from rotor_sim_ros.core.modelfile import load_model
 from rotor_sim_ros.core.output import OutputStage
+from rotor_sim_ros.core.scenario import Scenario
+from rotor_sim_ros.core.scenariofile import load_scenario
 from rotor_sim_ros.core.simulation import Chunk, Simulation, unbalance_scaled
 from rotor_sim_ros.core.tilting_pad import (
     STEEL_DENSITY,

@@ -24,8 +24,9 @@ from rosbags.interfaces import QosDurability  # noqa: E402
 from rosbags.typesys import Stores, get_typestore  # noqa: E402
 
 from rotor_sim_ros.core.failures import SimulationFailure  # noqa: E402
-from rotor_sim_ros.core.modelfile import load_model, load_scenario  # noqa: E402
+from rotor_sim_ros.core.modelfile import load_model  # noqa: E402
 from rotor_sim_ros.core.output import OutputStage  # noqa: E402
+from rotor_sim_ros.core.scenariofile import load_scenario  # noqa: E402
 from rotor_sim_ros.core.simulation import METHODS, Simulation  # noqa: E402
 from rotor_sim_ros.messages.diagnostics import ERROR, OK, clock_message  # noqa: E402
 from rotor_sim_ros.messages.streams import OutputStreams  # noqa: E402

@@ -15,15 +15,10 @@ import yaml
 
 import rotor_sim_ros
 from rotor_sim_ros import paths
-from rotor_sim_ros.core import modelfile
-from rotor_sim_ros.core.modelfile import (
-    ModelFileError,
-    check_speed,
-    load_model,
-    load_scenario,
-    model_from_dict,
-    scenario_from_dict,
-)
+from rotor_sim_ros.core.modelfile import load_model, model_from_dict
+from rotor_sim_ros.core.scenario import check_speed
+from rotor_sim_ros.core.scenariofile import load_scenario, scenario_from_dict
+from rotor_sim_ros.core.schema import ModelFileError, YamlLoader
 from rotor_sim_ros.core.tilting_pad import pad_mass_properties
 from rotor_sim_ros.core.turbulence import RE_MAX
 
@@ -72,7 +67,7 @@ def test_shipped_model_loads(name):
 def test_shipped_files_read_the_same_with_plain_safe_load(name):
     """Shipped numbers are written so that YAML 1.1 readers (yaml.safe_load) see numbers too."""
     path = model_path(name) if name in MODELS else scenario_path(name)
-    ours = yaml.load(path.read_text(), Loader=modelfile._Loader)
+    ours = yaml.load(path.read_text(), Loader=YamlLoader)
     assert yaml.safe_load(path.read_text()) == ours
 
 

@@ -11,7 +11,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts"))
 
 import paper_study as ps  # noqa: E402
 
-from rotor_sim_ros.core.modelfile import Event, Scenario, load_model  # noqa: E402
+from rotor_sim_ros.core.modelfile import load_model  # noqa: E402
+from rotor_sim_ros.core.scenario import Event, Scenario  # noqa: E402
 from rotor_sim_ros.core.simulation import unbalance_scaled  # noqa: E402
 from rotor_sim_ros.core.tilting_pad import pad_mass_properties  # noqa: E402
 from rotor_sim_ros.paths import resolve_model  # noqa: E402

@@ -12,9 +12,10 @@ import pytest
 from rotor_sim_ros.core.failures import SimulationFailure
 from rotor_sim_ros.core.linearize import bearing_coefficients, system_jacobian
 from rotor_sim_ros.core.model import LinearBearing, Support
-from rotor_sim_ros.core.modelfile import Event, Scenario, load_model
+from rotor_sim_ros.core.modelfile import load_model
 from rotor_sim_ros.core.output import OutputStage
 from rotor_sim_ros.core.resample import Resampler
+from rotor_sim_ros.core.scenario import Event, Scenario
 from rotor_sim_ros.core.simulation import Chunk, Simulation, unbalance_scaled
 from rotor_sim_ros.core.system import RotorSystem
 from rotor_sim_ros.paths import resolve_model
@@ -180,7 +181,8 @@ def test_core_imports_nothing_from_ros():
         "for m in ('rclpy', 'std_msgs', 'sensor_msgs', 'diagnostic_msgs', 'rosgraph_msgs'):\n"
         "    sys.modules[m] = None\n"
         "import rotor_sim_ros.core.simulation, rotor_sim_ros.core.output, "
-        "rotor_sim_ros.core.linearize, rotor_sim_ros.core.modelfile\n"
+        "rotor_sim_ros.core.linearize, rotor_sim_ros.core.modelfile, "
+        "rotor_sim_ros.core.scenariofile\n"
         "from rotor_sim_ros.core.warmup import tiny_model\n"
         "from rotor_sim_ros.core.simulation import Simulation\n"
         "print(Simulation(tiny_model(), method='rosw').advance(3).n)\n")

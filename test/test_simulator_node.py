@@ -32,8 +32,9 @@ from rosutil import (  # noqa: E402
 )
 from std_msgs.msg import Float64MultiArray, String  # noqa: E402
 
-from rotor_sim_ros.core.modelfile import load_model, load_scenario  # noqa: E402
+from rotor_sim_ros.core.modelfile import load_model  # noqa: E402
 from rotor_sim_ros.core.output import OutputStage  # noqa: E402
+from rotor_sim_ros.core.scenariofile import load_scenario  # noqa: E402
 from rotor_sim_ros.core.simulation import Chunk, Simulation  # noqa: E402
 from rotor_sim_ros.messages.diagnostics import (  # noqa: E402
     ERROR,

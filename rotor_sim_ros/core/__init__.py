@@ -10,7 +10,11 @@ module                 responsibility
 ``tilting_pad``        tilting-pad film thickness, pressure, pad forces, eqs (7)–(13)
 ``squeeze_film``       squeeze-film damper, Appendix A
 ``model``              plain data of a machine model
-``modelfile``          YAML model and scenario files, validated on load
+``schema``             YAML reading and field checks shared by the file readers
+``modelfile``          YAML model files, validated on load
+``supportfile``        the ``supports`` of a model file (bearings, pads, dampers)
+``scenario``           plain data of a run (scenario, events) and its checks against a model
+``scenariofile``       YAML scenario files, validated on load
 ``reduction``          full and Craig–Bampton structural bases
 ``system``             assembly of eq (23) into arrays for the kernels
 ``dynamics``           the compiled right-hand side of eq (23)

@@ -17,8 +17,8 @@ from diagnostic_msgs.msg import DiagnosticStatus
 from std_msgs.msg import Float64MultiArray
 
 from ..core.failures import FailureEvent, SimulationFailure
-from ..core.modelfile import Event
 from ..core.output import OutputStage
+from ..core.scenario import Event
 from ..core.simulation import Chunk, Simulation
 from .diagnostics import ERROR, OK, WARN, simulator_status
 from .status import Controls, Pacer, fmt_measure, per_node, simulator_values

@@ -31,16 +31,11 @@ from rosgraph_msgs.msg import Clock as ClockMsg
 from std_msgs.msg import Float64MultiArray, String
 from std_srvs.srv import Trigger
 
-from ..core.modelfile import (
-    Event,
-    ModelFileError,
-    Scenario,
-    check_scenario,
-    check_speed,
-    load_model,
-    load_scenario,
-)
+from ..core.modelfile import load_model
 from ..core.output import OutputStage
+from ..core.scenario import Event, Scenario, check_scenario, check_speed
+from ..core.scenariofile import load_scenario
+from ..core.schema import ModelFileError
 from ..core.simulation import METHODS, Simulation
 from ..messages import qos
 from ..messages.diagnostics import (

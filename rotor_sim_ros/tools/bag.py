@@ -454,7 +454,8 @@ def model_summary_of(rec: Recording) -> dict:
             return json.loads(text)
         except ValueError:
             pass
-    from ..core.modelfile import ModelFileError, load_model
+    from ..core.modelfile import load_model
+    from ..core.schema import ModelFileError
     from ..paths import resolve_model
     for stream in rec.streams.values():
         name = dict(stream.info.extra).get("model") if stream.info is not None else None

@@ -87,7 +87,10 @@ def load_inputs(model_arg: str | None, scenario_arg: str | None):
     Returns ``(model, scenario or None, notes)``; raises :class:`UsageError` with the loader's
     message (which names the file and field) on any problem.
     """
-    from ..core.modelfile import ModelFileError, check_scenario, load_model, load_scenario
+    from ..core.modelfile import load_model
+    from ..core.scenario import check_scenario
+    from ..core.scenariofile import load_scenario
+    from ..core.schema import ModelFileError
     from ..paths import resolve_model, resolve_scenario
 
     notes: list[str] = []

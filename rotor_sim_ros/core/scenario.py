@@ -1,0 +1,91 @@
+"""A run on a model (:class:`Scenario`), its timed events (:class:`Event`) and their checks.
+
+Plain data used by :mod:`.simulation` and the simulator node; :mod:`.scenariofile` reads them
+from YAML.  :func:`check_scenario` and :func:`check_speed` check a scenario or a live speed
+command against the model it runs on and raise :class:`~.schema.ModelFileError`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from .model import Model, Unbalance
+from .schema import bad
+from .supportfile import check_reynolds
+
+
+@dataclass(frozen=True)
+class Event:
+    """A scenario event at ``time`` (s).
+
+    ``set_unbalance`` replaces the whole unbalance table (``None``: unchanged); ``set_speed``
+    is ``(target rad/s, rate rad/s²)``: ramp from the current speed to the target at that rate
+    (``None``: unchanged).
+    """
+
+    time: float
+    name: str
+    set_unbalance: tuple[Unbalance, ...] | None = None
+    set_speed: tuple[float, float] | None = None
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A run: which model, how long, the initial unbalance and the timed events.
+
+    ``model`` is the resolved absolute path of the model file (``None``: any model);
+    ``duration`` (s) is the default run length of offline tools; ``unbalance`` replaces the
+    model's unbalance at ``t = 0`` (``None``: keep the model's).
+    """
+
+    name: str
+    description: str
+    model: str | None
+    duration: float
+    unbalance: tuple[Unbalance, ...] | None
+    events: tuple[Event, ...]
+
+
+def check_scenario(scenario: Scenario, model: Model, source: str = "<scenario>") -> None:
+    """Check that a scenario fits a model: unbalance nodes exist, speeds keep films in range.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The scenario.
+    model : Model
+        The model it is run on.
+    source : str
+        Name of the scenario's origin used in error messages.
+
+    Raises
+    ------
+    ModelFileError
+        If an unbalance node is outside the model or a ``set_speed`` target takes a turbulent
+        film beyond ``turbulence.RE_MAX``.
+
+    """
+    n_nodes = model.rotor.n_nodes
+    tables = [("unbalance", scenario.unbalance)]
+    tables += [(f"events[{k}].set_unbalance", ev.set_unbalance)
+               for k, ev in enumerate(scenario.events)]
+    for path, table in tables:
+        for i, u in enumerate(table or ()):
+            if not 0 <= u.node < n_nodes:
+                raise bad(source, f"{path}[{i}].node", u.node,
+                          f"must be a node index in 0..{n_nodes - 1} of model {model.name!r} "
+                          f"(0-based, {n_nodes} nodes)")
+    for k, ev in enumerate(scenario.events):
+        if ev.set_speed is not None:
+            check_speed(model, ev.set_speed[0], source, f"events[{k}].set_speed")
+
+
+def check_speed(model: Model, speed: float, source: str, path: str) -> None:
+    """Check that a target speed (rad/s) keeps every turbulent film of ``model`` in range.
+
+    Raises :class:`ModelFileError` naming ``source`` and ``path`` when the film Reynolds number
+    ``ρ R Ω h / μ`` at ``h = 2 Cp`` exceeds the turbulence model's range at ``speed``.
+    """
+    for s in model.tilting_pad_supports:
+        check_reynolds(source, path, s.tilting_pad, speed,
+                       f"support {s.name!r} at the target speed")

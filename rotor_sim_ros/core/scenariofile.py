@@ -1,0 +1,126 @@
+"""YAML scenario files: parsed, validated and turned into :class:`~.scenario.Scenario`.
+
+The schema is documented in ``docs/model_files.md``; fields are checked with :mod:`.schema`,
+speeds and unbalance tables are read as in a model file (:mod:`.modelfile`).  A scenario that
+names a model is checked against it (:func:`~.scenario.check_scenario`).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from ..paths import resolve_model
+from .modelfile import load_model, read_speed, read_unbalances
+from .scenario import Event, Scenario, check_scenario
+from .schema import NON_NEGATIVE, POSITIVE, Section, bad, fail, fmt, read_yaml, unique
+
+SCENARIO_FORMAT = "rotor_sim_ros/scenario/1"
+_SCENARIO_KEYS = ("format", "name", "description", "model", "duration", "unbalance", "events")
+_EVENT_KEYS = ("time", "name", "set_unbalance", "set_speed")
+_SET_SPEED_KEYS = ("speed", "speed_rpm", "rate")
+
+
+def _resolve_model_field(top: Section, base_dir: Path | None) -> str | None:
+    if not top.has("model"):
+        return None
+    value = top.text("model")
+    if base_dir is not None and (base_dir / value).is_file():
+        return str((base_dir / value).resolve())
+    try:
+        return str(resolve_model(value))
+    except FileNotFoundError as exc:
+        raise bad(top.src, "model", value,
+                  f"must be a model file relative to {base_dir or 'the working directory'} or a "
+                  f"shipped model name: {exc}") from None
+
+
+def _event(path: str, raw: Any, src: str) -> Event:
+    e = Section(src, path, raw, _EVENT_KEYS)
+    time = e.number("time", "s", NON_NEGATIVE)
+    name = e.token("name")
+    if not e.has("set_unbalance") and not e.has("set_speed"):
+        raise fail(src, path, "an event needs set_unbalance (list of {node, magnitude, "
+                              "phase_deg}) and/or set_speed ({speed, rate})")
+    unbalance = read_unbalances(e, "set_unbalance", None)
+    set_speed = None
+    if e.has("set_speed"):
+        s = e.section("set_speed", _SET_SPEED_KEYS)
+        target = read_speed(s)
+        set_speed = (target, s.number("rate", "rad/s²", POSITIVE))
+    return Event(time, name, unbalance, set_speed)
+
+
+def scenario_from_dict(d: Any, source: str = "<dict>", base_dir: str | Path | None = None,
+                       ) -> Scenario:
+    """Build and validate a :class:`Scenario` from parsed YAML data.
+
+    Parameters
+    ----------
+    d : dict
+        The file's content (see ``docs/model_files.md``).
+    source : str
+        Name of the origin used in error messages.
+    base_dir : str or Path, optional
+        Directory a relative ``model`` path is resolved against (the scenario file's
+        directory); names that are not files there go through
+        :func:`rotor_sim_ros.paths.resolve_model`.
+
+    Returns
+    -------
+    Scenario
+        The scenario; when it names a model, that model is loaded and
+        :func:`check_scenario` is applied.
+
+    Raises
+    ------
+    ModelFileError
+        On any schema violation, an unresolvable model, or a misfit with the model.
+
+    """
+    top = Section(source, "", d, _SCENARIO_KEYS)
+    top.choice("format", (SCENARIO_FORMAT,))
+    name = top.token("name")
+    description = top.text("description", "")
+    model_path = _resolve_model_field(top, Path(base_dir) if base_dir is not None else None)
+    duration = top.number("duration", "s", POSITIVE)
+    unbalance = read_unbalances(top, "unbalance", None)
+    events, names = [], []
+    for path, raw in top.items("events", [], what="events {time, name, set_unbalance, "
+                                                  "set_speed}"):
+        ev = _event(path, raw, source)
+        if events and ev.time < events[-1].time:
+            raise bad(source, f"{path}.time", ev.time,
+                      f"must be >= the previous event's time {fmt(events[-1].time)} (s): "
+                      "events are listed in time order")
+        names.append((f"{path}.name", ev.name))
+        events.append(ev)
+    unique(source, names, "event name")
+    scenario = Scenario(name, description, model_path, duration, unbalance, tuple(events))
+    if model_path is not None:
+        check_scenario(scenario, load_model(model_path), source)
+    return scenario
+
+
+def load_scenario(path: str | Path) -> Scenario:
+    """Read and validate a scenario file (and the model it names).
+
+    Parameters
+    ----------
+    path : str or Path
+        The YAML file (use :func:`rotor_sim_ros.paths.resolve_scenario` for shipped names).
+
+    Returns
+    -------
+    Scenario
+        The scenario with ``model`` resolved to an absolute path.
+
+    Raises
+    ------
+    ModelFileError
+        If the file cannot be read, is not valid YAML, violates the schema or does not fit
+        its model.
+
+    """
+    data, src = read_yaml(path)
+    return scenario_from_dict(data, src, Path(path).resolve().parent)
