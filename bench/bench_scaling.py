@@ -76,8 +76,7 @@ def refined_shaft(model, k: int):
                                    for u in model.unbalance),
                    probes=tuple(Probe(p.name, p.node * k, p.angle, p.mount, p.support)
                                 for p in model.probes),
-                   extra=dict(model.extra, record_nodes=[n * k for n in
-                                                         model.extra.get("record_nodes", [])]))
+                   record_nodes=tuple(n * k for n in model.record_nodes))
 
 
 def measure(model, seconds: float) -> tuple[float, float]:

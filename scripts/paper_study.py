@@ -201,12 +201,10 @@ def record_all_nodes(model: Model) -> Model:
     Returns
     -------
     Model
-        The model with ``extra["record_nodes"]`` set to every node.
+        The model with ``record_nodes`` set to every node.
 
     """
-    extra = dict(model.extra)
-    extra["record_nodes"] = list(range(len(model.rotor.nodes_z)))
-    return replace(model, extra=extra)
+    return replace(model, record_nodes=tuple(range(len(model.rotor.nodes_z))))
 
 
 def _turn(table, node: int, phase: float):
@@ -1160,12 +1158,12 @@ class Study:
         """:func:`run`, computed once per distinct run; a repeat is the first result relabelled.
 
         Runs are deterministic: a run is keyed on every argument of :func:`run` (defaults
-        filled in, and the model's ``extra``, which model equality ignores) but ``label`` and
+        filled in, and the model's ``source``, which model equality ignores) but ``label`` and
         ``progress``.  A repeated run keeps the wall time of the first.
         """
         bound = inspect.signature(run).bind(model, scenario, *args, **options)
         bound.apply_defaults()
-        key = (repr(model.extra),) + tuple(v for k, v in bound.arguments.items()
+        key = (model.source,) + tuple(v for k, v in bound.arguments.items()
                                            if k not in ("label", "progress"))
         if key not in self.runs:
             self.runs[key] = run(model, scenario, *args, label=label, **options)

@@ -58,7 +58,7 @@ def test_shipped_model_loads(name):
     m = load_model(model_path(name))
     assert m.name == name
     assert m.description
-    assert m.extra["source"] == str(model_path(name).resolve())
+    assert m.source == str(model_path(name).resolve())
     for u in m.unbalance:
         assert 0 <= u.node < m.rotor.n_nodes
 
@@ -99,15 +99,15 @@ def test_compressor_totals_equal_the_json(name):
     assert r.nodes_z[-1] - r.nodes_z[0] == pytest.approx(JSON_LENGTH, abs=1e-9)
     assert sum(e.length for e in r.elements) == pytest.approx(JSON_LENGTH, abs=1e-9)
     assert [d.node for d in r.disks] == [7, 9, 11, 13, 17, 19, 21, 23]
-    assert m.extra["disks"] == {f"disk{k + 1}": n for k, n in
-                                enumerate([7, 9, 11, 13, 17, 19, 21, 23])}
+    assert dict(m.disk_names) == {f"disk{k + 1}": n for k, n in
+                                  enumerate([7, 9, 11, 13, 17, 19, 21, 23])}
     assert all(e.shear_coefficient is None for e in r.elements)   # Cowper per element
     assert r.damping.kind == "none"
     assert [s.node for s in m.supports] == [4, 26]
     assert [(u.node, u.magnitude, u.phase) for u in m.unbalance] == [(13, 2.05e-3, 0.0),
                                                                      (17, 2.05e-3, 0.0)]
     assert m.speed == 837.76 and m.gravity == 9.80665 and m.dt == 8e-6
-    assert m.extra["record_nodes"] == [13, 17]
+    assert m.record_nodes == (13, 17)
 
 
 def test_compressor_dof_count_is_the_papers_144():
@@ -270,8 +270,8 @@ def test_defaults_are_applied():
     m = model_from_dict(minimal_model(), "minimal")
     assert m.description == "" and m.gravity == 9.80665 and m.dt == 8e-6
     assert m.probe_noise == 0.0 and m.contact_threshold == 0.0
-    assert m.extra == {"record_nodes": [], "disks": {}, "source": "minimal",
-                       "contact_threshold_m": 0.0}
+    assert (m.record_nodes, m.disk_names, m.source, m.contact_threshold_m) == (
+        (), (), "minimal", 0.0)
     assert m.rotor.disks == () and m.rotor.damping.kind == "none"
     assert all(e.shear_coefficient is None for e in m.rotor.elements)
     for s in m.supports:
@@ -334,7 +334,7 @@ def test_contact_threshold_is_a_fraction_of_the_first_pad_clearance():
     d["integration"]["contact_threshold"] = 1.524e-5
     m = model_from_dict(d)
     assert m.contact_threshold == pytest.approx(0.1)
-    assert m.extra["contact_threshold_m"] == 1.524e-5
+    assert m.contact_threshold_m == 1.524e-5
     d["integration"]["contact_threshold"] = 1.524e-4
     with pytest.raises(ModelFileError, match=r"integration\.contact_threshold = 0\.0001524: "
                                              r"must be in \[0, 0\.0001524\)"):

@@ -60,7 +60,7 @@ def test_bearing_and_pad_support_options(case1):
     pads = [p for s in m.supports for p in s.tilting_pad.pads]
     assert all(p.rot_stiffness == 2260.0 and p.rot_damping == 0.226 for p in pads)
     assert model.supports[0].tilting_pad.pads[0].rot_stiffness == 226.0   # not mutated
-    assert ps.record_all_nodes(model).extra["record_nodes"] == list(range(31))
+    assert ps.record_all_nodes(model).record_nodes == tuple(range(31))
 
 
 def test_scenario_variants(case1):

@@ -90,7 +90,20 @@ class Probe:
 
 @dataclass(frozen=True)
 class Model:
-    """A complete machine model."""
+    """A complete machine model.
+
+    Besides the physics, a model carries what its file says about outputs and names:
+    ``record_nodes`` (shaft nodes whose ``x, y`` are recorded besides the supports),
+    ``disk_names`` (``(name, node)`` of each disk, in file order; ``dict(disk_names)`` maps
+    names to nodes), ``contact_threshold_m`` (the contact threshold as written, m; 0 for a
+    model not read from a file) and ``source`` (where it was read from: the file's absolute
+    path, or the label given to :func:`~.modelfile.model_from_dict`).  They are tuples, not
+    lists or dicts, so that a model stays hashable.
+
+    Equality and hashing take every field but ``source``: it says where the model came from,
+    not what it is, so the same machine read from two files (or from a file and a dict) is one
+    model.
+    """
 
     name: str
     description: str
@@ -103,7 +116,10 @@ class Model:
     dt: float = 8e-6
     probe_noise: float = 0.0
     contact_threshold: float = 0.0
-    extra: dict = field(default_factory=dict, compare=False)
+    record_nodes: tuple[int, ...] = ()
+    disk_names: tuple[tuple[str, int], ...] = ()
+    contact_threshold_m: float = 0.0
+    source: str = field(default="", compare=False)
 
     @property
     def tilting_pad_supports(self) -> tuple[Support, ...]:

@@ -16,9 +16,11 @@ Conventions of the mapping to the data classes (all SI, angles in radians):
   at 0.
 * Without ``probes`` every support gets an API 670 pair on the casing: ``<support>_x`` at 45°
   and ``<support>_y`` at 135°.
-* ``Model.extra`` holds ``record_nodes`` (list of int), ``disks`` (name → node), ``source``
-  (absolute path of the file, or the ``source`` given to :func:`model_from_dict`) and
-  ``contact_threshold_m`` (the threshold as written, m).
+* ``outputs.record_nodes`` becomes :attr:`Model.record_nodes <.model.Model.record_nodes>`, the
+  disks' names :attr:`Model.disk_names <.model.Model.disk_names>`, the threshold as written
+  :attr:`Model.contact_threshold_m <.model.Model.contact_threshold_m>` and the file's absolute
+  path (or the ``source`` given to :func:`model_from_dict`) :attr:`Model.source
+  <.model.Model.source>`.
 
 :func:`read_speed` and :func:`read_unbalances` also read the speeds and unbalance tables of
 scenario files (:mod:`.scenariofile`).
@@ -128,7 +130,7 @@ def _damping(rot: Section) -> ShaftDamping:
     return ShaftDamping()
 
 
-def _rotor(top: Section) -> tuple[Rotor, dict[str, int]]:
+def _rotor(top: Section) -> tuple[Rotor, tuple[tuple[str, int], ...]]:
     rot = top.section("rotor", _ROTOR_KEYS)
     src = rot.src
     material = _material(rot.section("material", _MATERIAL_KEYS), None)
@@ -154,7 +156,7 @@ def _rotor(top: Section) -> tuple[Rotor, dict[str, int]]:
         mat = _material(sec, material)
         elements.append(ShaftElement(nodes_z[i + 1] - nodes_z[i], od, id_, mat.E, mat.G,
                                      mat.rho, kappa))
-    disks, names = [], {}
+    disks, names = [], []
     disk_items = rot.items("disks", [], what="disks {name, node, m, Id, Ip}")
     entries_name, entries_node = [], []
     for path, raw in disk_items:
@@ -171,11 +173,11 @@ def _rotor(top: Section) -> tuple[Rotor, dict[str, int]]:
         entries_name.append((sec.sub("name"), name))
         entries_node.append((sec.sub("node"), node))
         disks.append(Disk(node, m, id_d, ip))
-        names[name] = node
+        names.append((name, node))
     unique(src, entries_name, "disk name")
     unique(src, entries_node, "disk node (combine the disks at a node into one)")
     rotor = Rotor(tuple(nodes_z), tuple(elements), tuple(disks), _damping(rot))
-    return rotor, names
+    return rotor, tuple(names)
 
 
 def read_speed(sec: Section) -> float:
@@ -235,12 +237,12 @@ def _probes(top: Section, n_nodes: int, supports: tuple[Support, ...]) -> tuple[
     return tuple(probes)
 
 
-def _record_nodes(top: Section, n_nodes: int) -> list[int]:
+def _record_nodes(top: Section, n_nodes: int) -> tuple[int, ...]:
     out = top.section("outputs", _OUTPUT_KEYS, {})
     items = out.items("record_nodes", [], what="node indices")
     nodes = [check_node(top.src, p, v, n_nodes) for p, v in items]
     unique(top.src, list(zip([p for p, _ in items], nodes, strict=True)), "record node")
-    return nodes
+    return tuple(nodes)
 
 
 def _contact_fraction(integ: Section, supports: tuple[Support, ...]) -> tuple[float, float]:
@@ -260,7 +262,7 @@ def _contact_fraction(integ: Section, supports: tuple[Support, ...]) -> tuple[fl
 
 
 def _build_model(d: Any, source: str, origin: str) -> Model:
-    """Build the model of ``d``; errors name ``source``, ``extra['source']`` is ``origin``."""
+    """Build the model of ``d``; errors name ``source``, ``Model.source`` is ``origin``."""
     top = Section(source, "", d, _MODEL_KEYS)
     top.choice("format", (MODEL_FORMAT,))
     name = top.token("name")
@@ -279,9 +281,8 @@ def _build_model(d: Any, source: str, origin: str) -> Model:
     noise = top.number("sensor_noise", "m RMS", NON_NEGATIVE, 0.0)
     return Model(name=name, description=description, rotor=rotor, supports=supports,
                  speed=speed, unbalance=unbalance or (), probes=probes, gravity=gravity, dt=dt,
-                 probe_noise=noise, contact_threshold=threshold,
-                 extra={"record_nodes": record_nodes, "disks": disk_names, "source": origin,
-                        "contact_threshold_m": threshold_m})
+                 probe_noise=noise, contact_threshold=threshold, record_nodes=record_nodes,
+                 disk_names=disk_names, contact_threshold_m=threshold_m, source=origin)
 
 
 def model_from_dict(d: Any, source: str = "<dict>") -> Model:
@@ -292,7 +293,7 @@ def model_from_dict(d: Any, source: str = "<dict>") -> Model:
     d : dict
         The file's content (see ``docs/model_files.md``).
     source : str
-        Name of the origin used in error messages and stored as ``extra['source']``.
+        Name of the origin used in error messages and stored as ``Model.source``.
 
     Returns
     -------
@@ -319,7 +320,7 @@ def load_model(path: str | Path) -> Model:
     Returns
     -------
     Model
-        The model; ``extra['source']`` is the file's absolute path.
+        The model; ``Model.source`` is the file's absolute path.
 
     Raises
     ------

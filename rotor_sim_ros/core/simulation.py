@@ -162,10 +162,9 @@ class Simulation:
         nodes = [u.node for u in self.initial_unbalance]
         for ev in events:
             nodes += [u.node for u in (ev.set_unbalance or ())]
-        record = tuple(model.extra.get("record_nodes", ()))
         self.system = RotorSystem(model, basis=basis or default_basis, max_frequency=max_frequency,
                                   unbalance_nodes=tuple(dict.fromkeys(nodes)),
-                                  record_nodes=record)
+                                  record_nodes=model.record_nodes)
         self.equilibrium = static_equilibrium(self.system)
         self._events_all = tuple(sorted(events, key=lambda e: e.time))
         self.channels = self._channels()

@@ -436,10 +436,10 @@ def model_summary(model) -> dict:
                                                  for p in tp.pads]}
     dampers = {s.name: {"node": s.damper.node, "clearance": s.damper.clearance}
                for s in model.damper_supports}
-    return {"model": model.name, "source": str(model.extra.get("source", "")),
+    return {"model": model.name, "source": model.source,
             "bearings": bearings, "dampers": dampers,
-            "disks": {k: int(v) for k, v in model.extra.get("disks", {}).items()},
-            "record_nodes": [int(n) for n in model.extra.get("record_nodes", ())]}
+            "disks": {k: int(v) for k, v in model.disk_names},
+            "record_nodes": [int(n) for n in model.record_nodes]}
 
 
 def model_summary_of(rec: Recording) -> dict:

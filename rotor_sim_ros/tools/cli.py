@@ -227,7 +227,7 @@ class OfflineSimulator:
             package = version("rotor_sim_ros")
         except PackageNotFoundError:
             package = "unknown"
-        return {"model": sim.model.name, "model_source": str(sim.model.extra.get("source", "")),
+        return {"model": sim.model.name, "model_source": sim.model.source,
                 "scenario": sim.scenario.name if sim.scenario else "none",
                 "method": sim.method, "integrator_dt": repr(sim.dt), "seed": str(sim.seed),
                 "sample_rate": repr(self.stage.sample_rate),
