@@ -296,7 +296,7 @@ def load_case(name: str) -> tuple[Model, Scenario]:
         The scenario's model (recording every node) and the scenario.
 
     """
-    scenario = load_scenario(resolve_scenario(name))
+    scenario = load_scenario(resolve_scenario(name), resolve_model)
     return record_all_nodes(load_model(scenario.model)), scenario
 
 

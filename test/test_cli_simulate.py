@@ -105,7 +105,7 @@ def step_bag(tmp_path_factory):
     rc = cli.main(["simulate", "--scenario", str(scenario_file), "--out", str(out),
                    "--no-progress"])
     assert rc == 0
-    return out, load_scenario(scenario_file)
+    return out, load_scenario(scenario_file, resolve_model)
 
 
 def test_bag_equals_core_and_streams(step_bag):
@@ -237,7 +237,7 @@ def test_failure_writes_partial_chunk_and_error(tmp_path, capsys):
     err = capsys.readouterr().err
     assert rc == cli.EXIT_FAILURE
     assert "film closed (contact)" in err
-    scenario = load_scenario(resolve_scenario("case2_32x_tpb"))
+    scenario = load_scenario(resolve_scenario("case2_32x_tpb"), resolve_model)
     sim = Simulation(load_model(resolve_model("compressor8_tpb")), scenario, method="rosw")
     stage = OutputStage(sim, 25600.0)
     streams = OutputStreams(stage)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import ast
 import json
 import math
 import re
@@ -73,7 +74,7 @@ def test_shipped_files_read_the_same_with_plain_safe_load(name):
 
 @pytest.mark.parametrize("name", SCENARIOS)
 def test_shipped_scenario_loads(name):
-    s = load_scenario(scenario_path(name))
+    s = load_scenario(scenario_path(name), paths.resolve_model)
     assert s.name == name
     assert s.description
     assert s.duration > 0
@@ -223,7 +224,7 @@ def test_jeffcott_linear_supports_and_critical():
 
 
 def test_scenario_contents():
-    s = load_scenario(scenario_path("case1_16x"))
+    s = load_scenario(scenario_path("case1_16x"), paths.resolve_model)
     assert s.duration == 9.0 and s.unbalance is None
     (ev,) = s.events
     assert ev.time == 3.0 and ev.set_speed is None
@@ -233,14 +234,14 @@ def test_scenario_contents():
                 "case2_32x_sfd": ("compressor8_tpb_sfd", 0.2, 6.56e-2),
                 "impeller_loss_4x": ("compressor8_tpb", 0.1, 4 * api)}
     for name, (model, t, mag) in expected.items():
-        s = load_scenario(scenario_path(name))
+        s = load_scenario(scenario_path(name), paths.resolve_model)
         assert Path(s.model).stem == model
         (ev,) = s.events
         assert ev.time == t
         assert [(u.node, u.magnitude) for u in ev.set_unbalance] == [(13, pytest.approx(mag)),
                                                                      (17, pytest.approx(mag))]
-    assert load_scenario(scenario_path("api_baseline")).events == ()
-    js = load_scenario(scenario_path("jeffcott_step"))
+    assert load_scenario(scenario_path("api_baseline"), paths.resolve_model).events == ()
+    js = load_scenario(scenario_path("jeffcott_step"), paths.resolve_model)
     (ev,) = js.events
     base = load_model(js.model).unbalance[0].magnitude
     assert ev.time == 0.5 and ev.set_unbalance[0].magnitude == pytest.approx(4 * base)
@@ -366,14 +367,14 @@ def test_scenario_model_relative_to_its_directory_and_set_speed(tmp_path):
                      "set_unbalance": []}]}
     path = tmp_path / "scenarios" / "ramp.yaml"
     path.write_text(yaml.safe_dump(s))
-    sc = load_scenario(path)
+    sc = load_scenario(path, paths.resolve_model)
     assert sc.model == str((tmp_path / "models" / "local.yaml").resolve())
     assert sc.unbalance == ()
     assert sc.events[0].set_speed == (pytest.approx(120 * math.pi), 20.0)
     assert sc.events[0].set_unbalance is None
     assert sc.events[1].set_speed == (300.0, 5.0) and sc.events[1].set_unbalance == ()
     generic = scenario_from_dict({"format": "rotor_sim_ros/scenario/1", "name": "any",
-                                  "duration": 1.0})
+                                  "duration": 1.0}, resolve_model=paths.resolve_model)
     assert generic.model is None and generic.events == () and generic.unbalance is None
 
 
@@ -388,7 +389,7 @@ def test_scenario_speed_target_is_checked_against_turbulence_range():
                     {"time": 0.2, "name": "too_fast", "set_speed": {"speed": 1.01 * re_speed,
                                                                      "rate": 100.0}}]}
     with pytest.raises(ModelFileError, match=r"events\[1\]\.set_speed: .*must be < 100000"):
-        scenario_from_dict(s, "overspeed.yaml")
+        scenario_from_dict(s, "overspeed.yaml", resolve_model=paths.resolve_model)
     check_speed(m, 0.99 * re_speed, "parameter", "speed")  # the live node's check
     with pytest.raises(ModelFileError, match=r"^parameter: speed: .*must be < 100000"):
         check_speed(m, 1.01 * re_speed, "parameter", "speed")
@@ -610,7 +611,7 @@ def test_bad_scenario_file(tmp_path, case):
     path = tmp_path / "bad_scenario.yaml"
     path.write_text(yaml.safe_dump(d, allow_unicode=True, sort_keys=False))
     with pytest.raises(ModelFileError) as err:
-        load_scenario(path)
+        load_scenario(path, paths.resolve_model)
     message = str(err.value)
     assert message.startswith(f"{path}: ")
     for part in expected:
@@ -642,6 +643,56 @@ def test_dict_source_named_in_errors():
 
 
 # -- paths --------------------------------------------------------------------------------------
+
+def test_scenario_model_names_go_through_the_callers_resolver():
+    asked = []
+
+    def resolve(name: str) -> Path:
+        asked.append(name)
+        return model_path("jeffcott")
+
+    s = scenario_from_dict({"format": "rotor_sim_ros/scenario/1", "name": "mine",
+                            "model": "my_machine", "duration": 1.0}, resolve_model=resolve)
+    assert asked == ["my_machine"] and s.model == str(model_path("jeffcott").resolve())
+
+
+def core_imports(top_level: bool) -> dict[str, set[str]]:
+    """Each module of rotor_sim_ros.core and the modules (dotted, absolute) it imports.
+
+    ``top_level``: only the imports run when the module is imported (not those in functions).
+    """
+    core = Path(rotor_sim_ros.__file__).resolve().parent / "core"
+    graph = {}
+    for f in core.glob("*.py"):
+        tree = ast.parse(f.read_text(encoding="utf-8"))
+        deps = set()
+        for node in tree.body if top_level else ast.walk(tree):
+            if isinstance(node, ast.Import):
+                deps.update(a.name for a in node.names)
+            elif isinstance(node, ast.ImportFrom):
+                base = ["rotor_sim_ros", "core"][:2 - node.level + 1] if node.level else []
+                module = ".".join(base + ([node.module] if node.module else []))
+                deps.update([module] if node.module else [f"{module}.{a.name}" for a in node.names])
+        graph[f"rotor_sim_ros.core.{f.stem}"] = deps
+    return graph
+
+
+def test_core_leaves_name_resolution_to_callers_and_has_no_import_cycle():
+    assert not [m for m, deps in core_imports(False).items() if "rotor_sim_ros.paths" in deps]
+    graph = core_imports(True)
+    done: set[str] = set()
+
+    def visit(module: str, chain: tuple[str, ...]) -> None:
+        assert module not in chain, f"import cycle: {' -> '.join(chain + (module,))}"
+        if module in done:
+            return
+        for dep in graph[module] & graph.keys():
+            visit(dep, chain + (module,))
+        done.add(module)
+
+    for module in graph:
+        visit(module, ())
+
 
 def test_resolve_by_bare_name():
     config = paths.config_dir()

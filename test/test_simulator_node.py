@@ -65,7 +65,7 @@ from rotor_sim_ros.nodes.status_node import (  # noqa: E402
     format_status,
     overall_pk_pk,
 )
-from rotor_sim_ros.paths import resolve_scenario  # noqa: E402
+from rotor_sim_ros.paths import resolve_model, resolve_scenario  # noqa: E402
 
 FS = 25600.0
 CHUNK = 0.05
@@ -220,7 +220,8 @@ def wait_status(listener: Listener, what: str, predicate, process: NodeProcess,
 
 def offline(scenario: str, n_chunks: int, trigger: bool = False) -> Chunk:
     """What the core computes for the node's defaults: fast method, 25.6 kHz, 50 ms chunks."""
-    scn = load_scenario(scenario if scenario.endswith(".yaml") else resolve_scenario(scenario))
+    scn = load_scenario(scenario if scenario.endswith(".yaml") else resolve_scenario(scenario),
+                        resolve_model)
     sim = Simulation(load_model(scn.model), scn, method="rosw", seed=0)
     stage = OutputStage(sim, FS)
     if trigger:

@@ -3,14 +3,19 @@
 The schema is documented in ``docs/model_files.md``; fields are checked with :mod:`.schema`,
 speeds and unbalance tables are read as in a model file (:mod:`.modelfile`).  A scenario that
 names a model is checked against it (:func:`~.scenario.check_scenario`).
+
+The reader does not know where shipped models live: a ``model`` that is not a file relative to
+the scenario file goes to the caller's ``resolve_model`` (a :data:`ModelResolver`; the CLI, the
+nodes and the tools pass :func:`rotor_sim_ros.paths.resolve_model`, which accepts a shipped
+model's name or a path relative to the working directory).
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from ..paths import resolve_model
 from .modelfile import load_model, read_speed, read_unbalances
 from .scenario import Event, Scenario, check_scenario
 from .schema import NON_NEGATIVE, POSITIVE, Section, bad, fail, fmt, read_yaml, unique
@@ -20,15 +25,19 @@ _SCENARIO_KEYS = ("format", "name", "description", "model", "duration", "unbalan
 _EVENT_KEYS = ("time", "name", "set_unbalance", "set_speed")
 _SET_SPEED_KEYS = ("speed", "speed_rpm", "rate")
 
+ModelResolver = Callable[[str], str | Path]
+"""Maps a scenario's ``model`` name to a model file; raises ``FileNotFoundError`` if none."""
 
-def _resolve_model_field(top: Section, base_dir: Path | None) -> str | None:
+
+def _resolve_model_field(top: Section, base_dir: Path | None,
+                         resolve_model: ModelResolver) -> str | None:
     if not top.has("model"):
         return None
     value = top.text("model")
     if base_dir is not None and (base_dir / value).is_file():
         return str((base_dir / value).resolve())
     try:
-        return str(resolve_model(value))
+        return str(Path(resolve_model(value)).resolve())
     except FileNotFoundError as exc:
         raise bad(top.src, "model", value,
                   f"must be a model file relative to {base_dir or 'the working directory'} or a "
@@ -51,8 +60,8 @@ def _event(path: str, raw: Any, src: str) -> Event:
     return Event(time, name, unbalance, set_speed)
 
 
-def scenario_from_dict(d: Any, source: str = "<dict>", base_dir: str | Path | None = None,
-                       ) -> Scenario:
+def scenario_from_dict(d: Any, source: str = "<dict>", base_dir: str | Path | None = None, *,
+                       resolve_model: ModelResolver) -> Scenario:
     """Build and validate a :class:`Scenario` from parsed YAML data.
 
     Parameters
@@ -63,8 +72,11 @@ def scenario_from_dict(d: Any, source: str = "<dict>", base_dir: str | Path | No
         Name of the origin used in error messages.
     base_dir : str or Path, optional
         Directory a relative ``model`` path is resolved against (the scenario file's
-        directory); names that are not files there go through
-        :func:`rotor_sim_ros.paths.resolve_model`.
+        directory).
+    resolve_model : ModelResolver
+        Resolves a ``model`` that is not a file in ``base_dir`` (for shipped model names:
+        :func:`rotor_sim_ros.paths.resolve_model`); its ``FileNotFoundError`` message is
+        quoted in the error.
 
     Returns
     -------
@@ -82,7 +94,8 @@ def scenario_from_dict(d: Any, source: str = "<dict>", base_dir: str | Path | No
     top.choice("format", (SCENARIO_FORMAT,))
     name = top.token("name")
     description = top.text("description", "")
-    model_path = _resolve_model_field(top, Path(base_dir) if base_dir is not None else None)
+    model_path = _resolve_model_field(top, Path(base_dir) if base_dir is not None else None,
+                                      resolve_model)
     duration = top.number("duration", "s", POSITIVE)
     unbalance = read_unbalances(top, "unbalance", None)
     events, names = [], []
@@ -102,13 +115,16 @@ def scenario_from_dict(d: Any, source: str = "<dict>", base_dir: str | Path | No
     return scenario
 
 
-def load_scenario(path: str | Path) -> Scenario:
+def load_scenario(path: str | Path, resolve_model: ModelResolver) -> Scenario:
     """Read and validate a scenario file (and the model it names).
 
     Parameters
     ----------
     path : str or Path
         The YAML file (use :func:`rotor_sim_ros.paths.resolve_scenario` for shipped names).
+    resolve_model : ModelResolver
+        Resolves a ``model`` that is not a file relative to the scenario file, as in
+        :func:`scenario_from_dict` (usually :func:`rotor_sim_ros.paths.resolve_model`).
 
     Returns
     -------
@@ -123,4 +139,5 @@ def load_scenario(path: str | Path) -> Scenario:
 
     """
     data, src = read_yaml(path)
-    return scenario_from_dict(data, src, Path(path).resolve().parent)
+    return scenario_from_dict(data, src, Path(path).resolve().parent,
+                              resolve_model=resolve_model)

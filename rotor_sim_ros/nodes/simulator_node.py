@@ -211,7 +211,7 @@ class SimulatorNode(Node):
         loaded = None
         if scenario:
             try:
-                loaded = load_scenario(resolve_scenario(scenario))
+                loaded = load_scenario(resolve_scenario(scenario), resolve_model)
             except FileNotFoundError as exc:
                 raise ConfigurationError(f"parameter scenario: {exc}") from None
             except ModelFileError as exc:

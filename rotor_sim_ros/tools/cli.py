@@ -99,7 +99,7 @@ def load_inputs(model_arg: str | None, scenario_arg: str | None):
     scenario = None
     try:
         if scenario_arg is not None:
-            scenario = load_scenario(resolve_scenario(scenario_arg))
+            scenario = load_scenario(resolve_scenario(scenario_arg), resolve_model)
         if model_arg is None:
             if scenario is None:
                 raise UsageError("give a MODEL (name or file) or a --scenario that names one")
