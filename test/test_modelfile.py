@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import ast
 import json
 import math
 import re
@@ -15,15 +16,10 @@ import yaml
 
 import rotor_sim_ros
 from rotor_sim_ros import paths
-from rotor_sim_ros.core import modelfile
-from rotor_sim_ros.core.modelfile import (
-    ModelFileError,
-    check_speed,
-    load_model,
-    load_scenario,
-    model_from_dict,
-    scenario_from_dict,
-)
+from rotor_sim_ros.core.modelfile import load_model, model_from_dict
+from rotor_sim_ros.core.scenario import check_speed
+from rotor_sim_ros.core.scenariofile import load_scenario, scenario_from_dict
+from rotor_sim_ros.core.schema import ModelFileError, YamlLoader
 from rotor_sim_ros.core.tilting_pad import pad_mass_properties
 from rotor_sim_ros.core.turbulence import RE_MAX
 
@@ -63,7 +59,7 @@ def test_shipped_model_loads(name):
     m = load_model(model_path(name))
     assert m.name == name
     assert m.description
-    assert m.extra["source"] == str(model_path(name).resolve())
+    assert m.source == str(model_path(name).resolve())
     for u in m.unbalance:
         assert 0 <= u.node < m.rotor.n_nodes
 
@@ -72,13 +68,13 @@ def test_shipped_model_loads(name):
 def test_shipped_files_read_the_same_with_plain_safe_load(name):
     """Shipped numbers are written so that YAML 1.1 readers (yaml.safe_load) see numbers too."""
     path = model_path(name) if name in MODELS else scenario_path(name)
-    ours = yaml.load(path.read_text(), Loader=modelfile._Loader)
+    ours = yaml.load(path.read_text(), Loader=YamlLoader)
     assert yaml.safe_load(path.read_text()) == ours
 
 
 @pytest.mark.parametrize("name", SCENARIOS)
 def test_shipped_scenario_loads(name):
-    s = load_scenario(scenario_path(name))
+    s = load_scenario(scenario_path(name), paths.resolve_model)
     assert s.name == name
     assert s.description
     assert s.duration > 0
@@ -104,15 +100,15 @@ def test_compressor_totals_equal_the_json(name):
     assert r.nodes_z[-1] - r.nodes_z[0] == pytest.approx(JSON_LENGTH, abs=1e-9)
     assert sum(e.length for e in r.elements) == pytest.approx(JSON_LENGTH, abs=1e-9)
     assert [d.node for d in r.disks] == [7, 9, 11, 13, 17, 19, 21, 23]
-    assert m.extra["disks"] == {f"disk{k + 1}": n for k, n in
-                                enumerate([7, 9, 11, 13, 17, 19, 21, 23])}
+    assert dict(m.disk_names) == {f"disk{k + 1}": n for k, n in
+                                  enumerate([7, 9, 11, 13, 17, 19, 21, 23])}
     assert all(e.shear_coefficient is None for e in r.elements)   # Cowper per element
     assert r.damping.kind == "none"
     assert [s.node for s in m.supports] == [4, 26]
     assert [(u.node, u.magnitude, u.phase) for u in m.unbalance] == [(13, 2.05e-3, 0.0),
                                                                      (17, 2.05e-3, 0.0)]
     assert m.speed == 837.76 and m.gravity == 9.80665 and m.dt == 8e-6
-    assert m.extra["record_nodes"] == [13, 17]
+    assert m.record_nodes == (13, 17)
 
 
 def test_compressor_dof_count_is_the_papers_144():
@@ -228,7 +224,7 @@ def test_jeffcott_linear_supports_and_critical():
 
 
 def test_scenario_contents():
-    s = load_scenario(scenario_path("case1_16x"))
+    s = load_scenario(scenario_path("case1_16x"), paths.resolve_model)
     assert s.duration == 9.0 and s.unbalance is None
     (ev,) = s.events
     assert ev.time == 3.0 and ev.set_speed is None
@@ -238,14 +234,14 @@ def test_scenario_contents():
                 "case2_32x_sfd": ("compressor8_tpb_sfd", 0.2, 6.56e-2),
                 "impeller_loss_4x": ("compressor8_tpb", 0.1, 4 * api)}
     for name, (model, t, mag) in expected.items():
-        s = load_scenario(scenario_path(name))
+        s = load_scenario(scenario_path(name), paths.resolve_model)
         assert Path(s.model).stem == model
         (ev,) = s.events
         assert ev.time == t
         assert [(u.node, u.magnitude) for u in ev.set_unbalance] == [(13, pytest.approx(mag)),
                                                                      (17, pytest.approx(mag))]
-    assert load_scenario(scenario_path("api_baseline")).events == ()
-    js = load_scenario(scenario_path("jeffcott_step"))
+    assert load_scenario(scenario_path("api_baseline"), paths.resolve_model).events == ()
+    js = load_scenario(scenario_path("jeffcott_step"), paths.resolve_model)
     (ev,) = js.events
     base = load_model(js.model).unbalance[0].magnitude
     assert ev.time == 0.5 and ev.set_unbalance[0].magnitude == pytest.approx(4 * base)
@@ -275,8 +271,8 @@ def test_defaults_are_applied():
     m = model_from_dict(minimal_model(), "minimal")
     assert m.description == "" and m.gravity == 9.80665 and m.dt == 8e-6
     assert m.probe_noise == 0.0 and m.contact_threshold == 0.0
-    assert m.extra == {"record_nodes": [], "disks": {}, "source": "minimal",
-                       "contact_threshold_m": 0.0}
+    assert (m.record_nodes, m.disk_names, m.source, m.contact_threshold_m) == (
+        (), (), "minimal", 0.0)
     assert m.rotor.disks == () and m.rotor.damping.kind == "none"
     assert all(e.shear_coefficient is None for e in m.rotor.elements)
     for s in m.supports:
@@ -339,7 +335,7 @@ def test_contact_threshold_is_a_fraction_of_the_first_pad_clearance():
     d["integration"]["contact_threshold"] = 1.524e-5
     m = model_from_dict(d)
     assert m.contact_threshold == pytest.approx(0.1)
-    assert m.extra["contact_threshold_m"] == 1.524e-5
+    assert m.contact_threshold_m == 1.524e-5
     d["integration"]["contact_threshold"] = 1.524e-4
     with pytest.raises(ModelFileError, match=r"integration\.contact_threshold = 0\.0001524: "
                                              r"must be in \[0, 0\.0001524\)"):
@@ -371,14 +367,14 @@ def test_scenario_model_relative_to_its_directory_and_set_speed(tmp_path):
                      "set_unbalance": []}]}
     path = tmp_path / "scenarios" / "ramp.yaml"
     path.write_text(yaml.safe_dump(s))
-    sc = load_scenario(path)
+    sc = load_scenario(path, paths.resolve_model)
     assert sc.model == str((tmp_path / "models" / "local.yaml").resolve())
     assert sc.unbalance == ()
     assert sc.events[0].set_speed == (pytest.approx(120 * math.pi), 20.0)
     assert sc.events[0].set_unbalance is None
     assert sc.events[1].set_speed == (300.0, 5.0) and sc.events[1].set_unbalance == ()
     generic = scenario_from_dict({"format": "rotor_sim_ros/scenario/1", "name": "any",
-                                  "duration": 1.0})
+                                  "duration": 1.0}, resolve_model=paths.resolve_model)
     assert generic.model is None and generic.events == () and generic.unbalance is None
 
 
@@ -393,7 +389,7 @@ def test_scenario_speed_target_is_checked_against_turbulence_range():
                     {"time": 0.2, "name": "too_fast", "set_speed": {"speed": 1.01 * re_speed,
                                                                      "rate": 100.0}}]}
     with pytest.raises(ModelFileError, match=r"events\[1\]\.set_speed: .*must be < 100000"):
-        scenario_from_dict(s, "overspeed.yaml")
+        scenario_from_dict(s, "overspeed.yaml", resolve_model=paths.resolve_model)
     check_speed(m, 0.99 * re_speed, "parameter", "speed")  # the live node's check
     with pytest.raises(ModelFileError, match=r"^parameter: speed: .*must be < 100000"):
         check_speed(m, 1.01 * re_speed, "parameter", "speed")
@@ -615,7 +611,7 @@ def test_bad_scenario_file(tmp_path, case):
     path = tmp_path / "bad_scenario.yaml"
     path.write_text(yaml.safe_dump(d, allow_unicode=True, sort_keys=False))
     with pytest.raises(ModelFileError) as err:
-        load_scenario(path)
+        load_scenario(path, paths.resolve_model)
     message = str(err.value)
     assert message.startswith(f"{path}: ")
     for part in expected:
@@ -647,6 +643,56 @@ def test_dict_source_named_in_errors():
 
 
 # -- paths --------------------------------------------------------------------------------------
+
+def test_scenario_model_names_go_through_the_callers_resolver():
+    asked = []
+
+    def resolve(name: str) -> Path:
+        asked.append(name)
+        return model_path("jeffcott")
+
+    s = scenario_from_dict({"format": "rotor_sim_ros/scenario/1", "name": "mine",
+                            "model": "my_machine", "duration": 1.0}, resolve_model=resolve)
+    assert asked == ["my_machine"] and s.model == str(model_path("jeffcott").resolve())
+
+
+def core_imports(top_level: bool) -> dict[str, set[str]]:
+    """Each module of rotor_sim_ros.core and the modules (dotted, absolute) it imports.
+
+    ``top_level``: only the imports run when the module is imported (not those in functions).
+    """
+    core = Path(rotor_sim_ros.__file__).resolve().parent / "core"
+    graph = {}
+    for f in core.glob("*.py"):
+        tree = ast.parse(f.read_text(encoding="utf-8"))
+        deps = set()
+        for node in tree.body if top_level else ast.walk(tree):
+            if isinstance(node, ast.Import):
+                deps.update(a.name for a in node.names)
+            elif isinstance(node, ast.ImportFrom):
+                base = ["rotor_sim_ros", "core"][:2 - node.level + 1] if node.level else []
+                module = ".".join(base + ([node.module] if node.module else []))
+                deps.update([module] if node.module else [f"{module}.{a.name}" for a in node.names])
+        graph[f"rotor_sim_ros.core.{f.stem}"] = deps
+    return graph
+
+
+def test_core_leaves_name_resolution_to_callers_and_has_no_import_cycle():
+    assert not [m for m, deps in core_imports(False).items() if "rotor_sim_ros.paths" in deps]
+    graph = core_imports(True)
+    done: set[str] = set()
+
+    def visit(module: str, chain: tuple[str, ...]) -> None:
+        assert module not in chain, f"import cycle: {' -> '.join(chain + (module,))}"
+        if module in done:
+            return
+        for dep in graph[module] & graph.keys():
+            visit(dep, chain + (module,))
+        done.add(module)
+
+    for module in graph:
+        visit(module, ())
+
 
 def test_resolve_by_bare_name():
     config = paths.config_dir()

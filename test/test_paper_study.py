@@ -7,7 +7,8 @@ import sys
 import numpy as np
 import pytest
 
-from rotor_sim_ros.core.modelfile import Event, Scenario, load_model
+from rotor_sim_ros.core.modelfile import load_model
+from rotor_sim_ros.core.scenario import Event, Scenario
 from rotor_sim_ros.core.simulation import unbalance_scaled
 from rotor_sim_ros.core.tilting_pad import pad_mass_properties
 from rotor_sim_ros.paths import resolve_model
@@ -56,7 +57,7 @@ def test_bearing_and_pad_support_options(case1):
     pads = [p for s in m.supports for p in s.tilting_pad.pads]
     assert all(p.rot_stiffness == 2260.0 and p.rot_damping == 0.226 for p in pads)
     assert model.supports[0].tilting_pad.pads[0].rot_stiffness == 226.0   # not mutated
-    assert variants.record_all_nodes(model).extra["record_nodes"] == list(range(31))
+    assert variants.record_all_nodes(model).record_nodes == tuple(range(31))
 
 
 def test_scenario_variants(case1):

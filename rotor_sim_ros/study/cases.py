@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 
 from ..core.model import Model
-from ..core.modelfile import Scenario
+from ..core.scenario import Scenario
 from .variants import (
     DISK5,
     bearing_options,

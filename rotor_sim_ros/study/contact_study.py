@@ -8,7 +8,7 @@ variants.  Each part prints its section of the report and writes its figures.
 
 from __future__ import annotations
 
-from ..core.modelfile import Scenario
+from ..core.scenario import Scenario
 from .cases import (
     FIG_VARIANT,
     TILT_VARIANT,

@@ -15,7 +15,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from ..core.model import Model
-from ..core.modelfile import Scenario
+from ..core.scenario import Scenario
 from ..tools.plots import save_figures
 from .analysis import per_revolution, settling_time
 from .contact import contact_location
@@ -36,13 +36,13 @@ class Study:
         """:func:`run`, computed once per distinct run; a repeat is the first result relabelled.
 
         Runs are deterministic: a run is keyed on every argument of :func:`run` (defaults
-        filled in, and the model's ``extra``, which model equality ignores) but ``label`` and
+        filled in, and the model's ``source``, which model equality ignores) but ``label`` and
         ``progress``.  A repeated run keeps the wall time of the first.
         """
         bound = inspect.signature(run).bind(model, scenario, *args, **options)
         bound.apply_defaults()
-        key = (repr(model.extra),) + tuple(v for k, v in bound.arguments.items()
-                                           if k not in ("label", "progress"))
+        key = (model.source,) + tuple(v for k, v in bound.arguments.items()
+                                      if k not in ("label", "progress"))
         if key not in self.runs:
             self.runs[key] = run(model, scenario, *args, label=label, **options)
         return replace(self.runs[key], label=label)

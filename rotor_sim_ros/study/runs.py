@@ -19,7 +19,7 @@ import numpy as np
 
 from ..core.failures import FailureEvent, SimulationFailure
 from ..core.model import Model
-from ..core.modelfile import Scenario
+from ..core.scenario import Scenario
 from ..core.output import OutputStage
 from ..core.simulation import Chunk, Simulation
 

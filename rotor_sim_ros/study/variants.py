@@ -11,7 +11,9 @@ from collections.abc import Callable
 from dataclasses import replace
 
 from ..core.model import Model, Unbalance
-from ..core.modelfile import Scenario, load_model, load_scenario
+from ..core.modelfile import load_model
+from ..core.scenario import Scenario
+from ..core.scenariofile import load_scenario
 from ..core.simulation import unbalance_scaled
 from ..core.tilting_pad import STEEL_DENSITY, Pad, TiltingPadBearing, pad_mass_properties
 from ..paths import resolve_model, resolve_scenario
@@ -148,12 +150,10 @@ def record_all_nodes(model: Model) -> Model:
     Returns
     -------
     Model
-        The model with ``extra["record_nodes"]`` set to every node.
+        The model with ``record_nodes`` set to every node.
 
     """
-    extra = dict(model.extra)
-    extra["record_nodes"] = list(range(len(model.rotor.nodes_z)))
-    return replace(model, extra=extra)
+    return replace(model, record_nodes=tuple(range(len(model.rotor.nodes_z))))
 
 
 def _turn(table: tuple[Unbalance, ...] | None, node: int,
@@ -252,5 +252,5 @@ def load_case(name: str) -> tuple[Model, Scenario]:
         The scenario's model (recording every node) and the scenario.
 
     """
-    scenario = load_scenario(resolve_scenario(name))
+    scenario = load_scenario(resolve_scenario(name), resolve_model)
     return record_all_nodes(load_model(scenario.model)), scenario

@@ -87,7 +87,10 @@ def load_inputs(model_arg: str | None, scenario_arg: str | None):
     Returns ``(model, scenario or None, notes)``; raises :class:`UsageError` with the loader's
     message (which names the file and field) on any problem.
     """
-    from ..core.modelfile import ModelFileError, check_scenario, load_model, load_scenario
+    from ..core.modelfile import load_model
+    from ..core.scenario import check_scenario
+    from ..core.scenariofile import load_scenario
+    from ..core.schema import ModelFileError
     from ..paths import resolve_model, resolve_scenario
 
     notes: list[str] = []
@@ -96,7 +99,7 @@ def load_inputs(model_arg: str | None, scenario_arg: str | None):
     scenario = None
     try:
         if scenario_arg is not None:
-            scenario = load_scenario(resolve_scenario(scenario_arg))
+            scenario = load_scenario(resolve_scenario(scenario_arg), resolve_model)
         if model_arg is None:
             if scenario is None:
                 raise UsageError("give a MODEL (name or file) or a --scenario that names one")
@@ -224,7 +227,7 @@ class OfflineSimulator:
             package = version("rotor_sim_ros")
         except PackageNotFoundError:
             package = "unknown"
-        return {"model": sim.model.name, "model_source": str(sim.model.extra.get("source", "")),
+        return {"model": sim.model.name, "model_source": sim.model.source,
                 "scenario": sim.scenario.name if sim.scenario else "none",
                 "method": sim.method, "integrator_dt": repr(sim.dt), "seed": str(sim.seed),
                 "sample_rate": repr(self.stage.sample_rate),
