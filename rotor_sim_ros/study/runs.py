@@ -19,8 +19,8 @@ import numpy as np
 
 from ..core.failures import FailureEvent, SimulationFailure
 from ..core.model import Model
-from ..core.scenario import Scenario
 from ..core.output import OutputStage
+from ..core.scenario import Scenario
 from ..core.simulation import Chunk, Simulation
 
 UM = 1e6
