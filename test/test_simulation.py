@@ -2,13 +2,16 @@
 
 import math
 import os
+import shutil
 import subprocess
 import sys
 from dataclasses import replace
+from pathlib import Path
 
 import numpy as np
 import pytest
 
+import rotor_sim_ros
 from rotor_sim_ros.core.failures import SimulationFailure
 from rotor_sim_ros.core.linearize import bearing_coefficients, system_jacobian
 from rotor_sim_ros.core.model import LinearBearing, Support
@@ -69,12 +72,29 @@ def test_speed_ramp_and_keyphasor_angle():
     assert np.allclose(sim.time_of_angle(phi[5:]), t[5:], atol=1e-10)
 
 
-@pytest.mark.parametrize(("method", "dt"), [("rk4", 5e-6), ("rosw", 1e-4)])
+def impeller_loss(model, factor=1000.0):
+    return scenario([Event(0.01, "impeller_loss", unbalance_scaled(model.unbalance, factor))])
+
+
+def test_a_film_jumping_shut_within_one_step_is_an_unstable_step_not_a_contact():
+    """RK4 at 5 µs does not resolve the Jeffcott's 1000× impeller loss: a pad film falls from
+    open (more than half its clearance) to closed within one step.  At 2 µs the same run
+    reaches a resolved contact (the next test), so the 5 µs stop was numerical."""
+    model = load_model(resolve_model("jeffcott"))
+    sim = Simulation(model, impeller_loss(model), method="rk4", dt=5e-6)
+    with pytest.raises(SimulationFailure) as exc:
+        sim.advance(int(round(0.1 / 5e-6)))
+    ev = exc.value.event
+    assert ev.kind == "unstable_step" and ev.element == "pad" and ev.dt == 5e-6
+    pad_clearance = model.supports[0].tilting_pad.pad_clearance
+    assert ev.film_before - ev.min_film > 0.5 * pad_clearance
+    assert "the step is too large" in ev.describe()
+
+
+@pytest.mark.parametrize(("method", "dt"), [("rk4", 2e-6), ("rosw", 1e-4)])
 def test_contact_is_raised_with_location_and_valid_partial_data(method, dt):
     model = load_model(resolve_model("jeffcott"))
-    huge = unbalance_scaled(model.unbalance, 1000.0)
-    sim = Simulation(model, scenario([Event(0.01, "impeller_loss", huge)]), method=method,
-                     dt=dt)
+    sim = Simulation(model, impeller_loss(model), method=method, dt=dt)
     with pytest.raises(SimulationFailure) as exc:
         sim.advance(int(round(0.1 / dt)))
     assert sim.integrator.stats[2] == 0 if method == "rosw" else True
@@ -192,7 +212,9 @@ def test_core_imports_nothing_from_ros():
 
 
 RUN_SNIPPET = (
-    "import numpy as np, sys\n"
+    "import numpy as np, os, sys, rotor_sim_ros\n"
+    "assert rotor_sim_ros.__file__.startswith(os.environ.get('EXPECT_PACKAGE', '')), "
+    "rotor_sim_ros.__file__\n"
     "from rotor_sim_ros.core.warmup import tiny_model\n"
     "from rotor_sim_ros.core.simulation import Simulation\n"
     "s = Simulation(tiny_model(), method=sys.argv[1])\n"
@@ -204,16 +226,32 @@ def run_kernel_process(tmp_path, name, env_extra, method="rosw", steps=30):
     env = dict(os.environ, **env_extra)
     out = tmp_path / f"{name}.npy"
     subprocess.run([sys.executable, "-c", RUN_SNIPPET, method, str(steps), str(out)], env=env,
-                   timeout=600, check=True, capture_output=True)
+                   timeout=900, check=True, capture_output=True, cwd=tmp_path)
     return np.load(out)
 
 
+def cache_files(cache):
+    return {p.relative_to(cache): p.stat().st_mtime_ns for p in cache.rglob("*") if p.is_file()}
+
+
 def test_cached_kernels_equal_fresh_compilation_and_python(tmp_path):
+    """Fresh compilation and cached kernels give the same numbers bit for bit (no ``reassoc``
+    in the fast-math flags, core/_jit.py), and so does a copy of the package installed
+    elsewhere, which loads the same cache instead of compiling again."""
     cache = tmp_path / "numba_cache"
     fresh = run_kernel_process(tmp_path, "fresh", {"NUMBA_CACHE_DIR": str(cache)})
     assert any(cache.rglob("*.nbi"))
+    files = cache_files(cache)
     cached = run_kernel_process(tmp_path, "cached", {"NUMBA_CACHE_DIR": str(cache)})
     assert np.array_equal(fresh, cached)
+    copy = tmp_path / "elsewhere"
+    shutil.copytree(Path(rotor_sim_ros.__file__).parent, copy / "rotor_sim_ros",
+                    ignore=shutil.ignore_patterns("__pycache__"))
+    moved = run_kernel_process(tmp_path, "moved", {"NUMBA_CACHE_DIR": str(cache),
+                                                   "PYTHONPATH": str(copy),
+                                                   "EXPECT_PACKAGE": str(copy)})
+    assert np.array_equal(fresh, moved)
+    assert cache_files(cache) == files, "the copy compiled its kernels again"
     python = run_kernel_process(tmp_path, "python", {"NUMBA_DISABLE_JIT": "1"}, steps=3)
     assert np.allclose(python, fresh[:, :3], rtol=1e-9, atol=1e-12 * np.abs(fresh).max())
 

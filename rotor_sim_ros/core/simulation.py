@@ -32,7 +32,14 @@ import scipy.sparse
 from . import integrators
 from .dynamics import C_ACC, C_OM0, C_OMEND, C_PHI0, C_T0, C_TEND
 from .equilibrium import static_equilibrium
-from .failures import CONTACT, DIVERGED, NON_FINITE, FailureEvent, SimulationFailure
+from .failures import (
+    CONTACT,
+    DIVERGED,
+    NON_FINITE,
+    UNSTABLE_STEP,
+    FailureEvent,
+    SimulationFailure,
+)
 from .model import Model, Unbalance
 from .squeeze_film import D_CD
 from .squeeze_film import R_HMIN as DR_HMIN
@@ -40,6 +47,10 @@ from .system import Channel, RotorSystem
 from .tilting_pad import P_CP, R_FP, R_FX, R_FY, R_HMIN, R_MP
 
 GROUPS = ("probes", "journal", "bearing", "pads", "dampers", "nodes", "keyphasor")
+FILM_JUMP = 0.5
+"""A film that closes after thinning by more than this fraction of its clearance within one
+step, or that overshoots to below minus one clearance, was not resolved by the step: the
+failure is an unstable step (too large for the model), not a physical contact."""
 
 
 @dataclass
@@ -264,6 +275,7 @@ class Simulation:
             self.model.contact_threshold)
         self.failure: FailureEvent | None = None
         self._rng = np.random.Generator(np.random.PCG64(self.seed))
+        self._last_films = np.full(self.system.n_pads + self.system.n_dampers, np.nan)
 
     @property
     def step_index(self) -> int:
@@ -388,7 +400,10 @@ class Simulation:
                     continue
                 stop = min(stop, ev_step)
                 break
-            parts.append(self.integrator.advance(stop - self.step_index))
+            part = self.integrator.advance(stop - self.step_index)
+            parts.append(part)
+            if part.lin.shape[0]:
+                self._last_films = self._relative_films(part.pads[-1], part.dampers[-1])
             if self.integrator.status != "running":
                 self.failure = self._failure_event()
                 chunk = self._assemble(first, parts, events)
@@ -445,27 +460,45 @@ class Simulation:
         data["keyphasor"] = np.vstack([phi, om])
         return Chunk(first, self.dt, data, events)
 
+    def _relative_films(self, pad_res: np.ndarray, dmp_res: np.ndarray) -> np.ndarray:
+        """Minimum film of every pad, then every damper, over its clearance."""
+        S = self.system.arrays
+        return np.concatenate([pad_res[:, R_HMIN] / S.pad_params[:, P_CP],
+                               dmp_res[:, DR_HMIN] / S.dmp_params[:, D_CD]])
+
     def _failure_event(self) -> FailureEvent:
+        """Describe the integrator's failure: what, when, the thinnest film and where.
+
+        A film closing is a contact when the step resolved it; one that thinned by more than
+        :data:`FILM_JUMP` of its clearance in one step, or overshot below minus a clearance,
+        is reported as an unstable step.
+        """
         f = self.integrator.failure
         kind = {integrators.CONTACT: CONTACT, integrators.NON_FINITE: NON_FINITE,
                 integrators.DIVERGED: DIVERGED}[f.code]
         W, S = self.integrator.W, self.system.arrays
+        films = self._relative_films(W.pad_res, W.dmp_res)
         names_tpb = [s.name for s in self.model.tilting_pad_supports]
         names_dmp = [s.name for s in self.model.damper_supports]
-        best = (math.inf, None, None, None, math.nan)
-        for k in range(self.system.n_pads):
-            rel = W.pad_res[k, R_HMIN] / S.pad_params[k, P_CP]
-            if rel < best[0]:
-                b = int(S.pad_bearing[k])
-                first_pad = int(np.flatnonzero(S.pad_bearing == b)[0])
-                best = (rel, names_tpb[b], "pad", k - first_pad + 1, W.pad_res[k, R_HMIN])
-        for d in range(self.system.n_dampers):
-            rel = W.dmp_res[d, DR_HMIN] / S.dmp_params[d, D_CD]
-            if rel < best[0]:
-                best = (rel, names_dmp[d], "damper", None, W.dmp_res[d, DR_HMIN])
-        if kind != CONTACT:
-            return FailureEvent(kind, f.t, None, None, None, float(best[4]))
-        return FailureEvent(kind, f.t, best[1], best[2], best[3], float(best[4]))
+        i = int(np.argmin(films)) if films.size else -1
+        where: tuple[str | None, str | None, int | None] = (None, None, None)
+        clearance = math.nan
+        if 0 <= i < self.system.n_pads:
+            b = int(S.pad_bearing[i])
+            first_pad = int(np.flatnonzero(S.pad_bearing == b)[0])
+            where = (names_tpb[b], "pad", i - first_pad + 1)
+            clearance = S.pad_params[i, P_CP]
+        elif i >= 0:
+            d = i - self.system.n_pads
+            where = (names_dmp[d], "damper", None)
+            clearance = S.dmp_params[d, D_CD]
+        min_film = float(films[i] * clearance) if i >= 0 else math.nan
+        before = float(self._last_films[i] * clearance) if i >= 0 else None
+        if kind == CONTACT and (films[i] < -1.0 or self._last_films[i] - films[i] > FILM_JUMP):
+            kind = UNSTABLE_STEP
+        if kind in (NON_FINITE, DIVERGED):
+            return FailureEvent(kind, f.t, None, None, None, min_film, before, self.dt)
+        return FailureEvent(kind, f.t, *where, min_film, before, self.dt)
 
 
 def unbalance_scaled(unbalance, factor: float) -> tuple[Unbalance, ...]:
