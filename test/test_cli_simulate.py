@@ -45,7 +45,8 @@ NS = 1_000_000_000
 #: Keys of the live node's simulator status (``SimulatorSession.status``).
 STATUS_KEYS = {"state", "sim_time", "integrator_time", "real_time_factor",
                "target_real_time_factor", "chunk_compute_time", "chunk_compute_time_mean",
-               "capacity_real_time_factor", "chunk_duration",
+               "capacity_real_time_factor", "chunk_duration", "chunk_integrate_time_mean",
+               "chunk_resample_time_mean", "chunk_pack_time_mean", "chunk_publish_time_mean",
                "chunks_published", "sequence", "first_chunk_latency", "model", "scenario",
                "method", "dt", "speed", "speed_rpm", "target_speed", "unbalance",
                "pending_events", "last_event"}
@@ -273,7 +274,10 @@ def _read_stderr(proc, buffer):
         buffer.extend(data)
 
 
-def test_sigint_leaves_a_valid_bag(tmp_path):
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
+def test_a_signal_leaves_a_valid_bag(tmp_path, sig):
+    """SIGINT (Ctrl-C) and SIGTERM (timeout, kill, systemd) both close the bag with every
+    complete chunk and the result record; the exit code is 128 + the signal number."""
     out = tmp_path / "long.mcap"
     proc = subprocess.Popen([str(ROTOR_SIM), "simulate", "compressor8_tpb_sfd", "--duration",
                              "30", "--out", str(out), "--progress"],
@@ -294,14 +298,14 @@ def test_sigint_leaves_a_valid_bag(tmp_path):
             time.sleep(0.05)
         else:
             pytest.fail(f"no progress within 120 s: {buffer.decode(errors='replace')}")
-        proc.send_signal(signal.SIGINT)
+        proc.send_signal(sig)
         rc = proc.wait(timeout=60)
     finally:
         if proc.poll() is None:
             proc.kill()
     reader.join(timeout=5)
-    assert rc == cli.EXIT_INTERRUPTED, buffer.decode(errors="replace")
-    assert "interrupted" in buffer.decode(errors="replace")
+    assert rc == 128 + sig, buffer.decode(errors="replace")
+    assert f"interrupted by {signal.Signals(sig).name}" in buffer.decode(errors="replace")
     rec = read_streams(out)
     probes = rec.stream("probes")
     assert probes.chunks >= 3 and probes.gaps == 0
@@ -346,7 +350,16 @@ def _bad_model(tmp_path):
     (["jeffcott", "--duration", "abc"], ["--duration", "not a number"]),
     (["jeffcott", "--method", "euler"], ["--method", "invalid choice"]),
     (["jeffcott", "--dt", "0.01"], ["dt = 0.01", "(0, 1e-3]"]),
-    (["jeffcott", "--sample-rate", "0"], ["--sample-rate", "> 0"]),
+    (["jeffcott", "--sample-rate", "0"], ["--sample-rate", "must be in [1, 1e+06] Hz"]),
+    (["jeffcott", "--sample-rate", "1e9"], ["--sample-rate", "1e+09", "[1, 1e+06] Hz"]),
+    (["jeffcott", "--sample-rate", "100"], ["--sample-rate = 100 Hz", "passes only up to 45 Hz",
+                                            "at least 222.2 Hz"]),
+    (["jeffcott", "--sample-rate", "1000", "--duration", "0.01"],
+     ["--duration 0.01 s", "delays the output", "no sample would be written"]),
+    (["jeffcott", "--chunk-duration", "5"], ["--chunk-duration", "[0.005, 1] s"]),
+    (["jeffcott", "--dt", "-1e-6"], ["--dt", "must be a finite number > 0"]),
+    (["jeffcott", "--seed", "-5"], ["--seed", "-5: must be in [0, 2.14748e+09]"]),
+    (["jeffcott", "--seed", "1.5"], ["--seed", "not an integer"]),
     ("BAD_SCENARIO", ["unbalance[0].node = 20", "0..8", "jeffcott"]),
     ("BAD_MODEL", ["pad_clearance = -5e-05", "must be > 0"]),
 ])
@@ -372,6 +385,10 @@ def test_bad_output_paths(tmp_path, capsys):
     assert ".mcap" in capsys.readouterr().err
     assert cli.main(["simulate", "jeffcott", "--out", str(tmp_path / "no" / "x.mcap")]) == 2
     assert "does not exist" in capsys.readouterr().err
+    (tmp_path / "file.mcap").write_bytes(b"")
+    assert cli.main(["simulate", "jeffcott", "--out", str(tmp_path / "file.mcap" / "x.mcap")]) \
+        == 2
+    assert "file.mcap is a file, not a directory" in capsys.readouterr().err
     assert cli.main(["simulate", "jeffcott"]) == 2
     assert "--out" in capsys.readouterr().err
 
@@ -445,3 +462,66 @@ def test_record_of_the_live_node_equals_the_offline_bag(tmp_path):
     in_range = [c for c in live_clocks if c <= offline_clocks[-1]]
     assert len(in_range) > 10 and set(in_range) <= set(offline_clocks)
     assert live_keys == offline_keys and len(live_keys) == 1
+
+
+def test_duration_is_run_exactly_with_a_shorter_last_chunk(tmp_path, capsys):
+    out = tmp_path / "short.mcap"
+    assert cli.main(["simulate", "jeffcott", "--duration", "0.07", "--out", str(out)]) == 0
+    meta = read_streams(out).metadata[RESULT_METADATA]
+    assert float(meta["sim_time"]) == pytest.approx(0.07, abs=1e-9)
+    assert meta["chunks"] == "2"  # 0.05 s, then 0.02 s
+
+
+def test_truncated_bag_is_recovered_up_to_its_last_complete_chunk(tmp_path, capsys):
+    """A bag whose writer was killed (here: the file cut at 80 %) is reported as truncated and
+    its complete chunks are read back, equal to the start of the whole bag, in every stream."""
+    whole = tmp_path / "whole.mcap"
+    assert cli.main(["simulate", "compressor8_tpb", "--duration", "1.0", "--out", str(whole),
+                     "--no-progress"]) == 0
+    data = whole.read_bytes()
+    cut = tmp_path / "cut.mcap"
+    cut.write_bytes(data[:int(0.8 * len(data))])
+    full, part = read_streams(whole), read_streams(cut)
+    assert full.truncated is None
+    assert part.truncated and "truncated" in part.truncated and "recovered" in part.truncated
+    ends = {t: s.index[-1] for t, s in part.streams.items()}
+    assert len(set(ends.values())) == 1  # every stream cut at the same simulator chunk
+    for topic, stream in part.streams.items():
+        n = stream.index.size
+        assert 0 < n < full.streams[topic].index.size and stream.gaps == 0
+        np.testing.assert_array_equal(stream.data, full.streams[topic].data[:, :n])
+    figures = tmp_path / "figures"
+    assert cli.main(["plot", str(cut), "--out", str(figures)]) == 0
+    assert "is truncated" in capsys.readouterr().err
+    (tmp_path / "garbage.mcap").write_bytes(b"not a bag at all")
+    assert cli.main(["plot", str(tmp_path / "garbage.mcap"), "--out", str(figures)]) == 2
+    assert "not an MCAP bag" in capsys.readouterr().err
+
+
+def test_plot_into_an_unwritable_folder_is_a_usage_error(tmp_path, capsys, step_bag):
+    blocker = tmp_path / "a_file"
+    blocker.write_text("")
+    assert cli.main(["plot", str(step_bag[0]), "--out", str(blocker / "figures")]) == 2
+    err = capsys.readouterr().err
+    assert "cannot write the figures" in err and "Traceback" not in err
+
+
+def test_unstable_step_is_not_reported_as_a_contact(tmp_path, capsys):
+    """RK4 at 100 µs on the Jeffcott (its converged step is 1 µs) blows up: the film jumps
+    shut within one step, which is told apart from a physical contact."""
+    out = tmp_path / "blowup.mcap"
+    rc = cli.main(["simulate", "jeffcott", "--method", "rk4", "--dt", "1e-4", "--duration",
+                   "0.2", "--out", str(out)])
+    err = capsys.readouterr().err
+    assert rc == cli.EXIT_FAILURE, err
+    assert "unstable integration" in err and "the step is too large" in err
+    assert "film closed (contact)" not in err
+    meta = read_streams(out).metadata[RESULT_METADATA]
+    assert meta["status"] == "failed" and "unstable integration" in meta["failure"]
+
+
+def test_negative_values_are_joined_to_their_option():
+    assert cli.join_negative_values(["--dt", "-1e-6", "--seed", "-5", "-f", "x"]) == [
+        "--dt=-1e-6", "--seed=-5", "-f", "x"]
+    assert cli.join_negative_values(["--t0", "-.5"]) == ["--t0=-.5"]
+    assert cli.join_negative_values(["--out", "-x.mcap"]) == ["--out", "-x.mcap"]

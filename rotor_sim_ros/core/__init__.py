@@ -21,6 +21,7 @@ module                 responsibility
 ``equilibrium``        static equilibrium under gravity (initial state)
 ``integrators``        fixed-step RK4 (paper) and the Rosenbrock-W fast method
 ``simulation``         chunked driver: events, speed and unbalance control, outputs
+``run_config``         run settings: defaults, ranges, anti-alias and memory checks
 ``resample``           streaming anti-alias resampling to the output rate
 ``linearize``          bearing coefficients, natural frequencies and log decrements
 ``failures``           contact and numerical-failure events

@@ -50,6 +50,11 @@ class OutputStage:
         self._res = Resampler(sum(self._sizes), sim.dt, ratio)
         self.next_index = 0
 
+    @property
+    def latency(self) -> float:
+        """Delay of the output behind the integration, s: the lowpass's half window."""
+        return self._res.w * self.sim.dt
+
     def reset(self) -> None:
         """Forget buffered input (after the simulation was reset)."""
         self.__init__(self.sim, self.sample_rate, self.samples_per_rev)

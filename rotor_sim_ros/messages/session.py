@@ -27,13 +27,17 @@ from .streams import OutputStreams
 
 @dataclass
 class ChunkResult:
-    """One computed chunk: its messages, output samples, failure and compute time (s)."""
+    """One computed chunk: its messages, output samples, failure and compute time (s).
+
+    ``phases`` splits the compute time into ``integrate``, ``resample`` and ``pack`` (s).
+    """
 
     messages: list[tuple[str, Float64MultiArray]]
     out: Chunk | None
     failure: FailureEvent | None
     compute_time: float
     events: list[tuple[float, Event]]
+    phases: dict[str, float]
 
 
 class SimulatorSession:
@@ -59,33 +63,45 @@ class SimulatorSession:
         self.last_sample_time = 0.0
         self.chunks = 0
         self.first_latency: float | None = None
+        self._computed = time.perf_counter()
 
     def start(self, now: float) -> None:
         """Start the run's wall clock (monotonic, s): the first chunk's latency counts from it."""
         self.started = now
         self.pacer.restart(now, self.sim.t)
 
-    def compute(self) -> ChunkResult:
-        """Integrate, resample and pack one chunk (the state is updated by :meth:`record`)."""
+    def compute(self, n_steps: int | None = None) -> ChunkResult:
+        """Integrate, resample and pack one chunk (the state is updated by :meth:`record`).
+
+        ``n_steps``: integrator steps of this chunk (default: the configured chunk).
+        """
         sim = self.sim
         by_name = {e.name: e for e in sim.pending_events}  # names are unique in a scenario
         start = time.perf_counter()
         failure = None
         try:
-            chunk: Chunk | None = sim.advance(self.n_steps)
+            chunk: Chunk | None = sim.advance(self.n_steps if n_steps is None else n_steps)
         except SimulationFailure as exc:
             failure, chunk = exc.event, exc.partial
+        integrated = time.perf_counter()
         out = self.stage.process(chunk) if chunk is not None and chunk.n else None
+        resampled = time.perf_counter()
         messages = self.streams.pack(out) if out is not None else []
+        packed = time.perf_counter()
         events = [(t, by_name[name]) for t, name in (chunk.events if chunk is not None else ())]
-        return ChunkResult(messages, out, failure, time.perf_counter() - start, events)
+        phases = {"integrate": integrated - start, "resample": resampled - integrated,
+                  "pack": packed - resampled}
+        self._computed = packed
+        return ChunkResult(messages, out, failure, packed - start, events, phases)
 
     def record(self, result: ChunkResult, now: float) -> None:
         """Account for a chunk published (or written) at wall time ``now`` (monotonic, s).
 
+        The time from the end of :meth:`compute` to this call is the chunk's ``publish`` phase.
         The first published chunk includes loading the compiled kernels: pacing is measured
         from it on.
         """
+        result.phases["publish"] = max(time.perf_counter() - self._computed, 0.0)
         if result.messages:
             self.last_sample_time = self.sample_time(result.out)
             self.chunks += 1
@@ -93,7 +109,7 @@ class SimulatorSession:
             self.first_latency = now - self.started
             self.pacer.restart(now, self.sim.t)
         else:
-            self.pacer.record(now, self.sim.t, result.compute_time)
+            self.pacer.record(now, self.sim.t, result.compute_time, result.phases)
         for t, event in result.events:
             self.event_applied(event, t, "scheduled")
         if result.failure is not None:
@@ -151,8 +167,8 @@ class SimulatorSession:
         elif pacer.behind:
             level, message = WARN, (
                 f"cannot keep up: real-time factor {achieved:.2f} of target {pacer.target:g} "
-                f"(chunks of {self.chunk_sim_time:g} s computed in "
-                f"{pacer.mean_compute_time():.3f} s on average)")
+                f"(chunks of {self.chunk_sim_time:g} s take on average "
+                f"{pacer.phase_text()})")
         elif self.chunks == 0:
             level, message = OK, "computing the first chunk"
         else:

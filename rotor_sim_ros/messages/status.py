@@ -18,6 +18,9 @@ from ..core.model import Unbalance
 RTF_WINDOW = 40  # chunks over which the achieved real-time factor is measured
 MAX_LAG = 0.5  # s of wall time the pacing may catch up after slow chunks (in bursts)
 RTF_WARN, RTF_OK = 0.95, 0.98  # WARN below 95 % of the target factor, OK again from 98 %
+PHASES = ("integrate", "resample", "pack", "publish")
+"""Where a chunk's wall time goes: integration, anti-alias resampling, message packing, and
+publishing (or writing to the bag)."""
 
 
 def fmt_measure(value: float | None, spec: str) -> str:
@@ -81,6 +84,7 @@ class Pacer:
         self.chunk_duration = chunk_duration
         self.history: deque[tuple[float, float]] = deque(maxlen=RTF_WINDOW + 1)
         self.compute: deque[float] = deque(maxlen=RTF_WINDOW)
+        self.phases: deque[dict[str, float]] = deque(maxlen=RTF_WINDOW)
         self.behind = False
         self.restart(time.monotonic(), 0.0)
 
@@ -103,11 +107,17 @@ class Pacer:
             return 0.0
         return self.anchor[0] + (self.sim_t - self.anchor[1]) / self.target - now
 
-    def record(self, now: float, sim_t: float, compute_time: float) -> None:
-        """Note a published chunk: it ends at ``sim_t`` and took ``compute_time`` s."""
+    def record(self, now: float, sim_t: float, compute_time: float,
+               phases: dict[str, float] | None = None) -> None:
+        """Note a published chunk: it ends at ``sim_t`` and took ``compute_time`` s.
+
+        ``phases``: where the chunk's time went, s (:data:`PHASES`).
+        """
         self.sim_t = sim_t
         self.history.append((now, sim_t))
         self.compute.append(compute_time)
+        if phases:
+            self.phases.append(phases)
         if self.target > 0 and -self.delay(now) > max(MAX_LAG, self.chunk_duration / self.target):
             self.anchor = (now, sim_t)
         achieved = self.achieved()
@@ -129,13 +139,30 @@ class Pacer:
             return None
         return (s1 - s0) / (w1 - w0)
 
+    def mean_phases(self) -> dict[str, float]:
+        """Mean time of each phase (:data:`PHASES`) over the window, s (NaN before a chunk)."""
+        n = len(self.phases)
+        return {p: sum(x.get(p, 0.0) for x in self.phases) / n if n else math.nan
+                for p in PHASES}
+
+    def phase_text(self) -> str:
+        """Where a chunk's time goes, e.g. ``0.061 s: integrate 0.020 s, … publish 0.033 s``."""
+        mean = self.mean_phases()
+        total = sum(mean.values())
+        slowest = max(mean, key=mean.get) if self.phases else "n/a"
+        return (f"{fmt_measure(total, '.3f')} s: " + ", ".join(
+            f"{p} {fmt_measure(v, '.3f')} s" for p, v in mean.items())
+            + f"; the slowest phase is {slowest}")
+
     def mean_compute_time(self) -> float:
         """Mean compute time of the chunks in the window, s (NaN before the first)."""
         return sum(self.compute) / len(self.compute) if self.compute else math.nan
 
     def capacity(self) -> float:
-        """Real-time factor the computation alone allows (chunk duration / mean compute)."""
+        """Real-time factor the chunk loop allows: chunk duration / (compute + publish time)."""
         mean = self.mean_compute_time()
+        if self.phases:
+            mean += self.mean_phases()["publish"]
         return self.chunk_duration / mean if mean > 0 else math.nan
 
 
@@ -155,6 +182,7 @@ def simulator_values(*, state: str, sample_time: float, sim, pacer: Pacer,
         "chunk_compute_time": fmt_measure(pacer.compute[-1] if pacer.compute else math.nan, ".4f"),
         "chunk_compute_time_mean": fmt_measure(pacer.mean_compute_time(), ".4f"),
         "capacity_real_time_factor": fmt_measure(pacer.capacity(), ".3f"),
+        **{f"chunk_{p}_time_mean": fmt_measure(v, ".4f") for p, v in pacer.mean_phases().items()},
         "chunk_duration": f"{chunk_duration:.6g}",
         "chunks_published": chunks,
         "sequence": sequence,

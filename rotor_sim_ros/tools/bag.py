@@ -32,12 +32,14 @@ from pathlib import Path
 from types import TracebackType
 
 import numpy as np
-from mcap.reader import make_reader
+from mcap.exceptions import InvalidMagic, McapError
+from mcap.records import Channel, Message, Metadata, Schema
+from mcap.stream_reader import StreamReader
 from mcap.writer import CompressionType, Writer
 from rclpy.serialization import deserialize_message, serialize_message
 from std_msgs.msg import Float64MultiArray, String
 
-from ..messages.waveform import ChannelInfo, LayoutError, unpack_waveform
+from ..messages.waveform import H_DT, H_FIRST, H_NS, ChannelInfo, LayoutError, unpack_waveform
 from ..paths import ament_share
 
 DELIMITER = "=" * 80
@@ -249,6 +251,14 @@ class BagWriter:
         self._sequence[topic] += 1
         self.counts[topic] += 1
 
+    def flush(self) -> None:
+        """Hand the MCAP chunks completed so far to the operating system.
+
+        A process killed later leaves them readable (:func:`read_streams` recovers a truncated
+        bag up to its last complete chunk).
+        """
+        self._file.flush()
+
     def add_metadata(self, name: str, data: dict[str, str]) -> None:
         """Write an MCAP metadata record (string → string)."""
         self._writer.add_metadata(name, {str(k): str(v) for k, v in data.items()})
@@ -319,6 +329,8 @@ class Recording:
     texts: dict[str, str]
     topics: dict[str, tuple[str, int]]
     metadata: dict[str, dict[str, str]]
+    truncated: str | None = None
+    """``None`` for a complete bag; else what was recovered from a file cut short."""
 
     def stream(self, name: str) -> StreamData:
         """Return the stream of topic ``name`` (absolute, or its last component: ``probes``)."""
@@ -347,6 +359,10 @@ def read_streams(path: str | Path, t0: float | None = None, t1: float | None = N
     kept when their time is in ``[t0, t1]`` (s; ``None``: unbounded).  Other
     ``std_msgs/msg/String`` topics are returned as text (their first message).
 
+    The file is read front to back, so a bag cut short (its writer killed, a full disk) is
+    recovered up to its last complete MCAP chunk; the streams are then trimmed to the
+    simulator chunks every stream holds, and :attr:`Recording.truncated` says so.
+
     Raises
     ------
     BagError
@@ -364,28 +380,56 @@ def read_streams(path: str | Path, t0: float | None = None, t1: float | None = N
     texts: dict[str, str] = {}
     topics: dict[str, tuple[str, int]] = {}
     metadata: dict[str, dict[str, str]] = {}
+    schemas: dict[int, str] = {}
+    channels: dict[int, tuple[str, str]] = {}  # id → (topic, schema name)
+    truncated = None
     try:
-        reader = make_reader(handle)
-        for record in reader.iter_metadata():
-            metadata[record.name] = dict(record.metadata)
-        for schema, channel, message in reader.iter_messages(log_time_order=False):
-            name = schema.name if schema is not None else ""
-            kind, count = topics.get(channel.topic, (name, 0))
-            topics[channel.topic] = (kind, count + 1)
-            if name == "std_msgs/msg/Float64MultiArray":
-                msg = deserialize_message(message.data, Float64MultiArray)
-                raw.setdefault(channel.topic, []).append((message.log_time, msg))
-            elif name == "std_msgs/msg/String" and channel.topic not in texts:
-                texts[channel.topic] = deserialize_message(message.data, String).data
-    except BagError:
-        raise
-    except Exception as exc:  # the mcap reader raises many types on corrupt input
-        raise BagError(f"{path}: not a readable MCAP bag: {exc}") from exc
+        for record in StreamReader(handle).records:
+            if isinstance(record, Schema):
+                schemas[record.id] = record.name
+            elif isinstance(record, Channel):
+                channels[record.id] = (record.topic, schemas.get(record.schema_id, ""))
+            elif isinstance(record, Metadata):
+                metadata[record.name] = dict(record.metadata)
+            elif isinstance(record, Message):
+                topic, name = channels[record.channel_id]
+                kind, count = topics.get(topic, (name, 0))
+                topics[topic] = (kind, count + 1)
+                if name == "std_msgs/msg/Float64MultiArray":
+                    msg = deserialize_message(record.data, Float64MultiArray)
+                    raw.setdefault(topic, []).append((record.log_time, msg))
+                elif name == "std_msgs/msg/String" and topic not in texts:
+                    texts[topic] = deserialize_message(record.data, String).data
+    except InvalidMagic as exc:
+        raise BagError(f"{path}: not an MCAP bag: {exc}") from exc
+    except (McapError, KeyError, ValueError, EOFError) as exc:  # cut short or corrupt
+        if not schemas:
+            raise BagError(f"{path}: not a readable MCAP bag: {exc}") from exc
+        truncated = f"{path} is truncated ({type(exc).__name__} at its end)"
     finally:
         handle.close()
+    if truncated is not None:
+        raw, truncated = _complete_chunks(raw, truncated)
     streams = {topic: _concatenate(topic, chunks, texts.get(f"{topic}/info"), t0, t1)
                for topic, chunks in raw.items()}
-    return Recording(path, streams, texts, topics, metadata)
+    return Recording(path, streams, texts, topics, metadata, truncated)
+
+
+def _complete_chunks(raw: dict[str, list[tuple[int, Float64MultiArray]]], note: str
+                     ) -> tuple[dict[str, list[tuple[int, Float64MultiArray]]], str]:
+    """Keep the simulator chunks (by first sample index) that every waveform stream holds."""
+    firsts = {topic: {int(msg.data[H_FIRST]) for _, msg in chunks}
+              for topic, chunks in raw.items()}
+    common = set.intersection(*firsts.values()) if firsts else set()
+    kept = {topic: [(t, m) for t, m in chunks if int(m.data[H_FIRST]) in common]
+            for topic, chunks in raw.items()}
+    last = max((m for chunks in kept.values() for _, m in chunks),
+               key=lambda m: m.data[H_FIRST], default=None)
+    if last is None:
+        return kept, f"{note}: no complete chunk recovered"
+    end = (last.data[H_FIRST] + last.data[H_NS] - 1) * last.data[H_DT]
+    return kept, (f"{note}: recovered {len(common)} complete chunks of every stream, up to "
+                  f"t = {end:.6f} s")
 
 
 def _concatenate(topic: str, chunks: list[tuple[int, Float64MultiArray]], info_text: str | None,

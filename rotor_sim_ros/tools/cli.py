@@ -10,8 +10,8 @@ Subcommands (``rotor-sim <command> --help`` for each; ``docs/offline.md``):
 * ``coefficients`` prints the 8 frequency-reduced coefficients of each tilting-pad bearing.
 
 Exit codes: 0 success, 2 bad arguments / model / scenario / file, 3 the simulation stopped on
-a contact or numerical failure (the bag holds everything up to it), 130 interrupted (SIGINT;
-the bag is closed properly and holds everything computed so far).
+a contact or numerical failure (the bag holds everything up to it), 130 interrupted by SIGINT
+and 143 by SIGTERM (the bag is closed properly and holds every chunk computed so far).
 """
 
 from __future__ import annotations
@@ -19,19 +19,25 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import re
+import shutil
 import signal
 import sys
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+from ..core import run_config
+
 EXIT_OK = 0
 EXIT_USAGE = 2
 EXIT_FAILURE = 3
 EXIT_INTERRUPTED = 130
+EXIT_SIGNAL_BASE = 128
+"""A run stopped by signal ``n`` exits with ``128 + n`` (130 SIGINT, 143 SIGTERM)."""
 
-DEFAULT_SAMPLE_RATE = 25600.0
-DEFAULT_CHUNK_DURATION = 0.05
+DEFAULT_SAMPLE_RATE = run_config.default("sample_rate")
+DEFAULT_CHUNK_DURATION = run_config.default("chunk_duration")
 DEFAULT_DURATION = 1.0
 METHOD_NAMES = ("rosw", "rk4")
 """The integration methods (the keys of :data:`rotor_sim_ros.core.simulation.METHODS`; listed
@@ -68,14 +74,67 @@ def _non_negative(text: str) -> float:
     return value
 
 
-def _count(text: str) -> int:
+def _integer(text: str) -> int:
     try:
-        value = int(text)
+        return int(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
+
+
+def _count(text: str) -> int:
+    value = _integer(text)
     if value < 1:
         raise argparse.ArgumentTypeError(f"{text!r} must be >= 1")
     return value
+
+
+def _setting(name: str):
+    """Argument type of a run setting: a number inside its range (:mod:`~..core.run_config`).
+
+    The message is the simulator node's for the same parameter.
+    """
+    setting = run_config.SETTINGS[name]
+    parse = _integer if isinstance(setting.default, int) else _number
+
+    def checked(text: str) -> float | int:
+        value = parse(text)
+        problem = setting.problem(value)
+        if problem:
+            raise argparse.ArgumentTypeError(f"{value:g}: {problem}")
+        return value
+
+    checked.__name__ = name  # argparse names the type in some messages
+    return checked
+
+
+def _bounded_count(lo: int, hi: int):
+    """Argument type of an integer in ``[lo, hi]``."""
+    def checked(text: str) -> int:
+        value = _integer(text)
+        if not lo <= value <= hi:
+            raise argparse.ArgumentTypeError(f"{value}: must be in [{lo}, {hi}]")
+        return value
+
+    return checked
+
+
+_NEGATIVE_NUMBER = re.compile(r"^-(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$|^-(inf|nan)$", re.IGNORECASE)
+
+
+def join_negative_values(argv: Sequence[str]) -> list[str]:
+    """Attach a negative number to the long option before it (``--dt -1e-6`` → ``--dt=-1e-6``).
+
+    argparse takes ``-1e-6`` for an option (it knows only plain negative literals as values), so
+    the option would be reported as missing its value instead of the value as out of range.
+    """
+    out: list[str] = []
+    for token in argv:
+        if out and _NEGATIVE_NUMBER.match(token) and out[-1].startswith("--") \
+                and "=" not in out[-1]:
+            out[-1] = f"{out[-1]}={token}"
+        else:
+            out.append(token)
+    return out
 
 
 # -- model and scenario -------------------------------------------------------------------------
@@ -130,8 +189,11 @@ def _speed_arg(args: argparse.Namespace) -> float | None:
 
 NODE_NAME = "/simulator"
 """Fully qualified name of the live simulator node (the ``hardware_id`` of its status)."""
-DATA_QOS_DEPTH = 50
+DATA_QOS_DEPTH = run_config.default("qos_depth")
 """History depth of the live node's data publishers (its ``qos_depth`` default)."""
+RUN_LABELS = {"sample_rate": "--sample-rate", "samples_per_rev": "--samples-per-rev",
+              "chunk_duration": "--chunk-duration"}
+"""How the run settings are named on this command line (in check messages)."""
 CLOCK_QOS_DEPTH = 1
 DIAGNOSTICS_QOS_DEPTH = 10
 
@@ -154,34 +216,43 @@ class RunResult:
     chunks: int
     counts: dict[str, int]
     failure: object | None = None
+    signum: int | None = None
 
 
 class _Interrupt:
-    """SIGINT handler for the run loop.
+    """SIGINT and SIGTERM handler for the run loops (``simulate``, ``record``).
 
-    The first signal asks the loop to stop after the chunk in progress; a second one raises
-    :class:`KeyboardInterrupt` at once (the bag is still closed properly).
+    The first signal asks the loop to stop after the chunk in progress, so the bag is closed
+    with every complete chunk and its result record; later signals only repeat the request
+    (a compiled kernel cannot be interrupted anyway).  ``signum`` is the first signal received.
     """
 
+    SIGNALS = (signal.SIGINT, signal.SIGTERM)
+
     def __init__(self):
-        self.requested = False
-        self._previous = None
+        self.signum: int | None = None
+        self._previous: dict[int, object] = {}
+
+    @property
+    def requested(self) -> bool:
+        """Whether a stop was asked for."""
+        return self.signum is not None
 
     def __enter__(self) -> _Interrupt:
         try:
-            self._previous = signal.signal(signal.SIGINT, self._handle)
-        except ValueError:  # not the main thread: leave SIGINT alone
-            self._previous = None
+            for sig in self.SIGNALS:
+                self._previous[sig] = signal.signal(sig, self._handle)
+        except ValueError:  # not the main thread: leave the handlers alone
+            self._previous = {}
         return self
 
     def __exit__(self, *exc: object) -> None:
-        if self._previous is not None:
-            signal.signal(signal.SIGINT, self._previous)
+        for sig, previous in self._previous.items():
+            signal.signal(sig, previous)
 
     def _handle(self, signum: int, frame: object) -> None:
-        if self.requested:
-            raise KeyboardInterrupt
-        self.requested = True
+        if self.signum is None:
+            self.signum = signum
 
 
 class OfflineSimulator:
@@ -207,9 +278,43 @@ class OfflineSimulator:
         self.stage = OutputStage(self.sim, sample_rate)
         self.session = SimulatorSession(self.sim, self.stage, chunk_duration)
 
-    def n_chunks(self, duration: float) -> int:
-        """Chunks needed to reach ``duration`` (s): whole chunks, rounded up."""
-        return max(1, math.ceil(duration / self.session.chunk_sim_time - 1e-9))
+    def chunk_steps(self, duration: float) -> list[int]:
+        """Integrator steps of each chunk to reach ``duration`` (s, rounded to whole steps).
+
+        Whole chunks of the configured size, the last one shorter if ``duration`` is not a
+        multiple of it.
+        """
+        total = max(1, round(duration / self.sim.dt))
+        full, rest = divmod(total, self.session.n_steps)
+        return [self.session.n_steps] * full + ([rest] if rest else [])
+
+    def check(self, duration: float, out: Path) -> None:
+        """Refuse, before any file is created, a run that cannot give what it is asked for.
+
+        The sampling must pass the running speed's 2X and a chunk fit in memory
+        (:func:`~..core.run_config.check_run`); ``duration`` must outlast the output filter's
+        delay (else no sample is written); the bag's estimated size must fit on the disk.
+        Raises :class:`UsageError` naming the argument.
+        """
+        stage = self.stage
+        try:
+            run_config.check_run(stage, self.session.n_steps, RUN_LABELS)
+        except run_config.RunConfigError as exc:
+            raise UsageError(str(exc)) from None
+        first = stage.latency + stage.dt_out
+        if duration < first:
+            raise UsageError(
+                f"--duration {duration:g} s: the output filter at --sample-rate "
+                f"{stage.sample_rate:g} Hz delays the output by {stage.latency:.4g} s, so no "
+                f"sample would be written; give at least {first:.4g} s")
+        channels = sum(len(c) for c in stage.channels.values())
+        size = run_config.BYTES * channels * duration * stage.sample_rate
+        free = shutil.disk_usage(out.parent).free
+        if size > free:
+            raise UsageError(
+                f"--duration {duration:g} s at --sample-rate {stage.sample_rate:g} Hz writes "
+                f"about {size / 2**30:.3g} GiB of samples ({channels} channels); only "
+                f"{free / 2**30:.3g} GiB are free in {out.parent}")
 
     def _register(self, bag) -> None:
         for name, msg_type, latched, depth in record_topics(
@@ -250,8 +355,8 @@ class OfflineSimulator:
         from .progress import Progress
 
         sim, session = self.sim, self.session
-        n_chunks = self.n_chunks(duration)
-        meter = Progress(n_chunks * session.chunk_sim_time, enabled=progress)
+        steps = self.chunk_steps(duration)
+        meter = Progress(sum(steps) * sim.dt, enabled=progress)
         started = time.monotonic()
         session.start(started)
         status = "complete"
@@ -261,11 +366,11 @@ class OfflineSimulator:
             for topic, msg in session.streams.info_messages():
                 bag.write(f"/{topic}", msg, 0)
             try:
-                for _ in range(n_chunks):
+                for n_steps in steps:
                     if stop():
                         status = "interrupted"
                         break
-                    result = session.compute()
+                    result = session.compute(n_steps)
                     stamp = to_ns(sim.t)
                     for topic, msg in result.messages:
                         bag.write(f"/{topic}", msg, stamp)
@@ -275,6 +380,7 @@ class OfflineSimulator:
                     session.record(result, time.monotonic())
                     bag.write("/diagnostics",
                               diagnostic_array(sim.t, [session.status(NODE_NAME)]), stamp)
+                    bag.flush()
                     meter.update(sim.t)
                     if result.failure is not None:
                         status = "failed"
@@ -299,8 +405,9 @@ def simulate_to_bag(model, scenario, out: Path, method: str = "rosw", dt: float 
                     command: str = "") -> RunResult:
     """Run the simulation offline and write the simulator's topics to an MCAP bag.
 
-    SIGINT stops the run after the chunk in progress (the bag is closed with everything so
-    far). Raises :class:`UsageError` for parameters the core rejects and
+    SIGINT or SIGTERM stops the run after the chunk in progress (the bag is closed with
+    everything so far). Raises :class:`UsageError` for parameters the core rejects or a run
+    that cannot fit (:meth:`OfflineSimulator.check`), before any file is created, and
     :class:`FileExistsError` when ``out`` exists and ``force`` is false.
     """
     try:
@@ -310,9 +417,12 @@ def simulate_to_bag(model, scenario, out: Path, method: str = "rosw", dt: float 
         raise UsageError(str(exc)) from None
     except RuntimeError as exc:
         raise UsageError(f"cannot set up model {model.name!r}: {exc}") from None
+    runner.check(duration, out)
     with _Interrupt() as interrupt:
-        return runner.run(out, duration, force=force, progress=progress,
-                          stop=lambda: interrupt.requested, command=command)
+        result = runner.run(out, duration, force=force, progress=progress,
+                            stop=lambda: interrupt.requested, command=command)
+    result.signum = interrupt.signum
+    return result
 
 
 def _check_out(out: Path, force: bool) -> Path:
@@ -322,6 +432,9 @@ def _check_out(out: Path, force: bool) -> Path:
     if out.is_dir():
         raise UsageError(f"--out {out} is a directory; give a file name ending in .mcap")
     if not out.parent.is_dir():
+        existing = next((p for p in out.parents if p.exists()), None)
+        if existing is not None and not existing.is_dir():
+            raise UsageError(f"--out {out}: {existing} is a file, not a directory")
         raise UsageError(f"--out {out}: directory {out.parent} does not exist")
     if out.exists() and not force:
         raise UsageError(f"--out {out} exists; refusing to overwrite it (use --force)")
@@ -357,8 +470,9 @@ def cmd_simulate(args: argparse.Namespace) -> int:
         print(f"rotor-sim: wrote {summary}", file=sys.stderr)
         return EXIT_FAILURE
     if result.status == "interrupted":
-        print(f"rotor-sim: interrupted; wrote {summary}", file=sys.stderr)
-        return EXIT_INTERRUPTED
+        name = signal.Signals(result.signum).name if result.signum else "interrupt"
+        print(f"rotor-sim: interrupted by {name}; wrote {summary}", file=sys.stderr)
+        return EXIT_SIGNAL_BASE + result.signum if result.signum else EXIT_INTERRUPTED
     print(f"wrote {summary}")
     return EXIT_OK
 
@@ -458,6 +572,8 @@ def cmd_plot(args: argparse.Namespace) -> int:
         rec = read_streams(path, args.t0, args.t1)
     except (BagError, LayoutError) as exc:
         raise UsageError(str(exc)) from None
+    if rec.truncated:
+        print(f"rotor-sim plot: note: {rec.truncated}", file=sys.stderr)
     if not rec.streams:
         raise UsageError(f"{path}: no waveform topics (Float64MultiArray) in the bag")
     empty = [t for t, s in rec.streams.items() if s.data.shape[1] == 0]
@@ -469,7 +585,11 @@ def cmd_plot(args: argparse.Namespace) -> int:
         figures = build_figures(rec, probe=args.probe)
     except (MissingDataError, PlotError) as exc:
         raise UsageError(str(exc)) from None
-    for path_written in save_figures(figures, args.out, dpi=args.dpi):
+    try:
+        written = save_figures(figures, args.out, dpi=args.dpi)
+    except OSError as exc:
+        raise UsageError(f"--out {args.out}: cannot write the figures: {exc}") from None
+    for path_written in written:
         print(path_written)
     return EXIT_OK
 
@@ -575,12 +695,15 @@ def build_parser() -> argparse.ArgumentParser:
     sim.add_argument("--duration", "-t", type=_positive, metavar="T",
                      help=f"sim time to run, s (default: the scenario's, else "
                      f"{DEFAULT_DURATION:g})")
-    sim.add_argument("--sample-rate", type=_positive, default=DEFAULT_SAMPLE_RATE, metavar="HZ",
+    sim.add_argument("--sample-rate", type=_setting("sample_rate"), default=DEFAULT_SAMPLE_RATE,
+                     metavar="HZ",
                      help=f"output sample rate, Hz (default {DEFAULT_SAMPLE_RATE:g})")
-    sim.add_argument("--chunk-duration", type=_positive, default=DEFAULT_CHUNK_DURATION,
+    sim.add_argument("--chunk-duration", type=_setting("chunk_duration"),
+                     default=DEFAULT_CHUNK_DURATION,
                      metavar="S", help=f"sim time per published chunk, s (default "
                      f"{DEFAULT_CHUNK_DURATION:g})")
-    sim.add_argument("--seed", type=int, default=0, metavar="N",
+    sim.add_argument("--seed", type=_setting("seed"), default=run_config.default("seed"),
+                     metavar="N",
                      help="seed of the probe noise (default 0)")
     sim.add_argument("--out", "-o", required=True, metavar="FILE.mcap", help="bag file to write")
     sim.add_argument("--force", "-f", action="store_true",
@@ -622,7 +745,8 @@ def build_parser() -> argparse.ArgumentParser:
                       help="probe for the spectrum and waterfall (default: the first)")
     plot.add_argument("--t0", type=_non_negative, metavar="T", help="start time, s")
     plot.add_argument("--t1", type=_positive, metavar="T", help="end time, s")
-    plot.add_argument("--dpi", type=_count, default=110, help="resolution (default 110)")
+    plot.add_argument("--dpi", type=_bounded_count(10, 1200), default=110,
+                      help="resolution, dots per inch, 10-1200 (default 110)")
     plot.set_defaults(func=cmd_plot)
 
     for name, func, what in (("modes", cmd_modes, "damped natural frequencies (Hz, rpm), log "
@@ -654,7 +778,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the ``rotor-sim`` command line; returns the exit code."""
-    argv = list(sys.argv[1:] if argv is None else argv)
+    argv = join_negative_values(sys.argv[1:] if argv is None else argv)
     parser = build_parser()
     try:
         args = parser.parse_args(argv)
