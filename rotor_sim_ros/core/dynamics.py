@@ -26,6 +26,7 @@ import numpy as np
 
 from ._jit import njit
 from .film import scratch
+from .speed import speed_at
 from .squeeze_film import DAMPER_WORK_ROWS, N_DAMPER_RESULTS, damper_films
 from .tilting_pad import (
     N_PAD_RESULTS,
@@ -43,8 +44,6 @@ from .tilting_pad import (
 PD_I, PD_M, PD_KROT, PD_CROT, PD_KPIV, PD_CPIV, PD_COS, PD_SIN = range(8)
 # damper dynamic parameters: columns of SystemArrays.damper_dyn
 DD_MASS, DD_K, DD_C, DD_SUPPORT = range(4)
-# speed control: ctrl[0:6] = (t0, phi0, omega0, accel, t_end, omega_end)
-C_T0, C_PHI0, C_OM0, C_ACC, C_TEND, C_OMEND = range(6)
 
 
 class SystemArrays(NamedTuple):
@@ -99,30 +98,14 @@ class Workspace(NamedTuple):
 
 
 @njit
-def speed_at(t, ctrl):
-    """Rotor angle, speed and acceleration at time ``t``.
-
-    Rotor angle φ, speed Ω and acceleration Ω̇ at time ``t`` of a (possibly ramping) speed
-    segment ``ctrl``: from ``t0`` the speed ramps at ``accel`` until ``t_end``, then holds.
-    """
-    dt = t - ctrl[C_T0]
-    tr = ctrl[C_TEND] - ctrl[C_T0]
-    if dt <= tr:
-        om = ctrl[C_OM0] + ctrl[C_ACC] * dt
-        phi = ctrl[C_PHI0] + ctrl[C_OM0] * dt + 0.5 * ctrl[C_ACC] * dt * dt
-        return phi, om, ctrl[C_ACC]
-    phi = ctrl[C_PHI0] + ctrl[C_OM0] * tr + 0.5 * ctrl[C_ACC] * tr * tr
-    return phi + ctrl[C_OMEND] * (dt - tr), ctrl[C_OMEND], 0.0
-
-
-@njit
 def rhs(t, y, dy, S, W, ctrl, unb):
     """Evaluate ``dy = f(t, y)`` of eq (23).
 
     Evaluate ``dy = f(t, y)`` of eq (23); returns the smallest film thickness over all pads
     and dampers as a fraction of its clearance (``≤ 0``: a film has closed).
 
-    ``ctrl`` is the speed segment (:func:`speed_at`); ``unb[k] = (U, φ_k)`` of each unbalance.
+    ``ctrl`` is the speed segment (:func:`.speed.speed_at`); ``unb[k] = (U, φ_k)`` of each
+    unbalance.
     Film results stay in ``W.pad_res`` / ``W.dmp_res`` for the caller to record.
     """
     nq = S.n_q

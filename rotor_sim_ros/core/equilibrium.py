@@ -17,12 +17,14 @@ iteration on the support DOFs, and last from the state the dynamics settle to wi
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import scipy.optimize
 
 from .dynamics import DD_K, DD_MASS, PD_COS, PD_KPIV, PD_KROT, PD_SIN
+from .integrators import ROSW
+from .speed import SpeedSegment
 from .squeeze_film import D_CD
 from .system import RotorSystem
 from .tilting_pad import P_CP, P_R
@@ -101,11 +103,6 @@ def _settle(model, om: float, g: float) -> tuple[np.ndarray, np.ndarray, np.ndar
     the static problem); returns the support-node ``x, y``, pad tilts and pivot displacements
     it reaches.
     """
-    from dataclasses import replace
-
-    from .integrators import ROSW
-    from .simulation import SpeedSegment
-
     held = replace(model, supports=tuple(replace(s, damper=None) for s in model.supports),
                    unbalance=(), gravity=g)
     sys_ = RotorSystem(held, basis="craig_bampton", max_frequency=2.0 * np.pi * 2000)

@@ -35,8 +35,8 @@ from .dynamics import (
     PD_SIN,
     SystemArrays,
     Workspace,
-    speed_at,
 )
+from .speed import speed_at
 from .squeeze_film import damper_film_derivatives
 from .tilting_pad import pad_film_derivatives
 

@@ -31,7 +31,7 @@ import numpy as np
 from .dynamics import PD_CPIV, PD_CROT, PD_I, PD_KPIV, PD_KROT, PD_M
 from .equilibrium import static_equilibrium
 from .jacobian import assemble_jacobian, make_jacobian_work
-from .simulation import SpeedSegment
+from .speed import SpeedSegment
 from .system import RotorSystem
 from .tilting_pad import P_CP, P_R
 

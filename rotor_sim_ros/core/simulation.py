@@ -30,10 +30,10 @@ import numpy as np
 import scipy.sparse
 
 from . import integrators
-from .dynamics import C_ACC, C_OM0, C_OMEND, C_PHI0, C_T0, C_TEND
 from .equilibrium import static_equilibrium
 from .failures import CONTACT, DIVERGED, NON_FINITE, FailureEvent, SimulationFailure
 from .model import Model, Unbalance
+from .speed import SpeedSegment
 from .squeeze_film import D_CD
 from .squeeze_film import R_HMIN as DR_HMIN
 from .system import Channel, RotorSystem
@@ -82,40 +82,6 @@ class Chunk:
         data = {g: np.concatenate([c.data[g] for c in chunks], axis=1) for g in chunks[0].data}
         return Chunk(chunks[0].first_index, chunks[0].dt, data,
                      [e for c in chunks for e in c.events])
-
-
-@dataclass(frozen=True)
-class SpeedSegment:
-    """A speed segment: a ramp then a constant speed.
-
-    Speed from ``t0``: ramps from ``omega0`` at ``accel`` until ``t_end``, then holds
-    ``omega_end``; ``phi0`` is the rotor angle at ``t0``.
-    """
-
-    t0: float
-    phi0: float
-    omega0: float
-    accel: float
-    t_end: float
-    omega_end: float
-
-    def array(self) -> np.ndarray:
-        """Return the kernel's control array (:func:`.dynamics.speed_at`)."""
-        a = np.zeros(6)
-        a[C_T0], a[C_PHI0], a[C_OM0], a[C_ACC], a[C_TEND], a[C_OMEND] = (
-            self.t0, self.phi0, self.omega0, self.accel, self.t_end, self.omega_end)
-        return a
-
-    def state(self, t: np.ndarray | float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """``(φ, Ω, Ω̇)`` at times ``t`` (same formulas as the kernel)."""
-        dt = np.asarray(t, dtype=float) - self.t0
-        tr = self.t_end - self.t0
-        ramp = dt <= tr
-        dtr = np.minimum(dt, tr)
-        phi = self.phi0 + self.omega0 * dtr + 0.5 * self.accel * dtr * dtr
-        phi = np.where(ramp, phi, phi + self.omega_end * (dt - tr))
-        om = np.where(ramp, self.omega0 + self.accel * dt, self.omega_end)
-        return phi, om, np.where(ramp, self.accel, 0.0)
 
 
 METHODS = {"rk4": (integrators.RK4, "full"), "rosw": (integrators.ROSW, "craig_bampton")}
