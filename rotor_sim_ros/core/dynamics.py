@@ -25,18 +25,18 @@ from typing import NamedTuple
 import numpy as np
 
 from ._jit import njit
-from .film import scratch
+from .film import N_WORK_ROWS, scratch
 from .speed import speed_at
-from .squeeze_film import DAMPER_WORK_ROWS, N_DAMPER_RESULTS, damper_films
+from .squeeze_film import D_CD, DAMPER_FX, DAMPER_FY, DAMPER_HMIN, N_DAMPER_RESULTS, damper_films
 from .tilting_pad import (
     N_PAD_RESULTS,
-    PAD_WORK_ROWS,
-    R_FP,
-    R_FT,
-    R_FX,
-    R_FY,
-    R_HMIN,
-    R_MP,
+    P_CP,
+    PAD_FP,
+    PAD_FT,
+    PAD_FX,
+    PAD_FY,
+    PAD_HMIN,
+    PAD_MP,
     pad_films,
 )
 
@@ -157,21 +157,21 @@ def rhs(t, y, dy, S, W, ctrl, unb):
         pad_films(W.journal, W.pads, om, S.pad_params, S.pad_bearing, S.pad_node_off, S.pad_trig,
                   S.pad_weights, W.pad_res, W.pad_pressure, W.pad_work, W.pad_fixed)
         for k in range(n_pads):
-            rel = W.pad_res[k, R_HMIN] / S.pad_params[k, 1]
+            rel = W.pad_res[k, PAD_HMIN] / S.pad_params[k, P_CP]
             if rel < hmin:
                 hmin = rel
     if n_dmp > 0:
         damper_films(W.housing, S.dmp_params, S.dmp_node_off, S.dmp_trig, S.dmp_weights,
                      W.dmp_res, W.dmp_pressure, W.dmp_work, W.dmp_fixed)
         for d in range(n_dmp):
-            rel = W.dmp_res[d, 2] / S.dmp_params[d, 0]
+            rel = W.dmp_res[d, DAMPER_HMIN] / S.dmp_params[d, D_CD]
             if rel < hmin:
                 hmin = rel
     # support forces: pad films on the journal, linear bearings
     for k in range(n_pads):
         s = S.brg_support[S.pad_bearing[k]]
-        W.fj[2 * s] += W.pad_res[k, R_FX]
-        W.fj[2 * s + 1] += W.pad_res[k, R_FY]
+        W.fj[2 * s] += W.pad_res[k, PAD_FX]
+        W.fj[2 * s + 1] += W.pad_res[k, PAD_FY]
     for i in range(S.lin_support.shape[0]):
         s = S.lin_support[i]
         x = W.js[2 * s]
@@ -205,9 +205,9 @@ def rhs(t, y, dy, S, W, ctrl, unb):
         i = nq + 2 * k
         dy[i] = y[nu + i]
         dy[i + 1] = y[nu + i + 1]
-        dy[nu + i] = (W.pad_res[k, R_MP] - pd[PD_CROT] * y[nu + i] - pd[PD_KROT] * y[i]) \
+        dy[nu + i] = (W.pad_res[k, PAD_MP] - pd[PD_CROT] * y[nu + i] - pd[PD_KROT] * y[i]) \
             / pd[PD_I]
-        dy[nu + i + 1] = (W.pad_res[k, R_FP] - pd[PD_CPIV] * y[nu + i + 1]
+        dy[nu + i + 1] = (W.pad_res[k, PAD_FP] - pd[PD_CPIV] * y[nu + i + 1]
                           - pd[PD_KPIV] * y[i + 1]) / pd[PD_M]
     # housings
     for d in range(n_dmp):
@@ -215,8 +215,8 @@ def rhs(t, y, dy, S, W, ctrl, unb):
         i = h0 + 2 * d
         dy[i] = y[nu + i]
         dy[i + 1] = y[nu + i + 1]
-        fx = W.dmp_res[d, 0] - dd[DD_K] * y[i] - dd[DD_C] * y[nu + i]
-        fy = W.dmp_res[d, 1] - dd[DD_K] * y[i + 1] - dd[DD_C] * y[nu + i + 1] \
+        fx = W.dmp_res[d, DAMPER_FX] - dd[DD_K] * y[i] - dd[DD_C] * y[nu + i]
+        fy = W.dmp_res[d, DAMPER_FY] - dd[DD_K] * y[i + 1] - dd[DD_C] * y[nu + i + 1] \
             - dd[DD_MASS] * S.gravity
         for k in range(n_pads):
             if S.brg_damper[S.pad_bearing[k]] != d:
@@ -224,7 +224,7 @@ def rhs(t, y, dy, S, W, ctrl, unb):
             pd = S.pad_dyn[k]
             j = nq + 2 * k
             fr = pd[PD_KPIV] * y[j + 1] + pd[PD_CPIV] * y[nu + j + 1]
-            ft = W.pad_res[k, R_FT]
+            ft = W.pad_res[k, PAD_FT]
             fx += fr * pd[PD_COS] - ft * pd[PD_SIN]
             fy += fr * pd[PD_SIN] + ft * pd[PD_COS]
         dy[nu + i] = fx / dd[DD_MASS]
@@ -236,8 +236,8 @@ def make_workspace(S: SystemArrays, n_unbalance: int) -> Workspace:
     """Allocate the scratch arrays for system ``S``."""
     n_pads = S.pad_dyn.shape[0]
     n_dmp = S.damper_dyn.shape[0]
-    pad_work, pad_fixed = scratch(S.pad_node_off, PAD_WORK_ROWS)
-    dmp_work, dmp_fixed = scratch(S.dmp_node_off, DAMPER_WORK_ROWS)
+    pad_work, pad_fixed = scratch(S.pad_node_off, N_WORK_ROWS)
+    dmp_work, dmp_fixed = scratch(S.dmp_node_off, N_WORK_ROWS)
     return Workspace(
         journal=np.zeros((S.brg_support.shape[0], 4)), pads=np.zeros((n_pads, 4)),
         housing=np.zeros((n_dmp, 4)), pad_res=np.zeros((n_pads, N_PAD_RESULTS)),

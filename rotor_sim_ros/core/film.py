@@ -39,6 +39,31 @@ CAVITATION_MODELS = {"reynolds": CAV_REYNOLDS, "gumbel": CAV_GUMBEL, "none": CAV
 
 MAX_ACTIVE_SET_ITERATIONS = 100
 
+# Layout of a film kernel's scratch ``work`` (rows × the longest film's nodes), shared by the
+# pad and damper kernels: rows 0 … 7 are the workspace of :func:`solve_film` (rows 0 … 4 also
+# the factors of :func:`factor_fixed_set`), then the nodal film fields
+N_SOLVER_ROWS = 8
+N_FACTOR_ROWS = 5
+(WORK_H,        # h̄
+ WORK_DH,       # ∂h̄/∂θ; in the derivative kernels, once the film is solved: a column ∂p̃/∂x
+ WORK_HT,       # ∂h̄/∂t (1/s); in the derivative kernels, then: the nodal sensitivity of h̄
+                # (a position input) or of ∂h̄/∂t (a rate input)
+ WORK_IKX,      # 1/kx (the laminar damper: 1/12 for both directions)
+ WORK_IKZ,      # 1/kz
+ WORK_SUB,      # the tridiagonal film matrix of assemble_matrix …
+ WORK_DIA,
+ WORK_SUP,
+ WORK_RHS,      # … and its load
+ WORK_DU,       # d(h̄³/kx)/dh̄
+ WORK_DV,       # d(h̄³/kz)/dh̄
+ WORK_RATE,     # a nodal film rate being assembled into a load
+ ) = range(N_SOLVER_ROWS, N_SOLVER_ROWS + 12)
+N_WORK_ROWS = N_SOLVER_ROWS + 12
+# rows of the nodal tables of both kernels: ``trig`` starts (cos θ, sin θ), the force weights
+# start with those of (cos θ, sin θ)
+T_COS, T_SIN = 0, 1
+W_COS, W_SIN = 0, 1
+
 
 def axial_factors(n: float) -> tuple[float, float, float]:
     """``(B1, B2, ∫(1 − |z̄|ⁿ) dz / L)`` of eqs (4), (6): the weights of the axial profile."""
@@ -367,18 +392,39 @@ def solve_film(sub, dia, sup, rhs, periodic, cavitation, p, fixed, ws):
     return -1
 
 
-def pack_nodes(trig: list[np.ndarray], weights: list[np.ndarray], node_off: list[int],
-               n_work: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Flat node arrays of a batch of films for the kernels.
+class FilmKernel:
+    """Flat arrays describing a batch of films for the compiled kernels.
 
-    ``trig`` and ``weights``: per film, ``(rows, nn)`` nodal trigonometric values and force
-    weights (:func:`element_weights`); ``node_off``: cumulative node offsets (film ``k`` owns
-    nodes ``node_off[k]:node_off[k+1]``).  Returns ``(node_off, trig, weights, work, fixed)``:
-    contiguous arrays, a scratch ``work`` of ``n_work`` rows as long as the longest film, and
-    the cavitated-set flags of every node.
+    The part common to :class:`.tilting_pad.PadFilmKernel` and
+    :class:`.squeeze_film.DamperFilmKernel`: ``params`` (a row of ``n_params`` per film),
+    ``node_off`` (film ``k`` owns nodes ``node_off[k]:node_off[k+1]``), the contiguous nodal
+    tables ``trig`` and ``weights`` (per film ``(rows, nn)``: trigonometric values and force
+    weights of :func:`element_weights`), the scratch ``work`` (rows ``WORK_*``) and the
+    cavitated-set flags ``fixed`` of every node.  ``theta`` are the node angles (rad) and
+    ``pressure_unit`` the ``μ R²/C²`` (Pa) that turns a film's ``p̃`` into a pressure.
     """
-    offs = np.array(node_off, dtype=np.int64)
-    return (offs, _concat_nodes(trig), _concat_nodes(weights), *scratch(offs, n_work))
+
+    def __init__(self, params: list[list[float]], n_params: int, trig: list[np.ndarray],
+                 weights: list[np.ndarray], theta: list[np.ndarray],
+                 pressure_unit: list[float]):
+        offs = np.cumsum([0] + [t.shape[1] for t in trig]).astype(np.int64)
+        self.n_films = len(params)
+        self.params = np.array(params, dtype=float).reshape(-1, n_params)
+        self.node_off = offs
+        self.trig = _concat_nodes(trig)
+        self.weights = _concat_nodes(weights)
+        self.work, self.fixed = scratch(offs, N_WORK_ROWS)
+        self.slices = [slice(int(offs[k]), int(offs[k + 1])) for k in range(self.n_films)]
+        self.theta = theta
+        self._pressure_unit = pressure_unit
+
+    def buffers(self, n_results: int) -> tuple[np.ndarray, np.ndarray]:
+        """Zeroed kernel outputs: the result table ``(n_films, n_results)`` and nodal ``p̃``."""
+        return np.zeros((self.n_films, n_results)), np.zeros(self.node_off[-1])
+
+    def pressures(self, pressure: np.ndarray) -> list[np.ndarray]:
+        """Nodal pressure (Pa) of every film from the kernel's nodal ``p̃``."""
+        return [pressure[s] * u for s, u in zip(self.slices, self._pressure_unit, strict=True)]
 
 
 def scratch(node_off: np.ndarray, n_work: int) -> tuple[np.ndarray, np.ndarray]:

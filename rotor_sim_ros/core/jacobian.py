@@ -37,8 +37,28 @@ from .dynamics import (
     Workspace,
 )
 from .speed import speed_at
-from .squeeze_film import damper_film_derivatives
-from .tilting_pad import pad_film_derivatives
+from .squeeze_film import (
+    DAMPER_FX,
+    DAMPER_RATE,
+    DAMPER_X,
+    N_DAMPER_INPUTS,
+    N_DAMPER_OUTPUTS,
+    damper_film_derivatives,
+)
+from .tilting_pad import (
+    N_PAD_INPUTS,
+    N_PAD_OUTPUTS,
+    PAD_DELTA,
+    PAD_FP,
+    PAD_FX,
+    PAD_FY,
+    PAD_GAMMA,
+    PAD_MP,
+    PAD_RATE,
+    PAD_X,
+    PAD_Y,
+    pad_film_derivatives,
+)
 
 
 class JacobianWork(NamedTuple):
@@ -67,8 +87,9 @@ def make_jacobian_work(S: SystemArrays, W: Workspace) -> JacobianWork:
     return JacobianWork(
         Jp=np.zeros((nu, nu)), Jv=np.zeros((nu, nu)), Sm=np.zeros((nu, nu)),
         Sinv=np.zeros((nu, nu)), Fp=np.zeros((ns2, nu)), Fv=np.zeros((ns2, nu)),
-        Dv=np.zeros((n_pads, 5, 8)),
-        Dd=np.zeros((n_dmp, 2, 4)), pressure=np.zeros_like(W.pad_pressure),
+        Dv=np.zeros((n_pads, N_PAD_OUTPUTS, N_PAD_INPUTS)),
+        Dd=np.zeros((n_dmp, N_DAMPER_OUTPUTS, N_DAMPER_INPUTS)),
+        pressure=np.zeros_like(W.pad_pressure),
         dmp_pressure=np.zeros_like(W.dmp_pressure), row=np.zeros(nu),
         valid=np.zeros(1, dtype=np.int64))
 
@@ -131,12 +152,13 @@ def assemble_jacobian(t, S, W, J, ctrl, hg):
         d = S.brg_damper[b]
         pd = S.pad_dyn[k]
         ip = nq + 2 * k
-        for o in range(5):
+        for o in range(N_PAD_OUTPUTS):
             for which in range(2):
                 # derivative of pad output o w.r.t. u (which = 0) or v (which = 1): columns
-                # 4·which + (X, Y, δ, γ) of Dv
-                dx = J.Dv[k, o, 4 * which]
-                dy = J.Dv[k, o, 4 * which + 1]
+                # (X, Y, δ, γ) of Dv, or their rates
+                c0 = which * PAD_RATE
+                dx = J.Dv[k, o, c0 + PAD_X]
+                dy = J.Dv[k, o, c0 + PAD_Y]
                 for c in range(nu):
                     row[c] = 0.0
                 for c in range(nq):
@@ -144,20 +166,20 @@ def assemble_jacobian(t, S, W, J, ctrl, hg):
                 if d >= 0:
                     row[h0 + 2 * d] -= dx
                     row[h0 + 2 * d + 1] -= dy
-                row[ip] += J.Dv[k, o, 4 * which + 2]
-                row[ip + 1] += J.Dv[k, o, 4 * which + 3]
+                row[ip] += J.Dv[k, o, c0 + PAD_DELTA]
+                row[ip + 1] += J.Dv[k, o, c0 + PAD_GAMMA]
                 target = Jp if which == 0 else Jv
-                if o < 2:
+                if o == PAD_FX or o == PAD_FY:
                     F = Fp if which == 0 else Fv
                     for c in range(nu):
-                        F[2 * s + o, c] += row[c]
-                elif o == 2:
+                        F[2 * s + o - PAD_FX, c] += row[c]
+                elif o == PAD_FP:
                     for c in range(nu):
                         target[ip + 1, c] += row[c] / pd[PD_M]
-                elif o == 3:
+                elif o == PAD_MP:
                     for c in range(nu):
                         target[ip, c] += row[c] / pd[PD_I]
-                elif d >= 0:
+                elif d >= 0:  # PAD_FT, carried to the housing
                     ih = h0 + 2 * d
                     m_h = S.damper_dyn[d, DD_MASS]
                     for c in range(nu):
@@ -188,8 +210,9 @@ def assemble_jacobian(t, S, W, J, ctrl, hg):
         dd = S.damper_dyn[d]
         for a in range(2):
             for c in range(2):
-                Jp[ih + a, ih + c] += J.Dd[d, a, c] / dd[DD_MASS]
-                Jv[ih + a, ih + c] += J.Dd[d, a, 2 + c] / dd[DD_MASS]
+                Jp[ih + a, ih + c] += J.Dd[d, DAMPER_FX + a, DAMPER_X + c] / dd[DD_MASS]
+                Jv[ih + a, ih + c] += J.Dd[d, DAMPER_FX + a, DAMPER_RATE + DAMPER_X + c] \
+                    / dd[DD_MASS]
             Jp[ih + a, ih + a] -= dd[DD_K] / dd[DD_MASS]
             Jv[ih + a, ih + a] -= dd[DD_C] / dd[DD_MASS]
     Sm = J.Sm

@@ -34,10 +34,9 @@ from .equilibrium import static_equilibrium
 from .failures import CONTACT, DIVERGED, NON_FINITE, FailureEvent, SimulationFailure
 from .model import Model, Unbalance
 from .speed import SpeedSegment
-from .squeeze_film import D_CD
-from .squeeze_film import R_HMIN as DR_HMIN
+from .squeeze_film import D_CD, DAMPER_HMIN
 from .system import Channel, RotorSystem
-from .tilting_pad import P_CP, R_FP, R_FX, R_FY, R_HMIN, R_MP
+from .tilting_pad import P_CP, PAD_FP, PAD_FX, PAD_FY, PAD_HMIN, PAD_MP
 
 GROUPS = ("probes", "journal", "bearing", "pads", "dampers", "nodes", "keyphasor")
 
@@ -391,13 +390,13 @@ class Simulation:
         pads = np.zeros((5 * sys_.n_pads, n))
         for k in range(sys_.n_pads):
             b = sys_.arrays.pad_bearing[k]
-            brg[2 * b] += pad[:, k, R_FX]
-            brg[2 * b + 1] += pad[:, k, R_FY]
+            brg[2 * b] += pad[:, k, PAD_FX]
+            brg[2 * b + 1] += pad[:, k, PAD_FY]
             pads[5 * k] = tiltpiv[:, 2 * k]
             pads[5 * k + 1] = tiltpiv[:, 2 * k + 1]
-            pads[5 * k + 2] = pad[:, k, R_FP]
-            pads[5 * k + 3] = pad[:, k, R_MP]
-            pads[5 * k + 4] = pad[:, k, R_HMIN]
+            pads[5 * k + 2] = pad[:, k, PAD_FP]
+            pads[5 * k + 3] = pad[:, k, PAD_MP]
+            pads[5 * k + 4] = pad[:, k, PAD_HMIN]
         data["bearing"] = brg
         data["pads"] = pads
         dm = np.zeros((5 * sys_.n_dampers, n))
@@ -421,15 +420,15 @@ class Simulation:
         names_dmp = [s.name for s in self.model.damper_supports]
         best = (math.inf, None, None, None, math.nan)
         for k in range(self.system.n_pads):
-            rel = W.pad_res[k, R_HMIN] / S.pad_params[k, P_CP]
+            rel = W.pad_res[k, PAD_HMIN] / S.pad_params[k, P_CP]
             if rel < best[0]:
                 b = int(S.pad_bearing[k])
                 first_pad = int(np.flatnonzero(S.pad_bearing == b)[0])
-                best = (rel, names_tpb[b], "pad", k - first_pad + 1, W.pad_res[k, R_HMIN])
+                best = (rel, names_tpb[b], "pad", k - first_pad + 1, W.pad_res[k, PAD_HMIN])
         for d in range(self.system.n_dampers):
-            rel = W.dmp_res[d, DR_HMIN] / S.dmp_params[d, D_CD]
+            rel = W.dmp_res[d, DAMPER_HMIN] / S.dmp_params[d, D_CD]
             if rel < best[0]:
-                best = (rel, names_dmp[d], "damper", None, W.dmp_res[d, DR_HMIN])
+                best = (rel, names_dmp[d], "damper", None, W.dmp_res[d, DAMPER_HMIN])
         if kind != CONTACT:
             return FailureEvent(kind, f.t, None, None, None, float(best[4]))
         return FailureEvent(kind, f.t, best[1], best[2], best[3], float(best[4]))

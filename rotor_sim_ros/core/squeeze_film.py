@@ -24,25 +24,46 @@ import numpy as np
 from ._jit import njit
 from .film import (
     CAVITATION_MODELS,
+    N_FACTOR_ROWS,
+    N_SOLVER_ROWS,
+    T_COS,
+    T_SIN,
+    W_COS,
+    W_SIN,
+    WORK_DH,
+    WORK_DIA,
+    WORK_DU,
+    WORK_H,
+    WORK_HT,
+    WORK_IKX,
+    WORK_RHS,
+    WORK_SUB,
+    WORK_SUP,
+    FilmKernel,
     assemble_load,
     assemble_matrix,
     axial_factors,
     element_weights,
     factor_fixed_set,
-    pack_nodes,
     solve_factored,
     solve_film,
     subtract_matrix_change,
 )
 
-# per-damper parameter table
+# Layout of the damper kernels (the scratch ``work`` rows are :mod:`.film`'s ``WORK_*``; the
+# nodal tables hold film's rows (cos θ, sin θ) only).
+# columns of the per-damper parameter table
 D_CD, D_DTH, D_B1, D_B2, D_AXIAL, D_CAV = range(6)
 N_DAMPER_PARAMS = 6
-# per-damper result table
-R_FX, R_FY, R_HMIN, R_ITER = range(4)
-DAMPER_WORK_ROWS = 18
-"""Rows of the kernels' scratch ``work`` (see :func:`damper_film_derivatives`)."""
+# columns of the per-damper result table; the first N_DAMPER_OUTPUTS are the film's outputs,
+# the rows of damper_film_derivatives
+DAMPER_FX, DAMPER_FY, DAMPER_HMIN, DAMPER_ITER = range(4)
 N_DAMPER_RESULTS = 4
+N_DAMPER_OUTPUTS = 2
+# inputs of damper_film_derivatives (its columns): positions, then their rates from DAMPER_RATE
+DAMPER_X, DAMPER_Y = range(2)
+DAMPER_RATE = 2
+N_DAMPER_INPUTS = 4
 
 
 @dataclass(frozen=True)
@@ -94,11 +115,14 @@ class DamperForces:
     pressure: list
 
 
-class DamperFilmKernel:
-    """Flat arrays describing a list of dampers for :func:`damper_films`."""
+class DamperFilmKernel(FilmKernel):
+    """Flat arrays describing a list of dampers for :func:`damper_films`.
+
+    One film per damper (:class:`.film.FilmKernel`).
+    """
 
     def __init__(self, dampers: tuple[SqueezeFilmDamper, ...]):
-        rows, trig, weights, offs = [], [], [], [0]
+        rows, trig, weights, theta, unit = [], [], [], [], []
         for d in dampers:
             b1, b2, ax_frac = axial_factors(d.axial_exponent)
             th = d.node_angles()
@@ -108,13 +132,15 @@ class DamperFilmKernel:
                          CAVITATION_MODELS[d.cavitation]])
             trig.append(np.stack([np.cos(th), np.sin(th)]))
             weights.append(element_weights(th, [np.cos, np.sin], periodic=True) * scale)
-            offs.append(offs[-1] + len(th))
+            theta.append(th)
+            unit.append(d.viscosity * r * r / d.clearance**2)
+        super().__init__(rows, N_DAMPER_PARAMS, trig, weights, theta, unit)
         self.dampers = dampers
-        self.n_dampers = len(rows)
-        self.params = np.array(rows, dtype=float).reshape(-1, N_DAMPER_PARAMS)
-        self.node_off, self.trig, self.weights, self.work, self.fixed = pack_nodes(
-            trig, weights, offs, n_work=DAMPER_WORK_ROWS)
-        self._theta = [d.node_angles() for d in dampers]
+
+    @property
+    def n_dampers(self) -> int:
+        """Number of dampers (films)."""
+        return self.n_films
 
     def args(self) -> tuple:
         """Return the constant arguments of :func:`damper_films`, in order."""
@@ -122,25 +148,21 @@ class DamperFilmKernel:
 
     def evaluate(self, housing: np.ndarray) -> DamperForces:
         """Evaluate all dampers for housing states ``(n_dampers, 4)``."""
-        res = np.zeros((self.n_dampers, N_DAMPER_RESULTS))
-        pres = np.zeros(self.node_off[-1])
+        res, pres = self.buffers(N_DAMPER_RESULTS)
         damper_films(np.ascontiguousarray(housing, dtype=float), *self.args(), res, pres,
                      self.work, self.fixed)
-        pressure = []
-        for k, d in enumerate(self.dampers):
-            s = slice(self.node_off[k], self.node_off[k + 1])
-            pressure.append(pres[s] * d.viscosity * d.radius**2 / d.clearance**2)
-        return DamperForces(res[:, R_FX], res[:, R_FY], res[:, R_HMIN], list(self._theta),
-                            pressure)
+        return DamperForces(res[:, DAMPER_FX], res[:, DAMPER_FY], res[:, DAMPER_HMIN],
+                            list(self.theta), self.pressures(pres))
 
 
 @njit
 def damper_film_geometry(k, housing, params, node_off, trig, work):
     """Film thickness and its rate on damper ``k``.
 
-    ``h̄`` and ``∂h̄/∂t`` (eqs (A5), (A7)) in ``work[8]`` and ``work[10]``, and the laminar
-    ``1/12`` in ``work[11]``, at its nodes; returns the smallest ``h̄``.  The journal does not
-    spin in the damper (``ω = 0``), so ``∂h̄/∂θ`` (eq (A6)) has no wedge load to make.
+    ``h̄`` and ``∂h̄/∂t`` (eqs (A5), (A7)) in ``work[WORK_H]`` and ``work[WORK_HT]``, and the
+    laminar ``1/12`` in ``work[WORK_IKX]``, at its nodes; returns the smallest ``h̄``.  The
+    journal does not spin in the damper (``ω = 0``), so ``∂h̄/∂θ`` (eq (A6)) has no wedge load
+    to make.
     """
     cd = params[k, D_CD]
     x = housing[k, 0] / cd
@@ -151,12 +173,12 @@ def damper_film_geometry(k, housing, params, node_off, trig, work):
     nn = node_off[k + 1] - o0
     hmin = 1e300
     for i in range(nn):
-        c = trig[0, o0 + i]
-        s = trig[1, o0 + i]
-        work[8, i] = 1.0 - x * c - y * s
-        work[10, i] = -xd * c - yd * s
-        work[11, i] = 1.0 / 12.0
-        hmin = min(hmin, work[8, i])
+        c = trig[T_COS, o0 + i]
+        s = trig[T_SIN, o0 + i]
+        work[WORK_H, i] = 1.0 - x * c - y * s
+        work[WORK_HT, i] = -xd * c - yd * s
+        work[WORK_IKX, i] = 1.0 / 12.0
+        hmin = min(hmin, work[WORK_H, i])
     return hmin
 
 
@@ -169,10 +191,10 @@ def damper_outputs(weights, o0, nn, p, out):
     fx = 0.0
     fy = 0.0
     for i in range(nn):
-        fx -= weights[0, o0 + i] * p[i]
-        fy -= weights[1, o0 + i] * p[i]
-    out[0] = fx
-    out[1] = fy
+        fx -= weights[W_COS, o0 + i] * p[i]
+        fy -= weights[W_SIN, o0 + i] * p[i]
+    out[DAMPER_FX] = fx
+    out[DAMPER_FY] = fy
 
 
 @njit
@@ -188,27 +210,27 @@ def damper_films(housing, params, node_off, trig, weights, out, pressure, work, 
         o0 = node_off[k]
         nn = node_off[k + 1] - o0
         hmin = damper_film_geometry(k, housing, params, node_off, trig, work)
-        h, ht, ik = work[8, :nn], work[10, :nn], work[11, :nn]
-        out[k, R_HMIN] = hmin * cd
+        h, ht, ik = work[WORK_H, :nn], work[WORK_HT, :nn], work[WORK_IKX, :nn]
+        out[k, DAMPER_HMIN] = hmin * cd
         p = pressure[o0:o0 + nn]
         if hmin <= 0.0:
             for i in range(nn):
                 p[i] = 0.0
-            out[k, R_FX] = 0.0
-            out[k, R_FY] = 0.0
-            out[k, R_ITER] = 0.0
+            out[k, DAMPER_FX] = 0.0
+            out[k, DAMPER_FY] = 0.0
+            out[k, DAMPER_ITER] = 0.0
             continue
-        sub = work[12, :nn]
-        dia = work[13, :nn]
-        sup = work[14, :nn]
-        rhs = work[15, :nn]
+        sub = work[WORK_SUB, :nn]
+        dia = work[WORK_DIA, :nn]
+        sup = work[WORK_SUP, :nn]
+        rhs = work[WORK_RHS, :nn]
         assemble_load(ht, params[k, D_DTH], params[k, D_B2], True, rhs)  # ω = 0: squeeze only
         assemble_matrix(h, ik, ik, params[k, D_DTH], params[k, D_B1], params[k, D_AXIAL], True,
                         sub, dia, sup)
         it = solve_film(sub, dia, sup, rhs, True, int(params[k, D_CAV]), p, fixed[o0:o0 + nn],
-                        work[:8, :nn])
-        damper_outputs(weights, o0, nn, p, out[k, :R_FY + 1])
-        out[k, R_ITER] = it
+                        work[:N_SOLVER_ROWS, :nn])
+        damper_outputs(weights, o0, nn, p, out[k, :N_DAMPER_OUTPUTS])
+        out[k, DAMPER_ITER] = it
 
 
 @njit
@@ -229,32 +251,33 @@ def damper_film_derivatives(housing, params, node_off, trig, weights, fixed, out
         o0 = node_off[k]
         nn = node_off[k + 1] - o0
         hmin = damper_film_geometry(k, housing, params, node_off, trig, work)
-        h, ht, ik = work[8, :nn], work[10, :nn], work[11, :nn]
-        for o in range(2):
-            for c in range(4):
+        h, ht, ik = work[WORK_H, :nn], work[WORK_HT, :nn], work[WORK_IKX, :nn]
+        for o in range(N_DAMPER_OUTPUTS):
+            for c in range(N_DAMPER_INPUTS):
                 out[k, o, c] = 0.0
         if hmin <= 0.0:
             continue
-        sub = work[12, :nn]
-        dia = work[13, :nn]
-        sup = work[14, :nn]
-        rhs = work[15, :nn]
-        dp = work[16, :nn]
-        s_h = work[17, :nn]
+        sub = work[WORK_SUB, :nn]
+        dia = work[WORK_DIA, :nn]
+        sup = work[WORK_SUP, :nn]
+        rhs = work[WORK_RHS, :nn]
         assemble_load(ht, dth, b2, True, rhs)
         assemble_matrix(h, ik, ik, dth, b1, axial, True, sub, dia, sup)
         fx_set = fixed[o0:o0 + nn]
-        fac = work[:5, :nn]
+        fac = work[:N_FACTOR_ROWS, :nn]
         factor_fixed_set(sub, dia, sup, fx_set, True, fac)
         p0 = pressure[o0:o0 + nn]
         solve_factored(fac, rhs, fx_set, True, p0)
-        du = work[5, :nn]
+        dp = work[WORK_DH, :nn]     # the damper has no wedge term: the row is free
+        s_h = work[WORK_HT, :nn]    # ∂h̄/∂t is not needed any more: the sensitivity of h̄ or ḣ
+        du = work[WORK_DU, :nn]
         for i in range(nn):
             du[i] = 0.25 * h[i] * h[i]  # d(h̄³/12)/dh̄
-        for c in range(4):
+        for c in range(N_DAMPER_INPUTS):
+            # x, y move h̄ (eq (A5)), ẋ, ẏ move ∂h̄/∂t by −(cos θ, sin θ)/Cd
             for i in range(nn):
-                s_h[i] = -trig[c % 2, o0 + i] / cd
-            if c < 2:
+                s_h[i] = -trig[T_COS + c % DAMPER_RATE, o0 + i] / cd
+            if c < DAMPER_RATE:
                 # ω = 0: no wedge load; only the matrix changes
                 for i in range(nn):
                     rhs[i] = 0.0

@@ -34,13 +34,31 @@ from ._jit import njit
 from .film import (
     CAV_NONE,
     CAVITATION_MODELS,
+    N_FACTOR_ROWS,
+    N_SOLVER_ROWS,
+    T_COS,
+    T_SIN,
+    W_COS,
+    W_SIN,
+    WORK_DH,
+    WORK_DIA,
+    WORK_DU,
+    WORK_DV,
+    WORK_H,
+    WORK_HT,
+    WORK_IKX,
+    WORK_IKZ,
+    WORK_RATE,
+    WORK_RHS,
+    WORK_SUB,
+    WORK_SUP,
+    FilmKernel,
     assemble_load,
     assemble_matrix,
     axial_factors,
     element_weights,
     factor_fixed_set,
     no_positive_load,
-    pack_nodes,
     set_unloaded,
     solve_factored,
     solve_film,
@@ -189,29 +207,34 @@ class BearingForces:
         return np.array([self.fx.sum(), self.fy.sum()])
 
 
-# indices of the per-pad parameter table
+# Layout of the pad kernels (the scratch ``work`` rows are :mod:`.film`'s ``WORK_*``).
+# columns of the per-pad parameter table
 P_PRELOAD, P_CP, P_R, P_DTH, P_B1, P_B2, P_AXIAL, P_RE, P_SCALE, P_TURB, P_CAV, P_MMATRIX = \
     range(12)
 N_PAD_PARAMS = 12
-# rows of the weight table
-W_COS, W_SIN, W_FP, W_MP, W_FT = range(5)
-# columns of the per-pad result table
-R_FX, R_FY, R_FP, R_MP, R_FT, R_HMIN, R_ITER = range(7)
+# rows of the nodal tables after film's (cos θ, sin θ): trig (cos, sin of θ − θp), weights
+T_COS_PIVOT, T_SIN_PIVOT = 2, 3
+W_FP, W_MP, W_FT = 2, 3, 4
+# columns of the per-pad result table; the first N_PAD_OUTPUTS are the film's outputs, the
+# rows of pad_film_derivatives
+PAD_FX, PAD_FY, PAD_FP, PAD_MP, PAD_FT, PAD_HMIN, PAD_ITER = range(7)
 N_PAD_RESULTS = 7
-PAD_WORK_ROWS = 20
-"""Rows of the kernels' scratch ``work`` (see :func:`pad_film_derivatives`)."""
+N_PAD_OUTPUTS = 5
+# inputs of pad_film_derivatives (its columns): positions, then their rates from PAD_RATE
+PAD_X, PAD_Y, PAD_DELTA, PAD_GAMMA = range(4)
+PAD_RATE = 4
+N_PAD_INPUTS = 8
 
 
-class PadFilmKernel:
+class PadFilmKernel(FilmKernel):
     """Flat arrays describing every pad of a list of bearings, for the batched kernel.
 
-    Bearing ``b`` owns pads ``pad_bearing == b``; node data of pad ``k`` live in
-    ``node_off[k]:node_off[k+1]``.
+    One film per pad (:class:`.film.FilmKernel`); bearing ``b`` owns pads
+    ``pad_bearing == b``.
     """
 
     def __init__(self, bearings: tuple[TiltingPadBearing, ...]):
-        rows, bearing_of, offs = [], [], [0]
-        trig, weights = [], []
+        rows, bearing_of, trig, weights, theta, unit = [], [], [], [], [], []
         for b_idx, brg in enumerate(bearings):
             b1, b2, ax_frac = axial_factors(brg.axial_exponent)
             r = brg.radius
@@ -233,20 +256,17 @@ class PadFilmKernel:
                                          lambda t, tp=tp: np.sin(t - tp)], periodic=False)
                 weights.append(w * scale)
                 trig.append(np.stack([np.cos(th), np.sin(th), np.cos(th - tp), np.sin(th - tp)]))
+                theta.append(np.arctan2(trig[-1][T_SIN], trig[-1][T_COS]) % (2 * np.pi))
+                unit.append(brg.viscosity * r * r / (cp * cp))
                 bearing_of.append(b_idx)
-                offs.append(offs[-1] + len(th))
+        super().__init__(rows, N_PAD_PARAMS, trig, weights, theta, unit)
         self.bearings = bearings
-        self.n_pads = len(rows)
-        self.params = np.array(rows, dtype=float).reshape(-1, N_PAD_PARAMS)
         self.pad_bearing = np.array(bearing_of, dtype=np.int64)
-        self.node_off, self.trig, self.weights, self.work, self.fixed = pack_nodes(
-            trig, weights, offs, n_work=PAD_WORK_ROWS)
-        # constants of evaluate()'s outputs: node slices, angles, the pressure's unit over P_SCALE
-        self._slices = [slice(offs[k], offs[k + 1]) for k in range(self.n_pads)]
-        self._theta = [np.arctan2(self.trig[1, s], self.trig[0, s]) % (2 * np.pi)
-                       for s in self._slices]
-        self._pressure_unit = [brg.radius * brg.length * axial_factors(brg.axial_exponent)[2]
-                               for brg in (bearings[b] for b in self.pad_bearing)]
+
+    @property
+    def n_pads(self) -> int:
+        """Number of pads (films) over all bearings."""
+        return self.n_films
 
     def args(self) -> tuple:
         """Return the constant arguments of :func:`pad_films`, in order."""
@@ -260,8 +280,7 @@ class PadFilmKernel:
         ``(n_pads, 4)``; returns a :class:`BearingForces` over all pads.  ``cavitation``
         overrides the bearings' cavitation model for this evaluation.
         """
-        res = np.zeros((self.n_pads, N_PAD_RESULTS))
-        pres = np.zeros(self.node_off[-1])
+        res, pres = self.buffers(N_PAD_RESULTS)
         args = self.args()
         if cavitation is not None:
             params = self.params.copy()
@@ -269,11 +288,9 @@ class PadFilmKernel:
             args = (params,) + args[1:]
         pad_films(np.ascontiguousarray(journal, dtype=float), np.ascontiguousarray(pads, float),
                   float(speed), *args, res, pres, self.work, self.fixed)
-        scale = self.params[:, P_SCALE]
-        pressure = [pres[s] * scale[k] / self._pressure_unit[k]
-                    for k, s in enumerate(self._slices)]
-        return BearingForces(res[:, R_FX], res[:, R_FY], res[:, R_FP], res[:, R_MP],
-                             res[:, R_FT], res[:, R_HMIN], list(self._theta), pressure)
+        return BearingForces(res[:, PAD_FX], res[:, PAD_FY], res[:, PAD_FP], res[:, PAD_MP],
+                             res[:, PAD_FT], res[:, PAD_HMIN], list(self.theta),
+                             self.pressures(pres))
 
     def geometry(self, journal: np.ndarray, pads: np.ndarray
                  ) -> list[tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]]:
@@ -287,11 +304,12 @@ class PadFilmKernel:
         journal = np.ascontiguousarray(journal, dtype=float).reshape(-1, 4)
         pads = np.ascontiguousarray(pads, dtype=float).reshape(-1, 4)
         out = []
-        for k, s in enumerate(self._slices):
+        for k, s in enumerate(self.slices):
             pad_film_geometry(k, journal, pads, self.params, self.pad_bearing, self.node_off,
                               self.trig, self.work)
-            h, dh, ht = self.work[8:11, :s.stop - s.start].copy()
-            out.append((self._theta[k], h * self.params[k, P_CP], dh, ht))
+            nn = s.stop - s.start
+            h, dh, ht = (self.work[row, :nn].copy() for row in (WORK_H, WORK_DH, WORK_HT))
+            out.append((self.theta[k], h * self.params[k, P_CP], dh, ht))
         return out
 
 
@@ -299,8 +317,8 @@ class PadFilmKernel:
 def pad_film_geometry(k, journal, pads, params, pad_bearing, node_off, trig, work):
     """Film thickness and its derivatives on pad ``k``.
 
-    Film of pad ``k``: ``h̄``, ``∂h̄/∂θ``, ``∂h̄/∂t`` (eqs (7)–(9)) at its nodes, in
-    ``work[8:11, :nn]``; returns the smallest ``h̄``.
+    Film of pad ``k``: ``h̄``, ``∂h̄/∂θ``, ``∂h̄/∂t`` (eqs (7)–(9)) at its nodes, in the
+    ``work`` rows ``WORK_H``, ``WORK_DH``, ``WORK_HT``; returns the smallest ``h̄``.
     """
     b = pad_bearing[k]
     m = params[k, P_PRELOAD]
@@ -316,15 +334,15 @@ def pad_film_geometry(k, journal, pads, params, pad_bearing, node_off, trig, wor
     gmd = pads[k, 3] / cp
     o0 = node_off[k]
     nn = node_off[k + 1] - o0
-    h = work[8, :nn]
-    dh = work[9, :nn]
-    ht = work[10, :nn]
+    h = work[WORK_H, :nn]
+    dh = work[WORK_DH, :nn]
+    ht = work[WORK_HT, :nn]
     hmin = 1e300
     for i in range(nn):
-        c = trig[0, o0 + i]
-        s = trig[1, o0 + i]
-        cpv = trig[2, o0 + i]
-        spv = trig[3, o0 + i]
+        c = trig[T_COS, o0 + i]
+        s = trig[T_SIN, o0 + i]
+        cpv = trig[T_COS_PIVOT, o0 + i]
+        spv = trig[T_SIN_PIVOT, o0 + i]
         h[i] = 1.0 - x * c - y * s - (m - gm) * cpv - dl * spv
         dh[i] = x * s - y * c + (m - gm) * spv - dl * cpv
         ht[i] = -xd * c - yd * s + gmd * cpv - dld * spv
@@ -337,12 +355,12 @@ def pad_film_turbulence(k, omega, params, node_off, work):
     """Turbulence factors on pad ``k``.
 
     ``1/kx``, ``1/kz`` (eqs (1a)–(1.3), laminar if turbulence is off) at the nodes of pad
-    ``k`` from ``h̄`` in ``work[8]``, into ``work[11:13, :nn]``.
+    ``k`` from ``h̄`` in ``work[WORK_H]``, into ``work[WORK_IKX]``, ``work[WORK_IKZ]``.
     """
     nn = node_off[k + 1] - node_off[k]
-    h = work[8, :nn]
-    ikx = work[11, :nn]
-    ikz = work[12, :nn]
+    h = work[WORK_H, :nn]
+    ikx = work[WORK_IKX, :nn]
+    ikz = work[WORK_IKZ, :nn]
     if params[k, P_TURB] > 0.0:
         re_fac = params[k, P_RE] * abs(omega)
         for i in range(nn):
@@ -385,19 +403,19 @@ def pad_outputs(weights, o0, nn, p, out):
         fp += weights[W_FP, j] * p[i]
         mp += weights[W_MP, j] * p[i]
         ft += weights[W_FT, j] * p[i]
-    out[0] = fx
-    out[1] = fy
-    out[2] = fp
-    out[3] = mp
-    out[4] = ft
+    out[PAD_FX] = fx
+    out[PAD_FY] = fy
+    out[PAD_FP] = fp
+    out[PAD_MP] = mp
+    out[PAD_FT] = ft
 
 
 @njit
 def _pad_load(k, omega, params, work, nn, rhs):
-    """Load of eq (5) on pad ``k`` from its film rate ``½ ω ∂h̄/∂θ + ∂h̄/∂t`` (in ``work[19]``)."""
-    f = work[19, :nn]
+    """Load of eq (5) on pad ``k`` from its film rate ``½ ω ∂h̄/∂θ + ∂h̄/∂t`` (``WORK_RATE``)."""
+    f = work[WORK_RATE, :nn]
     for i in range(nn):
-        f[i] = 0.5 * omega * work[9, i] + work[10, i]
+        f[i] = 0.5 * omega * work[WORK_DH, i] + work[WORK_HT, i]
     assemble_load(f, params[k, P_DTH], params[k, P_B2], False, rhs)
 
 
@@ -415,12 +433,12 @@ def pad_films(journal, pads, omega, params, pad_bearing, node_off, trig, weights
         o0 = node_off[k]
         nn = node_off[k + 1] - o0
         hmin = pad_film_geometry(k, journal, pads, params, pad_bearing, node_off, trig, work)
-        out[k, R_HMIN] = hmin * params[k, P_CP]
+        out[k, PAD_HMIN] = hmin * params[k, P_CP]
         p = pressure[o0:o0 + nn]
-        sub = work[13, :nn]
-        dia = work[14, :nn]
-        sup = work[15, :nn]
-        rhs = work[16, :nn]
+        sub = work[WORK_SUB, :nn]
+        dia = work[WORK_DIA, :nn]
+        sup = work[WORK_SUP, :nn]
+        rhs = work[WORK_RHS, :nn]
         cav = int(params[k, P_CAV])
         unloaded = hmin <= 0.0
         if unloaded:
@@ -434,15 +452,17 @@ def pad_films(journal, pads, omega, params, pad_bearing, node_off, trig, weights
                 set_unloaded(rhs, False, p, fixed[o0:o0 + nn])
                 unloaded = True
         if unloaded:
-            for o in (R_FX, R_FY, R_FP, R_MP, R_FT, R_ITER):
+            for o in (PAD_FX, PAD_FY, PAD_FP, PAD_MP, PAD_FT, PAD_ITER):
                 out[k, o] = 0.0
             continue
         pad_film_turbulence(k, omega, params, node_off, work)
-        assemble_matrix(work[8, :nn], work[11, :nn], work[12, :nn], params[k, P_DTH],
-                        params[k, P_B1], params[k, P_AXIAL], False, sub, dia, sup)
-        it = solve_film(sub, dia, sup, rhs, False, cav, p, fixed[o0:o0 + nn], work[:8, :nn])
-        pad_outputs(weights, o0, nn, p, out[k, :R_FT + 1])
-        out[k, R_ITER] = it
+        assemble_matrix(work[WORK_H, :nn], work[WORK_IKX, :nn], work[WORK_IKZ, :nn],
+                        params[k, P_DTH], params[k, P_B1], params[k, P_AXIAL], False, sub, dia,
+                        sup)
+        it = solve_film(sub, dia, sup, rhs, False, cav, p, fixed[o0:o0 + nn],
+                        work[:N_SOLVER_ROWS, :nn])
+        pad_outputs(weights, o0, nn, p, out[k, :N_PAD_OUTPUTS])
+        out[k, PAD_ITER] = it
 
 
 @njit
@@ -450,23 +470,23 @@ def _unit_sensitivity(c, trig, o0, nn, cp, r, s_h, s_dh):
     """Nodal film sensitivities of a unit input ``c``.
 
     The change of ``h̄`` and ``∂h̄/∂θ`` (eqs (7), (9)) per unit input ``c`` of ``(X, Y, δ, γ)``,
-    or of ``∂h̄/∂t`` (eq (8)) per unit rate ``c − 4`` of ``(Ẋ, Ẏ, δ̇, γ̇)``.
+    or of ``∂h̄/∂t`` (eq (8)) per unit rate ``c − PAD_RATE`` of ``(Ẋ, Ẏ, δ̇, γ̇)``.
     """
-    k = c % 4
+    k = c % PAD_RATE
     for i in range(nn):
         j = o0 + i
-        if k == 0:
-            s_h[i] = -trig[0, j] / cp
-            s_dh[i] = trig[1, j] / cp
-        elif k == 1:
-            s_h[i] = -trig[1, j] / cp
-            s_dh[i] = -trig[0, j] / cp
-        elif k == 2:
-            s_h[i] = -r / cp * trig[3, j]
-            s_dh[i] = -r / cp * trig[2, j]
+        if k == PAD_X:
+            s_h[i] = -trig[T_COS, j] / cp
+            s_dh[i] = trig[T_SIN, j] / cp
+        elif k == PAD_Y:
+            s_h[i] = -trig[T_SIN, j] / cp
+            s_dh[i] = -trig[T_COS, j] / cp
+        elif k == PAD_DELTA:
+            s_h[i] = -r / cp * trig[T_SIN_PIVOT, j]
+            s_dh[i] = -r / cp * trig[T_COS_PIVOT, j]
         else:
-            s_h[i] = trig[2, j] / cp
-            s_dh[i] = -trig[3, j] / cp
+            s_h[i] = trig[T_COS_PIVOT, j] / cp
+            s_dh[i] = -trig[T_SIN_PIVOT, j] / cp
 
 
 @njit
@@ -488,8 +508,8 @@ def pad_film_derivatives(journal, pads, omega, params, pad_bearing, node_off, tr
         o0 = node_off[k]
         nn = node_off[k + 1] - o0
         hmin = pad_film_state(k, journal, pads, omega, params, pad_bearing, node_off, trig, work)
-        for o in range(5):
-            for c in range(8):
+        for o in range(N_PAD_OUTPUTS):
+            for c in range(N_PAD_INPUTS):
                 out[k, o, c] = 0.0
         fx_set = fixed[o0:o0 + nn]
         wetted = False
@@ -504,15 +524,15 @@ def pad_film_derivatives(journal, pads, omega, params, pad_bearing, node_off, tr
         b1 = params[k, P_B1]
         b2 = params[k, P_B2]
         axial = params[k, P_AXIAL]
-        h = work[8, :nn]
-        ikx = work[11, :nn]
-        ikz = work[12, :nn]
-        sub = work[13, :nn]
-        dia = work[14, :nn]
-        sup = work[15, :nn]
-        rhs = work[16, :nn]
-        du = work[17, :nn]
-        dv = work[18, :nn]
+        h = work[WORK_H, :nn]
+        ikx = work[WORK_IKX, :nn]
+        ikz = work[WORK_IKZ, :nn]
+        sub = work[WORK_SUB, :nn]
+        dia = work[WORK_DIA, :nn]
+        sup = work[WORK_SUP, :nn]
+        rhs = work[WORK_RHS, :nn]
+        du = work[WORK_DU, :nn]
+        dv = work[WORK_DV, :nn]
         re_fac = params[k, P_RE] * abs(omega)
         turbulent = params[k, P_TURB] > 0.0
         for i in range(nn):
@@ -525,16 +545,16 @@ def pad_film_derivatives(journal, pads, omega, params, pad_bearing, node_off, tr
             dv[i] = 3.0 * h2 * ikz[i] + h2 * h[i] * sz * re_fac
         _pad_load(k, omega, params, work, nn, rhs)
         assemble_matrix(h, ikx, ikz, dth, b1, axial, False, sub, dia, sup)
-        fac = work[:5, :nn]
+        fac = work[:N_FACTOR_ROWS, :nn]
         factor_fixed_set(sub, dia, sup, fx_set, False, fac)
         p0 = pressure[o0:o0 + nn]
         solve_factored(fac, rhs, fx_set, False, p0)
-        dp = work[9, :nn]       # ∂h̄/∂θ is not needed any more: reuse as the column
-        s_h = work[10, :nn]     # sensitivity of h̄ (positions) or of ∂h̄/∂t (rates)
-        tmp = work[19, :nn]     # sensitivity of ∂h̄/∂θ (positions)
-        for c in range(8):
+        dp = work[WORK_DH, :nn]     # ∂h̄/∂θ is not needed any more: reuse as the column
+        s_h = work[WORK_HT, :nn]    # sensitivity of h̄ (positions) or of ∂h̄/∂t (rates)
+        tmp = work[WORK_RATE, :nn]  # sensitivity of ∂h̄/∂θ (positions)
+        for c in range(N_PAD_INPUTS):
             _unit_sensitivity(c, trig, o0, nn, cp, r, s_h, tmp)
-            if c < 4:
+            if c < PAD_RATE:
                 # load of ½ ω δ(∂h̄/∂θ), minus the matrix change times the pressure
                 for i in range(nn):
                     tmp[i] *= 0.5 * omega
