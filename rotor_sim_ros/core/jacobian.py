@@ -95,8 +95,8 @@ def make_jacobian_work(S: SystemArrays, W: Workspace) -> JacobianWork:
 
 
 @njit
-def film_derivatives(om, S, W, J):
-    """Compute the exact film derivatives for the cavitated sets.
+def system_film_derivatives(om, S, W, J):
+    """Compute the exact film derivatives of every pad and damper for the cavitated sets.
 
     Exact film derivatives (for the cavitated sets) at the film inputs left in ``W`` by the
     last :func:`.dynamics.rhs` call.
@@ -126,7 +126,7 @@ def assemble_jacobian(t, S, W, J, ctrl, hg):
     nu = h0 + 2 * n_dmp
     ns2 = S.Tj.shape[0]
     _, om, _ = speed_at(t, ctrl)
-    film_derivatives(om, S, W, J)
+    system_film_derivatives(om, S, W, J)
     Jp, Jv, row = J.Jp, J.Jv, J.row
     Jp[:, :] = 0.0
     Jv[:, :] = 0.0

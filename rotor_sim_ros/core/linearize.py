@@ -65,8 +65,8 @@ class BearingCoefficients:
         return d
 
 
-def film_derivatives(system: RotorSystem, journal: np.ndarray, pads: np.ndarray,
-                     speed: float, bearing: int) -> dict[str, np.ndarray]:
+def bearing_film_derivatives(system: RotorSystem, journal: np.ndarray, pads: np.ndarray,
+                             speed: float, bearing: int) -> dict[str, np.ndarray]:
     """Central-difference derivatives of one bearing's film forces at a journal/pad state.
 
     Returns ``Fj_x, Fj_v`` (2×2: journal force vs journal position/rate), ``Fj_q, Fj_qd``
@@ -142,7 +142,7 @@ def bearing_coefficients(system: RotorSystem, speed: float | None = None,
     w = whirl_ratio * om
     result = []
     for b, sup in enumerate(model.tilting_pad_supports):
-        D = film_derivatives(system, journal, pads, om, b)
+        D = bearing_film_derivatives(system, journal, pads, om, b)
         pads_of = np.flatnonzero(S.pad_bearing == b)
         pdyn = S.pad_dyn[pads_of]
         Mq = np.diag(np.column_stack([pdyn[:, PD_I], pdyn[:, PD_M]]).ravel())
