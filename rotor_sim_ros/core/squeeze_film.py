@@ -159,9 +159,9 @@ class DamperFilmKernel(FilmKernel):
 def damper_film_geometry(k, housing, params, node_off, trig, work):
     """Film thickness and its rate on damper ``k``.
 
-    ``h̄`` and ``∂h̄/∂t`` (eqs (A5), (A7)) in ``work[WORK_H]`` and ``work[WORK_HT]``, and the
+    ``h̄`` and ``∂h̄/∂t`` (eqs (A5), (A6)) in ``work[WORK_H]`` and ``work[WORK_HT]``, and the
     laminar ``1/12`` in ``work[WORK_IKX]``, at its nodes; returns the smallest ``h̄``.  The
-    journal does not spin in the damper (``ω = 0``), so ``∂h̄/∂θ`` (eq (A6)) has no wedge load
+    journal does not spin in the damper (``ω = 0``), so ``∂h̄/∂θ`` (eq (A7)) has no wedge load
     to make.
     """
     cd = params[k, D_CD]
@@ -240,7 +240,8 @@ def damper_film_derivatives(housing, params, node_off, trig, weights, fixed, out
 
     Exact derivatives of the damper force ``(F_x, F_y)`` for the cavitated set ``fixed`` of
     the last :func:`damper_films` call: ``out[d, o, c]`` for ``c = (x, y, ẋ, ẏ)`` — as
-    :func:`.tilting_pad.pad_film_derivatives` with eqs (A5)–(A7), laminar (``h̄³/12``).
+    :func:`.tilting_pad.pad_film_derivatives` with eqs (A5), (A6), laminar (``h̄³/12``) and
+    without the wedge term of eq (A7) (``ω = 0``).
     """
     for k in range(params.shape[0]):
         cd = params[k, D_CD]
@@ -274,7 +275,7 @@ def damper_film_derivatives(housing, params, node_off, trig, weights, fixed, out
         for i in range(nn):
             du[i] = 0.25 * h[i] * h[i]  # d(h̄³/12)/dh̄
         for c in range(N_DAMPER_INPUTS):
-            # x, y move h̄ (eq (A5)), ẋ, ẏ move ∂h̄/∂t by −(cos θ, sin θ)/Cd
+            # x, y move h̄ (eq (A5)), ẋ, ẏ move ∂h̄/∂t (eq (A6)) by −(cos θ, sin θ)/Cd
             for i in range(nn):
                 s_h[i] = -trig[T_COS + c % DAMPER_RATE, o0 + i] / cd
             if c < DAMPER_RATE:
