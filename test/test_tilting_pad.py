@@ -134,14 +134,27 @@ def test_symmetric_bearing_at_low_load_is_isotropic():
     assert K[0, 0] > 0 and C[0, 0] > 0
 
 
+@pytest.mark.slow
 def test_coefficients_converge_with_pad_mesh():
-    ks = {n: coefficients_at(n) for n in (10, 20, 40, 80)}
+    ks = {n: coefficients_at(n) for n in (10, 20, 40, 80, 160)}
     ref = ks[80]
     err = [abs(ks[n].K[1, 1] / ref.K[1, 1] - 1) for n in (10, 20, 40)]
     assert err[0] > err[1] > err[2]
     assert err[2] < 2e-3
     errc = [abs(ks[n].C[1, 1] / ref.C[1, 1] - 1) for n in (10, 20, 40)]
     assert errc[0] > errc[1] > errc[2]
+    # observed order: linear elements with the film coefficients averaged per element and exact
+    # force weights are second order in Δθ.  Fit the slope of log error against log Δθ over four
+    # meshes, against the Richardson extrapolation of the two finest.  The cavitation boundary
+    # moves by whole nodes, so the ratios of successive differences scatter (1.8 to 11) around
+    # 4; the fitted orders are 1.9 (K_yy) and 2.1 (C_yy)
+    meshes = np.array([10, 20, 40, 80])
+    for value in (lambda c: c.K[1, 1], lambda c: c.C[1, 1]):
+        v = {n: value(c) for n, c in ks.items()}
+        richardson = v[160] + (v[160] - v[80]) / 3.0
+        e = [abs(v[n] - richardson) for n in meshes]
+        order = np.polyfit(np.log(1.0 / meshes), np.log(e), 1)[0]
+        assert abs(order - 2.0) < 0.35
 
 
 def test_turbulence_coefficients():
