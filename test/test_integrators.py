@@ -89,6 +89,7 @@ def short_run(model, method, dt, T, basis=None):
     return c.times, np.vstack([c.data["probes"], c.data["pads"][2::5]])
 
 
+@pytest.mark.slow
 def test_fast_method_agrees_with_reference_on_a_short_run():
     """4× the API unbalance from the static equilibrium (films stay open), 0.02 s: the fast
     method (Craig–Bampton + Rosenbrock-W at its default step) against RK4 on the full model at
@@ -109,6 +110,7 @@ def test_fast_method_agrees_with_reference_on_a_short_run():
     assert err_pad < 1e-2
 
 
+@pytest.mark.slow
 def test_rk4_reference_step_converges_by_halving():
     model = load_model(resolve_model("compressor8_tpb"))
     T = 0.004
