@@ -20,6 +20,7 @@ module                 responsibility
 ``dynamics``           the compiled right-hand side of eq (23)
 ``equilibrium``        static equilibrium under gravity (initial state)
 ``integrators``        fixed-step RK4 (paper) and the Rosenbrock-W fast method
+``speed``              the speed profile: ramps, rotor angle (SpeedSegment, speed_at)
 ``simulation``         chunked driver: events, speed and unbalance control, outputs
 ``run_config``         run settings: defaults, ranges, anti-alias and memory checks
 ``resample``           streaming anti-alias resampling to the output rate

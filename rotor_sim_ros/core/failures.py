@@ -64,8 +64,8 @@ class FailureEvent:
             before = self.film_before
             start = f"from {before * 1e6:.3f} µm " if before == before else ""
             return (f"unstable integration at t = {self.time:.6f} s, {self.location}: the "
-                    f"minimum film fell {start}to {self.min_film * 1e6:.3f} µm within one step of {self.dt:g} s, "
-                    f"which no contact does; {STEP_ADVICE}")
+                    f"minimum film fell {start}to {self.min_film * 1e6:.3f} µm within one step "
+                    f"of {self.dt:g} s, which no contact does; {STEP_ADVICE}")
         what = {CONTACT: "film closed (contact)", NON_FINITE: "non-finite state",
                 DIVERGED: "state diverged"}[self.kind]
         text = (f"{what} at t = {self.time:.6f} s, {self.location}, minimum film "

@@ -30,7 +30,6 @@ import numpy as np
 import scipy.sparse
 
 from . import integrators
-from .dynamics import C_ACC, C_OM0, C_OMEND, C_PHI0, C_T0, C_TEND
 from .equilibrium import static_equilibrium
 from .failures import (
     CONTACT,
@@ -41,10 +40,10 @@ from .failures import (
     SimulationFailure,
 )
 from .model import Model, Unbalance
-from .squeeze_film import D_CD
-from .squeeze_film import R_HMIN as DR_HMIN
+from .speed import SpeedSegment
+from .squeeze_film import D_CD, DAMPER_FX, DAMPER_FY, DAMPER_HMIN
 from .system import Channel, RotorSystem
-from .tilting_pad import P_CP, R_FP, R_FX, R_FY, R_HMIN, R_MP
+from .tilting_pad import P_CP, PAD_FP, PAD_FX, PAD_FY, PAD_HMIN, PAD_MP
 
 GROUPS = ("probes", "journal", "bearing", "pads", "dampers", "nodes", "keyphasor")
 FILM_JUMP = 0.5
@@ -93,40 +92,6 @@ class Chunk:
         data = {g: np.concatenate([c.data[g] for c in chunks], axis=1) for g in chunks[0].data}
         return Chunk(chunks[0].first_index, chunks[0].dt, data,
                      [e for c in chunks for e in c.events])
-
-
-@dataclass(frozen=True)
-class SpeedSegment:
-    """A speed segment: a ramp then a constant speed.
-
-    Speed from ``t0``: ramps from ``omega0`` at ``accel`` until ``t_end``, then holds
-    ``omega_end``; ``phi0`` is the rotor angle at ``t0``.
-    """
-
-    t0: float
-    phi0: float
-    omega0: float
-    accel: float
-    t_end: float
-    omega_end: float
-
-    def array(self) -> np.ndarray:
-        """Return the kernel's control array (:func:`.dynamics.speed_at`)."""
-        a = np.zeros(6)
-        a[C_T0], a[C_PHI0], a[C_OM0], a[C_ACC], a[C_TEND], a[C_OMEND] = (
-            self.t0, self.phi0, self.omega0, self.accel, self.t_end, self.omega_end)
-        return a
-
-    def state(self, t: np.ndarray | float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """``(φ, Ω, Ω̇)`` at times ``t`` (same formulas as the kernel)."""
-        dt = np.asarray(t, dtype=float) - self.t0
-        tr = self.t_end - self.t0
-        ramp = dt <= tr
-        dtr = np.minimum(dt, tr)
-        phi = self.phi0 + self.omega0 * dtr + 0.5 * self.accel * dtr * dtr
-        phi = np.where(ramp, phi, phi + self.omega_end * (dt - tr))
-        om = np.where(ramp, self.omega0 + self.accel * dt, self.omega_end)
-        return phi, om, np.where(ramp, self.accel, 0.0)
 
 
 METHODS = {"rk4": (integrators.RK4, "full"), "rosw": (integrators.ROSW, "craig_bampton")}
@@ -439,22 +404,22 @@ class Simulation:
         pads = np.zeros((5 * sys_.n_pads, n))
         for k in range(sys_.n_pads):
             b = sys_.arrays.pad_bearing[k]
-            brg[2 * b] += pad[:, k, R_FX]
-            brg[2 * b + 1] += pad[:, k, R_FY]
+            brg[2 * b] += pad[:, k, PAD_FX]
+            brg[2 * b + 1] += pad[:, k, PAD_FY]
             pads[5 * k] = tiltpiv[:, 2 * k]
             pads[5 * k + 1] = tiltpiv[:, 2 * k + 1]
-            pads[5 * k + 2] = pad[:, k, R_FP]
-            pads[5 * k + 3] = pad[:, k, R_MP]
-            pads[5 * k + 4] = pad[:, k, R_HMIN]
+            pads[5 * k + 2] = pad[:, k, PAD_FP]
+            pads[5 * k + 3] = pad[:, k, PAD_MP]
+            pads[5 * k + 4] = pad[:, k, PAD_HMIN]
         data["bearing"] = brg
         data["pads"] = pads
         dm = np.zeros((5 * sys_.n_dampers, n))
         for d in range(sys_.n_dampers):
             dm[5 * d] = housing[:, 2 * d]
             dm[5 * d + 1] = housing[:, 2 * d + 1]
-            dm[5 * d + 2] = dmp[:, d, 0]
-            dm[5 * d + 3] = dmp[:, d, 1]
-            dm[5 * d + 4] = dmp[:, d, 2]
+            dm[5 * d + 2] = dmp[:, d, DAMPER_FX]
+            dm[5 * d + 3] = dmp[:, d, DAMPER_FY]
+            dm[5 * d + 4] = dmp[:, d, DAMPER_HMIN]
         data["dampers"] = dm
         phi, om = self.speed_state((first + np.arange(n)) * self.dt)
         data["keyphasor"] = np.vstack([phi, om])
@@ -463,8 +428,8 @@ class Simulation:
     def _relative_films(self, pad_res: np.ndarray, dmp_res: np.ndarray) -> np.ndarray:
         """Minimum film of every pad, then every damper, over its clearance."""
         S = self.system.arrays
-        return np.concatenate([pad_res[:, R_HMIN] / S.pad_params[:, P_CP],
-                               dmp_res[:, DR_HMIN] / S.dmp_params[:, D_CD]])
+        return np.concatenate([pad_res[:, PAD_HMIN] / S.pad_params[:, P_CP],
+                               dmp_res[:, DAMPER_HMIN] / S.dmp_params[:, D_CD]])
 
     def _failure_event(self) -> FailureEvent:
         """Describe the integrator's failure: what, when, the thinnest film and where.
