@@ -21,6 +21,7 @@ def _json(capsys, args):
     return json.loads(capsys.readouterr().out)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", ["jeffcott", "compressor8_tpb_sfd"])
 def test_modes_json_equals_core(capsys, name):
     assert _json(capsys, ["modes", name, "--json"]) == modal_analysis(_system(name)).as_dict()

@@ -274,6 +274,7 @@ def _read_stderr(proc, buffer):
         buffer.extend(data)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
 def test_a_signal_leaves_a_valid_bag(tmp_path, sig):
     """SIGINT (Ctrl-C) and SIGTERM (timeout, kill, systemd) both close the bag with every
@@ -472,6 +473,7 @@ def test_duration_is_run_exactly_with_a_shorter_last_chunk(tmp_path, capsys):
     assert meta["chunks"] == "2"  # 0.05 s, then 0.02 s
 
 
+@pytest.mark.slow
 def test_truncated_bag_is_recovered_up_to_its_last_complete_chunk(tmp_path, capsys):
     """A bag whose writer was killed (here: the file cut at 80 %) is reported as truncated and
     its complete chunks are read back, equal to the start of the whole bag, in every stream."""

@@ -83,6 +83,7 @@ def test_colcon_identifies_an_ament_python_package(workspace):
                                      "(ros.ament_python)"]
 
 
+@pytest.mark.slow
 def test_colcon_build_installs_executables_and_share_files(workspace):
     install = colcon_build(workspace, "copy")
     log = (workspace / "log-copy" / "latest_build" / "logger_all.log").read_text()

@@ -67,6 +67,7 @@ def test_clearance_circles_come_from_the_model(sfd_bag):
         assert np.max(np.hypot(*orbit.get_data())) < radius * 1e6
 
 
+@pytest.mark.slow
 def test_plot_command_writes_non_blank_pngs(sfd_bag, tmp_path, capsys):
     out = tmp_path / "png"
     assert cli.main(["plot", str(sfd_bag), "--out", str(out), "--t0", "0.05",

@@ -121,7 +121,8 @@ def test_pinned_pinned_timoshenko(L_over_D):
 
 
 @pytest.mark.parametrize(("L_over_D", "meshes", "rate_expected"),
-                         [(100.0, (4, 8, 16), 4.0), (5.0, (16, 32, 64), 2.0)])
+                         [(100.0, (4, 8, 16), 4.0),
+                          pytest.param(5.0, (16, 32, 64), 2.0, marks=pytest.mark.slow)])
 def test_pinned_pinned_mesh_convergence_rate(L_over_D, meshes, rate_expected):
     """The interdependent interpolation has a constant shear strain per element, so the
     frequency error is asymptotically O(h²); for a slender beam the bending error of the

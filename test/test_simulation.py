@@ -111,6 +111,7 @@ def test_contact_is_raised_with_location_and_valid_partial_data(method, dt):
     assert sim.advance(5).n == 5
 
 
+@pytest.mark.slow
 def test_jeffcott_rk4_step_is_converged_by_halving():
     # the first 10 ms from the static equilibrium: the unloaded pads settle onto their films
     # (the stiffest motion of the model); RK4 at the model's step against half of it
@@ -168,6 +169,7 @@ def harmonic_fit(t, x, omega):
     return a - 1j * b  # x = Re(X e^{jΩt})
 
 
+@pytest.mark.slow
 def test_small_unbalance_orbit_matches_linear_response_from_coefficients():
     model = load_model(resolve_model("compressor8_tpb"))
     model = replace(model, unbalance=unbalance_scaled(model.unbalance, 0.25))
@@ -195,6 +197,7 @@ def test_small_unbalance_orbit_matches_linear_response_from_coefficients():
     assert np.max(np.abs(nl - lin)) / np.max(np.abs(lin)) < 0.02
 
 
+@pytest.mark.slow
 def test_core_imports_nothing_from_ros():
     code = (
         "import sys\n"
@@ -234,6 +237,7 @@ def cache_files(cache):
     return {p.relative_to(cache): p.stat().st_mtime_ns for p in cache.rglob("*") if p.is_file()}
 
 
+@pytest.mark.slow
 def test_cached_kernels_equal_fresh_compilation_and_python(tmp_path):
     """Fresh compilation and cached kernels give the same numbers bit for bit (no ``reassoc``
     in the fast-math flags, core/_jit.py), and so does a copy of the package installed

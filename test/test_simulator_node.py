@@ -6,6 +6,7 @@ method, as fast as possible (``real_time_factor:=0``), each module fixture in it
 """
 
 import math
+import re
 import signal
 import sys
 import time
@@ -320,20 +321,30 @@ def test_stream_is_gap_free_ordered_and_equal_to_the_core(jeffcott):
 
 @pytest.mark.ros
 def test_pause_stops_the_stream_and_resume_continues_it(jeffcott):
+    """Asserted on sample indices, not on counts in a time window: no chunk received after the
+    pause ends later than the last sample the pause answer reports, and the stream resumes at
+    the next sample."""
     listener = jeffcott.listener
     answer = jeffcott.service("pause")
     assert answer.success and "paused at t =" in answer.message, answer.message
-    time.sleep(0.5)  # chunks already on the wire
-    count = listener.count("probes")
+    last = float(re.search(r"last sample published: ([0-9.]+) s", answer.message).group(1))
+    last_index = round(last * FS)
     wait_status(listener, "state paused", lambda s: s["state"] == "paused", jeffcott.process)
-    time.sleep(1.5)
-    assert listener.count("probes") == count, "chunks published while paused"
     assert jeffcott.service("pause").message.startswith("already paused")
+    paused = since_last_restart(listener.get("probes"))
+    assert paused, "no chunk before the pause"
+    for msg in paused:
+        _, first, n, _, _ = header(msg)
+        assert first + n - 1 <= last_index, "chunk published while paused"
     answer = jeffcott.service("resume")
     assert answer.success and "resumed" in answer.message, answer.message
-    wait_until("chunks after resume", lambda: listener.count("probes") > count + 5,
-               process=jeffcott.process)
-    assert_contiguous(since_last_restart(listener.get("probes")))
+    wait_until("chunks after resume", lambda: any(
+        header(m)[1] > last_index for m in since_last_restart(listener.get("probes"))),
+        process=jeffcott.process)
+    chunks = since_last_restart(listener.get("probes"))
+    assert_contiguous(chunks)
+    after = next(m for m in chunks if header(m)[1] > last_index)
+    assert header(after)[1] == last_index + 1, "the stream did not resume at the next sample"
 
 
 @pytest.mark.ros
