@@ -30,9 +30,9 @@ setup(
     tests_require=["pytest"],
     entry_points={
         "console_scripts": [
-            f"simulator = {PACKAGE}.nodes.simulator_node:main",
-            f"fft = {PACKAGE}.nodes.fft_node:main",
-            f"status = {PACKAGE}.nodes.status_node:main",
+            f"simulator = {PACKAGE}.nodes.launcher:simulator",
+            f"fft = {PACKAGE}.nodes.launcher:fft",
+            f"status = {PACKAGE}.nodes.launcher:status",
             f"rotor-sim = {PACKAGE}.tools.cli:main",
         ],
     },

@@ -19,6 +19,7 @@ rclpy = pytest.importorskip("rclpy")
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus  # noqa: E402
 from rosgraph_msgs.msg import Clock  # noqa: E402
 from rosutil import (  # noqa: E402
+    BIN,
     DATA,
     FIRST_CHUNK_TIMEOUT,
     LATCHED,
@@ -189,6 +190,12 @@ def since_last_restart(messages: list, start: int = 0) -> list:
     return messages[starts[-1]:] if starts else []
 
 
+def current_run(messages: list) -> list:
+    """The chunks of the current run: since the last restart at sample 0, or all of them if
+    the listener missed the start (it subscribed while DDS discovery was still going on)."""
+    return since_last_restart(messages) or messages
+
+
 def assert_contiguous(messages: list) -> None:
     heads = [header(m) for m in messages]
     for (s0, f0, n0, dt0, _), (s1, f1, n1, dt1, t1) in zip(heads, heads[1:], strict=False):
@@ -331,7 +338,7 @@ def test_pause_stops_the_stream_and_resume_continues_it(jeffcott):
     last_index = round(last * FS)
     wait_status(listener, "state paused", lambda s: s["state"] == "paused", jeffcott.process)
     assert jeffcott.service("pause").message.startswith("already paused")
-    paused = since_last_restart(listener.get("probes"))
+    paused = current_run(listener.get("probes"))
     assert paused, "no chunk before the pause"
     for msg in paused:
         _, first, n, _, _ = header(msg)
@@ -339,9 +346,9 @@ def test_pause_stops_the_stream_and_resume_continues_it(jeffcott):
     answer = jeffcott.service("resume")
     assert answer.success and "resumed" in answer.message, answer.message
     wait_until("chunks after resume", lambda: any(
-        header(m)[1] > last_index for m in since_last_restart(listener.get("probes"))),
+        header(m)[1] > last_index for m in current_run(listener.get("probes"))),
         process=jeffcott.process)
-    chunks = since_last_restart(listener.get("probes"))
+    chunks = current_run(listener.get("probes"))
     assert_contiguous(chunks)
     after = next(m for m in chunks if header(m)[1] > last_index)
     assert header(after)[1] == last_index + 1, "the stream did not resume at the next sample"
@@ -393,6 +400,8 @@ def test_bad_parameter_updates_are_rejected_and_the_node_keeps_running(jeffcott)
         "speed": (0.0, ["speed", "(0, 10000] rad/s"]),
         "speed_rate": (0.0, ["speed_rate", "rad/s²"]),
         "method": ("rk4", ["read-only", "method"]),
+        "no_such_parameter": (1.0, ["unknown parameter no_such_parameter",
+                                    "node simulator has", "sample_rate"]),
     }
     for name, (value, words) in rejected.items():
         (result,) = listener.set_parameters("/simulator", {name: value})
@@ -467,7 +476,11 @@ def test_bad_model_file_or_parameter_exits_nonzero_naming_the_field():
                  (("-p", "chunk_duration:=5.0"), "chunk_duration"),
                  (("-p", "method:=euler"), "parameter method = 'euler'"),
                  (("-p", "scenario:=jeffcott_step", "-p", "unbalance_magnitudes:=[-0.001]"),
-                  "unbalance_magnitudes[0] = -0.001")]
+                  "unbalance_magnitudes[0] = -0.001"),
+                 (("-p", "sample_rate:=1.0e9"),
+                  "parameter sample_rate = 1000000000.0: must be in [1, 1e+06] Hz"),
+                 (("-p", "scenario:=jeffcott_step", "-p", "sample_rate:=100.0"),
+                  "parameter sample_rate = 100 Hz: the output filter passes only up to 45 Hz")]
         processes = [simulator(domain, *args) for args, _ in cases]
         try:
             for process, (_, text) in zip(processes, cases, strict=True):
@@ -501,3 +514,81 @@ def test_bringup_shows_status_lines_and_stops_cleanly_on_sigint():
         assert "Traceback" not in output, output
         wait_until("no process left in the domain", lambda: not processes_in_domain(domain),
                    timeout=5)
+
+
+@pytest.mark.ros
+def test_a_subscriber_started_first_misses_nothing_and_unknown_parameters_are_named():
+    """``wait_for_subscribers:=1`` holds the first chunk until the probes subscription has
+    matched, so its first chunk is sample 0; a misspelt start-up parameter is warned about."""
+    with Domain() as domain, simulator(domain, "-p", "scenario:=jeffcott_step", "-p",
+                                       "wait_for_subscribers:=1", "-p", "smaple_rate:=100.0",
+                                       *FAST) as process:
+        wait_until("the waiting message", lambda: "waiting for 1 subscriptions on probes"
+                   in process.output(), timeout=FIRST_CHUNK_TIMEOUT, process=process)
+        assert "ignoring unknown parameter smaple_rate" in process.output()
+        listener = _listen(domain, ("probes",))
+        try:
+            wait_until("probe chunks", lambda: listener.count("probes") >= 3,
+                       timeout=FIRST_CHUNK_TIMEOUT, process=process)
+            first = listener.get("probes")[0]
+            assert header(first)[:2] == (0, 0), "the first chunk was not sample 0"
+            assert_contiguous(listener.get("probes"))
+        finally:
+            listener.close()
+
+
+@pytest.mark.ros
+def test_start_paused_publishes_nothing_until_resume():
+    with Domain() as domain, simulator(domain, "-p", "scenario:=jeffcott_step", "-p",
+                                       "start_paused:=true", *FAST) as process:
+        listener = _listen(domain, ("probes",))
+        running = Running(domain, process, listener)
+        try:
+            wait_status(listener, "state paused", lambda s: s["state"] == "paused", process,
+                        timeout=FIRST_CHUNK_TIMEOUT)
+            assert listener.count("probes/info") == 1 and listener.count("probes") == 0
+            assert running.service("resume").success
+            wait_until("probe chunks after resume", lambda: listener.count("probes") >= 3,
+                       process=process)
+            assert header(listener.get("probes")[0])[:2] == (0, 0)
+        finally:
+            listener.close()
+
+
+def _mapped(pid: int, library: str) -> bool:
+    try:
+        with open(f"/proc/{pid}/maps") as f:
+            return library in f.read()
+    except OSError:
+        return False
+
+
+def _interrupted_during_start_up(argv, env, after: float) -> tuple[int, str]:
+    """Run ``argv``; once it has loaded numpy (past the interpreter's own start-up, inside the
+    node's imports) wait ``after`` s and send SIGINT; return ``(status, output)``."""
+    with NodeProcess(argv, env) as process:
+        wait_until("numpy loaded", lambda: _mapped(process.pid, "_multiarray_umath"),
+                   timeout=FIRST_CHUNK_TIMEOUT, process=process, interval=0.005)
+        time.sleep(after)
+        process.proc.send_signal(signal.SIGINT)
+        status = process.wait(timeout=2 * TIMEOUT)
+        return status, process.output()
+
+
+@pytest.mark.ros
+def test_ctrl_c_during_start_up_or_twice_exits_quietly():
+    """Ctrl-C while the executable still imports, and a second Ctrl-C while the node shuts
+    down, both end with status 0 and no traceback."""
+    with Domain() as domain:
+        argv = [str(BIN / "simulator"), "--ros-args", "-p", "scenario:=jeffcott_step"]
+        for after in (0.0, 0.5):
+            status, output = _interrupted_during_start_up(argv, domain.env, after)
+            assert status == 0 and "Traceback" not in output, (after, status, output)
+        with simulator(domain, "-p", "scenario:=jeffcott_step") as process:
+            wait_until("the first chunk", lambda: "first chunk published" in process.output(),
+                       timeout=FIRST_CHUNK_TIMEOUT, process=process)
+            process.proc.send_signal(signal.SIGINT)
+            time.sleep(0.05)
+            process.proc.send_signal(signal.SIGINT)
+            assert process.wait(timeout=2 * TIMEOUT) == 0, process.output()
+            assert "Traceback" not in process.output()

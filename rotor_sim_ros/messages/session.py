@@ -143,15 +143,17 @@ class SimulatorSession:
         self.pacer.restart(now, 0.0)
 
     def status(self, hardware_id: str, error: str | None = None,
-               paused: bool = False) -> DiagnosticStatus:
+               paused: bool = False, waiting: str | None = None) -> DiagnosticStatus:
         """Build the simulator status (``docs/topics.md``, diagnostics) of the current state.
 
-        ``error``: an internal error that stopped the run; ``paused``: the node is paused.
+        ``error``: an internal error that stopped the run; ``paused``: the node is paused;
+        ``waiting``: why the first chunk waits (for subscribers).
         """
         sim, pacer = self.sim, self.pacer
         failed = self.failure is not None or error is not None
         values = simulator_values(
-            state="failed" if failed else "paused" if paused else "running",
+            state="failed" if failed else "paused" if paused else
+            "waiting" if waiting else "running",
             sample_time=self.last_sample_time, sim=sim, pacer=pacer,
             chunk_duration=self.chunk_sim_time, chunks=self.chunks,
             sequence=self.streams.sequence, first_latency=self.first_latency,
@@ -164,6 +166,8 @@ class SimulatorSession:
             level, message = ERROR, f"internal error: {error}"
         elif paused:
             level, message = OK, f"paused at t = {self.last_sample_time:.3f} s"
+        elif waiting:
+            level, message = OK, waiting
         elif pacer.behind:
             level, message = WARN, (
                 f"cannot keep up: real-time factor {achieved:.2f} of target {pacer.target:g} "

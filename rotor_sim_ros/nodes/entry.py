@@ -2,15 +2,29 @@
 
 A node that cannot start because of its configuration (a parameter outside its range, a bad
 model or scenario file) raises :class:`ConfigurationError`; the executable then logs the reason
-and exits with status 1 instead of printing a traceback.
+and exits with status 1 instead of printing a traceback.  Ctrl-C at any moment, start-up
+included, stops the node quietly (status 0); further signals while it shuts down are noted and
+otherwise ignored, so the worker finishes its chunk and the process still exits 0.
+
+Parameters: every node is created with ``allow_undeclared_parameters`` so that
+:func:`reject_unknown` can refuse a live set of an unknown name with a reason naming it (rclpy's
+own refusal does not), and :func:`warn_unknown_overrides` names the start-up values (from a
+parameter file or ``-p``) that no declared parameter takes.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
+import re
+import signal
+from collections.abc import Callable, Iterable
 
 import rclpy
-from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
+from rcl_interfaces.msg import (
+    FloatingPointRange,
+    IntegerRange,
+    ParameterDescriptor,
+    SetParametersResult,
+)
 from rclpy.exceptions import (
     InvalidParameterTypeException,
     InvalidParameterValueException,
@@ -18,20 +32,52 @@ from rclpy.exceptions import (
 )
 from rclpy.executors import Executor, ExternalShutdownException
 from rclpy.node import Node
+from rclpy.parameter import Parameter
+from rclpy.signals import SignalHandlerOptions
+
+from ..core import run_config
+
+NODE_OPTIONS = {"allow_undeclared_parameters": True}
+"""Keyword arguments of every node's ``Node.__init__`` (see :func:`reject_unknown`)."""
 
 
 class ConfigurationError(Exception):
     """A model, scenario or parameter value that prevents a node from starting."""
 
 
+_VALUE = re.compile(r"Invalid parameter value \((.*?)\) for parameter")
+
+
 def declare(node: Node, name: str, default: object, descriptor: ParameterDescriptor,
             ignore_override: bool = False) -> None:
-    """Declare a parameter; a value outside its descriptor raises :class:`ConfigurationError`."""
+    """Declare a parameter; a value outside its descriptor raises :class:`ConfigurationError`.
+
+    For a run setting (:data:`~..core.run_config.SETTINGS`) the message is the one
+    ``rotor-sim simulate`` gives for the same value.
+    """
     try:
         node.declare_parameter(name, default, descriptor, ignore_override)
     except (InvalidParameterValueException, InvalidParameterTypeException,
             ParameterException) as exc:
+        setting = run_config.SETTINGS.get(name)
+        found = _VALUE.search(str(exc))
+        if setting is not None and found and isinstance(exc, InvalidParameterValueException):
+            raise ConfigurationError(f"parameter {name} = {found.group(1)}: "
+                                     f"must be in {setting.range_text()} "
+                                     f"({setting.description})") from None
         raise ConfigurationError(f"parameter {name}: {exc}") from None
+
+
+def setting_descriptor(name: str, read_only: bool = True) -> ParameterDescriptor:
+    """Return the descriptor of a run setting: its description, unit and range."""
+    s = run_config.SETTINGS[name]
+    unit = f", {s.unit}" if s.unit else ""
+    descriptor = ParameterDescriptor(description=f"{s.description}{unit}", read_only=read_only)
+    if isinstance(s.default, int):
+        descriptor.integer_range = int_range(int(s.lo), int(s.hi))
+    else:
+        descriptor.floating_point_range = float_range(s.lo, s.hi)
+    return descriptor
 
 
 def float_range(lo: float, hi: float) -> list[FloatingPointRange]:
@@ -44,18 +90,70 @@ def int_range(lo: int, hi: int) -> list[IntegerRange]:
     return [IntegerRange(from_value=lo, to_value=hi, step=1)]
 
 
+def unknown_names(node: Node, names: Iterable[str]) -> list[str]:
+    """Return the names among ``names`` that the node has not declared, sorted."""
+    return sorted(n for n in set(names) if not node.has_parameter(n))
+
+
+def reject_unknown(node: Node, params: list[Parameter]) -> SetParametersResult | None:
+    """Refuse a parameter update that names an undeclared parameter (``None``: none does)."""
+    unknown = unknown_names(node, (p.name for p in params))
+    if not unknown:
+        return None
+    known = ", ".join(sorted(node._parameters))  # noqa: SLF001 (rclpy has no public list)
+    return SetParametersResult(successful=False, reason=(
+        f"unknown parameter{'s' if len(unknown) > 1 else ''} {', '.join(unknown)}: "
+        f"node {node.get_name()} has {known}"))
+
+
+def warn_unknown_overrides(node: Node) -> list[str]:
+    """Log a warning naming start-up values that no declared parameter takes; returns them."""
+    overrides = node._parameter_overrides  # noqa: SLF001 (the start-up values, rclpy-private)
+    unknown = unknown_names(node, overrides)
+    if unknown:
+        node.get_logger().warning(
+            f"ignoring unknown parameter{'s' if len(unknown) > 1 else ''} "
+            f"{', '.join(unknown)} (from the parameter file or -p); this node's parameters: "
+            + ", ".join(sorted(node._parameters)))  # noqa: SLF001
+    return unknown
+
+
+class _StopSignals:
+    """SIGINT/SIGTERM handler: the first signal stops the node, later ones are only noted.
+
+    rclpy's own handlers are not installed: after its shutdown they leave the default action
+    behind, so a second Ctrl-C while the node finished its chunk killed the process (status
+    -2).  This one raises :class:`KeyboardInterrupt` in the spinning main thread once, and
+    only notes later signals.
+    """
+
+    def __init__(self, name: str):
+        self.name = name
+        self.stopping = False
+
+    def __call__(self, signum: int, _frame: object) -> None:
+        if not self.stopping:
+            self.stopping = True
+            raise KeyboardInterrupt
+        rclpy.logging.get_logger(self.name).info(
+            f"{signal.Signals(signum).name}: already stopping (finishing the chunk in progress)")
+
+
 def run_node(make_node: Callable[[], Node], name: str, args: list[str] | None = None,
              executor: Callable[[], Executor] | None = None) -> None:
-    """Create the node and spin it until Ctrl-C or shutdown.
+    """Create the node and spin it until Ctrl-C, SIGTERM or shutdown.
 
     ``name`` is the logger used when the node cannot start; ``executor`` makes the executor to
     spin with (rclpy's default single-threaded one when ``None``).  Exits with status 1 after
     logging a :class:`ConfigurationError`.
     """
-    rclpy.init(args=args)
+    stop = _StopSignals(name)
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, stop)
     node = None
     status = 0
     try:
+        rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
         node = make_node()
         rclpy.spin(node, executor=None if executor is None else executor())
     except ConfigurationError as exc:
@@ -64,6 +162,7 @@ def run_node(make_node: Callable[[], Node], name: str, args: list[str] | None = 
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:
+        stop.stopping = True
         if node is not None:
             node.destroy_node()
         rclpy.try_shutdown()

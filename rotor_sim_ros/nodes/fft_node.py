@@ -41,7 +41,16 @@ from ..monitoring import (
 )
 from ..monitoring.alarms import DANGER_FACTOR, Level
 from ..monitoring.spectrum import AVERAGING, SCALINGS, WINDOWS, scale_peak
-from .entry import ConfigurationError, declare, float_range, int_range, run_node
+from .entry import (
+    NODE_OPTIONS,
+    ConfigurationError,
+    declare,
+    float_range,
+    int_range,
+    reject_unknown,
+    run_node,
+    warn_unknown_overrides,
+)
 
 #: Parameters that make up :class:`MonitorConfig`; changing any but the limits restarts it.
 CONFIG_PARAMETERS = tuple(f.name for f in fields(MonitorConfig))
@@ -89,7 +98,7 @@ class FftNode(Node):
     """Condition monitoring of the ``probes`` and ``keyphasor`` waveform topics."""
 
     def __init__(self, **kwargs) -> None:
-        super().__init__("fft", **kwargs)
+        super().__init__("fft", **NODE_OPTIONS, **kwargs)
         for name, (default, descriptor) in PARAMETERS.items():
             declare(self, name, default, descriptor)
         try:
@@ -121,6 +130,7 @@ class FftNode(Node):
                           self._publish_diagnostics)
         self.add_on_set_parameters_callback(self._check_parameters)
         self.add_post_set_parameters_callback(self._apply_parameters)
+        warn_unknown_overrides(self)
 
     # -- parameters ---------------------------------------------------------------------------
     def _config_with(self, changes: dict[str, object]) -> MonitorConfig:
@@ -129,6 +139,9 @@ class FftNode(Node):
         return MonitorConfig(**values)
 
     def _check_parameters(self, params: list[Parameter]) -> SetParametersResult:
+        unknown = reject_unknown(self, params)
+        if unknown is not None:
+            return unknown
         try:
             config = self._config_with({p.name: p.value for p in params})
             if self._probe_info is not None:

@@ -31,6 +31,7 @@ from rosgraph_msgs.msg import Clock as ClockMsg
 from std_msgs.msg import Float64MultiArray, String
 from std_srvs.srv import Trigger
 
+from ..core import run_config
 from ..core.modelfile import load_model
 from ..core.output import OutputStage
 from ..core.scenario import Event, Scenario, check_scenario, check_speed
@@ -48,12 +49,25 @@ from ..messages.diagnostics import (
 from ..messages.session import SimulatorSession
 from ..messages.status import Controls
 from ..paths import resolve_model, resolve_scenario
-from .entry import ConfigurationError, declare, float_range, int_range, run_node
+from .entry import (
+    NODE_OPTIONS,
+    ConfigurationError,
+    declare,
+    float_range,
+    int_range,
+    reject_unknown,
+    run_node,
+    setting_descriptor,
+    warn_unknown_overrides,
+)
 
 DEFAULT_MODEL = "compressor8_tpb"  # when neither the parameter nor the scenario names one
+RUN_LABELS = {"sample_rate": "parameter sample_rate", "samples_per_rev": "parameter "
+              "samples_per_rev", "chunk_duration": "parameter chunk_duration"}
 MAX_SPEED = 1.0e4  # rad/s
-MAX_SPEED_RATE = 1.0e5  # rad/s²
+MAX_SPEED_RATE = run_config.SETTINGS["speed_rate"].hi  # rad/s²
 COMMAND_TIMEOUT = 60.0  # s a service waits for the worker (at most one chunk in progress)
+SUBSCRIBER_POLL = 0.05  # s between checks of the matched subscriptions (wait_for_subscribers)
 
 
 
@@ -68,30 +82,18 @@ PARAMETERS = {
     "method": ("rosw", ParameterDescriptor(
         description="integration method: rosw (fast: Craig-Bampton + Rosenbrock-W) | rk4 "
                     "(the paper's: full model, RK4 at the model's dt)", read_only=True)),
-    "dt": (0.0, ParameterDescriptor(
-        description="integrator step, s; 0 = the method's default (rosw 1/6400 s, rk4 the "
-                    "model's)", read_only=True, floating_point_range=float_range(0.0, 1.0e-3))),
-    "sample_rate": (25600.0, ParameterDescriptor(
-        description="output sample rate, Hz (uniform sampling)", read_only=True,
-        floating_point_range=float_range(1.0, 1.0e6))),
-    "samples_per_rev": (0, ParameterDescriptor(
-        description="synchronous sampling: samples per revolution (>= 4); 0 = uniform at "
-                    "sample_rate", read_only=True, integer_range=int_range(0, 4096))),
-    "chunk_duration": (0.05, ParameterDescriptor(
-        description="sim time per published chunk, s (rounded to whole integrator steps)",
-        read_only=True, floating_point_range=float_range(0.005, 1.0))),
-    "real_time_factor": (1.0, ParameterDescriptor(
-        description="target sim time per wall time; 0 = as fast as possible",
-        floating_point_range=float_range(0.0, 100.0))),
-    "qos_depth": (50, ParameterDescriptor(
-        description="history depth of the reliable data publishers", read_only=True,
-        integer_range=int_range(1, 10000))),
-    "seed": (0, ParameterDescriptor(
-        description="seed of the probe noise", read_only=True,
-        integer_range=int_range(0, 2**31 - 1))),
-    "speed_rate": (100.0, ParameterDescriptor(
-        description="ramp rate of speed changes made with the speed parameter, rad/s² (> 0)",
-        floating_point_range=float_range(0.0, MAX_SPEED_RATE))),
+    **{name: (run_config.default(name), setting_descriptor(name))
+       for name in ("dt", "sample_rate", "samples_per_rev", "chunk_duration", "qos_depth",
+                    "seed")},
+    **{name: (run_config.default(name), setting_descriptor(name, read_only=False))
+       for name in ("real_time_factor", "speed_rate")},
+    "start_paused": (False, ParameterDescriptor(
+        description="start paused: publish the descriptions and wait for ~/resume before the "
+                    "first chunk", read_only=True)),
+    "wait_for_subscribers": (0, ParameterDescriptor(
+        description="hold the first chunk until this many subscriptions match the probes "
+                    "topic (0: start at once)", read_only=True,
+        integer_range=int_range(0, 1000))),
 }
 """Parameters known before the model is loaded: name → (default, descriptor)."""
 
@@ -131,7 +133,7 @@ class SimulatorNode(Node):
 
     def __init__(self, **kwargs) -> None:
         self._started = time.monotonic()
-        super().__init__("simulator", **kwargs)
+        super().__init__("simulator", **NODE_OPTIONS, **kwargs)
         try:
             self._configure()
         except ConfigurationError:
@@ -169,6 +171,11 @@ class SimulatorNode(Node):
             raise ConfigurationError(f"parameter samples_per_rev/sample_rate: {exc}") from None
         self.session = SimulatorSession(self.sim, self.stage, p["chunk_duration"],
                                         p["real_time_factor"])
+        try:
+            run_config.check_run(self.stage, self.session.n_steps, RUN_LABELS,
+                                 history=p["qos_depth"])
+        except run_config.RunConfigError as exc:
+            raise ConfigurationError(str(exc)) from None
         self.session.start(self._started)
         initial, self._overrides = self._declare_controls()
         self.session.initial = self.session.controls = initial
@@ -198,13 +205,16 @@ class SimulatorNode(Node):
         self._stopping = False
         self._param_changes = 0  # queued parameter commands not yet applied
         self._syncing = False  # executor thread: a parameter update made by the node itself
-        self._paused = False
+        self._paused = bool(p["start_paused"])
+        self._wait_for = int(p["wait_for_subscribers"])
+        self._wait_text: str | None = None
         self._error: str | None = None
         self._status = simulator_status(model.name, OK, "starting", {})
         self._apply_overrides()
         self._update_status()
         self._worker = threading.Thread(target=self._run, name="simulator-worker", daemon=True)
         self._log_start(p)
+        warn_unknown_overrides(self)
 
     def _load_scenario(self, model: str, scenario: str) -> tuple[Scenario | None, str, str]:
         """Return the scenario, the model file to run and where that choice came from."""
@@ -283,8 +293,14 @@ class SimulatorNode(Node):
                 return f"speed = {speed}: must be in (0, {MAX_SPEED:g}] rad/s"
             try:
                 check_speed(self.sim.model, speed, "parameter", "speed")
+                run_config.check_band(self.stage.sample_rate, self.stage.samples_per_rev or 0,
+                                      [speed], RUN_LABELS["samples_per_rev" if
+                                                          self.stage.samples_per_rev else
+                                                          "sample_rate"])
             except ModelFileError as exc:
                 return str(exc)
+            except run_config.RunConfigError as exc:
+                return f"speed = {speed}: too fast for the output sampling: {exc}"
         return None
 
     def _log_start(self, p: dict[str, object]) -> None:
@@ -300,6 +316,9 @@ class SimulatorNode(Node):
             f"{' (as fast as possible)' if rtf == 0 else ''}; streams: "
             + ", ".join(f"{s.topic} ({len(s.info.channels)})"
                         for s in self.session.streams.streams))
+        if self._paused:
+            self.get_logger().info("started paused (start_paused): the first chunk waits for "
+                                   "~/resume")
 
     # -- commands: executor thread → worker ------------------------------------------------------
     def _submit(self, fn: Callable[[], object], parameter: bool = False) -> _Command:
@@ -321,6 +340,9 @@ class SimulatorNode(Node):
 
     # -- parameters --------------------------------------------------------------------------
     def _check_parameters(self, params: list[Parameter]) -> SetParametersResult:
+        unknown = reject_unknown(self, params)
+        if unknown is not None:
+            return unknown
         values = {p.name: (list(p.value or ()) if p.name.startswith("unbalance_") else p.value)
                   for p in params if p.name in CONTROL_DESCRIPTIONS}
         rate = next((p.value for p in params if p.name == "speed_rate"),
@@ -475,6 +497,9 @@ class SimulatorNode(Node):
                 if self._paused or self._failed():
                     self._cond.wait()
                     continue
+                if self._waiting():
+                    self._cond.wait(SUBSCRIBER_POLL)
+                    continue
                 delay = self.session.pacer.delay(time.monotonic())
                 if delay > 0:
                     self._cond.wait(delay)
@@ -488,6 +513,24 @@ class SimulatorNode(Node):
                 self.get_logger().error(f"simulation stopped by an internal error:\n"
                                         f"{traceback.format_exc()}")
                 self._state_changed()
+
+    def _waiting(self) -> bool:
+        """Worker: whether the first chunk still waits for ``wait_for_subscribers``."""
+        if not self._wait_for:
+            return False
+        matched = self._data_pub["probes"].get_subscription_count()
+        if matched < self._wait_for:
+            text = (f"waiting for {self._wait_for} subscriptions on probes before the first "
+                    f"chunk ({matched} matched)")
+            if text != self._wait_text:
+                self._wait_text = text
+                self.get_logger().info(text)
+                self._state_changed()
+            return True
+        self.get_logger().info(f"{matched} subscriptions matched on probes: starting")
+        self._wait_for, self._wait_text = 0, None
+        self.session.pacer.restart(time.monotonic(), self.sim.t)
+        return False
 
     def _step(self) -> None:
         """Integrate, resample and publish one chunk."""
@@ -521,7 +564,8 @@ class SimulatorNode(Node):
     # -- diagnostics ---------------------------------------------------------------------------
     def _update_status(self) -> None:
         """Worker: rebuild the status published by :meth:`_publish_diagnostics`."""
-        status = self.session.status(self.get_fully_qualified_name(), self._error, self._paused)
+        status = self.session.status(self.get_fully_qualified_name(), self._error, self._paused,
+                                     self._wait_text)
         if status.level == WARN and self._status.level != WARN:
             self.get_logger().warning(status.message, throttle_duration_sec=10.0)
         self._status = status

@@ -19,7 +19,7 @@ from typing import TextIO
 
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray
-from rcl_interfaces.msg import ParameterDescriptor
+from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rclpy.qos import qos_profile_sensor_data
@@ -31,7 +31,14 @@ from ..messages.spectrum import TableInfo, unpack_result
 from ..messages.waveform import ChannelInfo, LayoutError, unpack_waveform
 from ..monitoring.spectrum import scale_peak
 from ..monitoring.vectors import direct_pkpk
-from .entry import declare, float_range, run_node
+from .entry import (
+    NODE_OPTIONS,
+    declare,
+    float_range,
+    reject_unknown,
+    run_node,
+    warn_unknown_overrides,
+)
 
 MAX_WINDOW = 2.0  # s of probe samples kept
 
@@ -157,7 +164,7 @@ class StatusNode(Node):
     """Prints the state of the simulation once per ``period`` (node ``status``)."""
 
     def __init__(self, display: Display | None = None, **kwargs) -> None:
-        super().__init__("status", **kwargs)
+        super().__init__("status", **NODE_OPTIONS, **kwargs)
         declare(self, "period", 1.0, ParameterDescriptor(
             description="seconds (wall clock) between status lines", read_only=True,
             floating_point_range=float_range(0.1, 60.0)))
@@ -165,6 +172,9 @@ class StatusNode(Node):
             description="minimum span of the overall amplitude, s (whole revolutions)",
             read_only=True,
             floating_point_range=float_range(0.001, MAX_WINDOW)))
+        self.add_on_set_parameters_callback(
+            lambda params: reject_unknown(self, params) or SetParametersResult(successful=True))
+        warn_unknown_overrides(self)
         self.display = display or Display()
         self._window = self.get_parameter("window").value
         self._probe_info: ChannelInfo | None = None
