@@ -10,13 +10,15 @@ simulator:
     scenario: api_baseline       # name in config/scenarios or a file path; '' = no scenario
     method: rosw                 # rosw (fast: Craig-Bampton + Rosenbrock-W) | rk4 (paper, slow)
     dt: 0.0                      # integrator step, s; 0 = the method's default (rosw 1/6400 s)
-    sample_rate: 25600.0         # output sample rate, Hz (uniform sampling)
-    samples_per_rev: 0           # > 0: synchronous sampling, samples per revolution (>= 4)
+    sample_rate: 25600.0         # output sample rate, Hz (uniform; must pass 2X of the speed)
+    samples_per_rev: 0           # > 0: synchronous sampling, samples per revolution (>= 5)
     chunk_duration: 0.05         # sim time per published chunk, s (0.005 ... 1.0)
     real_time_factor: 1.0        # target sim time / wall time; 0 = as fast as possible (live)
     qos_depth: 50                # history depth of the reliable data publishers
     seed: 0                      # seed of the probe noise
     speed_rate: 100.0            # ramp rate of speed changes made with `speed`, rad/s² (live)
+    start_paused: false          # true: wait for ~/resume before the first chunk
+    wait_for_subscribers: 0      # hold the first chunk until N subscriptions match `probes`
     # Also live, defaulting to the model's and scenario's values (set them only to override):
     #   speed: target shaft speed, rad/s
     #   unbalance_magnitudes: kg·m, one per node of unbalance_nodes (read-only, reported)

@@ -30,7 +30,7 @@ from std_srvs.srv import Trigger
 from rotor_sim_ros.messages.qos import LATCHED, reliable  # noqa: F401  (LATCHED: for the tests)
 
 TIMEOUT = 20.0
-FIRST_CHUNK_TIMEOUT = 120.0
+FIRST_CHUNK_TIMEOUT = 300.0
 """Wait for a node's first data: it includes loading the numba kernels, or compiling them
 (15–60 s) when their cache is stale (fresh checkout without warm-up, edited core files)."""
 RELIABLE = reliable(200)

@@ -180,6 +180,7 @@ def test_launch_arguments_default_to_the_parameter_file(monkeypatch):
         "executable")}
     with open(REPO / "config" / "simulator.yaml") as f:
         params = yaml.safe_load(f)["simulator"]["ros__parameters"]
-    assert declared == {name: str(params[name]) for name in ("model", "scenario", "method")}
+    assert declared == {name: str(params[name]) for name in (
+        "model", "scenario", "method", "start_paused", "wait_for_subscribers")}
     nodes = {e.kwargs["executable"] for e in entities if e.kwargs.get("executable")}
     assert nodes == {"simulator", "fft"}

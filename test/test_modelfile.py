@@ -623,6 +623,8 @@ def test_bad_scenario_file(tmp_path, case):
     ("format: rotor_sim_ros/model/1\nname: a\nname: b\n",
      "YAML error at line 3, column 1: duplicate key 'name'"),
     ("- just\n- a list\n", "the content (list) must be a mapping with keys format, name"),
+    ("", "the file is empty (no YAML content); it must be a mapping with keys format, name"),
+    ("# only a comment\n", "the file is empty"),
 ])
 def test_unreadable_yaml(tmp_path, text, expected):
     path = tmp_path / "broken.yaml"

@@ -202,6 +202,9 @@ class Section:
         self.allowed = tuple(allowed)
         if not isinstance(data, dict):
             rule = f"must be a mapping with keys {', '.join(self.allowed)}"
+            if not path and data is None:
+                raise ModelFileError(f"{src}: the file is empty (no YAML content); it must be "
+                                     f"a mapping with keys {', '.join(self.allowed)}")
             if not path:
                 raise ModelFileError(f"{src}: the content ({type(data).__name__}) {rule}")
             raise bad(src, path, data, rule)

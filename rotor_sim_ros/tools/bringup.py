@@ -4,10 +4,13 @@
 [--duration T]`` (what ``make run`` starts): the ``simulator`` and ``fft`` nodes run as child
 processes with ``--ros-args --params-file <config>/simulator.yaml`` plus the overrides given,
 their log lines are printed above the status line with a ``[simulator]`` / ``[fft]`` prefix,
-and the status node runs in this process. Ctrl-C (SIGINT) or SIGTERM stops the children
-(SIGINT, then SIGTERM and SIGKILL if they hang) and exits with status 0; a child that exits by
-itself ends the bring-up with status 1. ``ROS_AUTOMATIC_DISCOVERY_RANGE`` defaults to
-``LOCALHOST``.
+and the status node runs in this process.  The simulator holds its first chunk until both
+the FFT node and the status line have subscribed (``wait_for_subscribers:=2``), so neither
+misses the start.  Ctrl-C (SIGINT) or SIGTERM stops the children (SIGINT, then SIGTERM and
+SIGKILL if they hang) and exits with status 0; a child that exits by itself ends the bring-up
+with status 1.  (``make run`` itself reports status 130 after Ctrl-C: make receives the same
+SIGINT from the terminal and ends itself with it, whatever the bring-up returned.)
+``ROS_AUTOMATIC_DISCOVERY_RANGE`` defaults to ``LOCALHOST``.
 """
 
 from __future__ import annotations
@@ -33,6 +36,9 @@ from .cli import METHOD_NAMES
 CHILDREN = {"simulator": "rotor_sim_ros.nodes.simulator_node",
             "fft": "rotor_sim_ros.nodes.fft_node"}
 STOP_TIMEOUT = 10.0  # s a child gets after SIGINT (the simulator finishes its chunk first)
+BRINGUP_SUBSCRIBERS = 2
+"""The simulator's ``wait_for_subscribers``: the FFT node and the status line subscribe to
+``probes`` before the first chunk is computed."""
 
 
 class TerminatedError(Exception):
@@ -114,6 +120,8 @@ def run(args: argparse.Namespace, display: Display) -> int:
         return 1
     overrides = {k: v for k, v in (("model", args.model), ("scenario", args.scenario),
                                    ("method", args.method)) if v is not None}
+    # the FFT node and this status line see the run from sample 0
+    overrides["wait_for_subscribers"] = str(BRINGUP_SUBSCRIBERS)
     os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
     children: list[Child] = []
     status = 0
