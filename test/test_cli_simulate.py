@@ -497,7 +497,7 @@ def test_truncated_bag_is_recovered_up_to_its_last_complete_chunk(tmp_path, caps
     assert "is truncated" in capsys.readouterr().err
     (tmp_path / "garbage.mcap").write_bytes(b"not a bag at all")
     assert cli.main(["plot", str(tmp_path / "garbage.mcap"), "--out", str(figures)]) == 2
-    assert "not an MCAP bag" in capsys.readouterr().err
+    assert "not a readable MCAP bag (not MCAP at all" in capsys.readouterr().err
 
 
 def test_plot_into_an_unwritable_folder_is_a_usage_error(tmp_path, capsys, step_bag):

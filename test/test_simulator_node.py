@@ -34,8 +34,10 @@ from rosutil import (  # noqa: E402
 )
 from std_msgs.msg import Float64MultiArray, String  # noqa: E402
 
+from rotor_sim_ros.core.controls import Controls, per_node  # noqa: E402
 from rotor_sim_ros.core.modelfile import load_model  # noqa: E402
 from rotor_sim_ros.core.output import OutputStage  # noqa: E402
+from rotor_sim_ros.core.pacing import Pacer  # noqa: E402
 from rotor_sim_ros.core.scenariofile import load_scenario  # noqa: E402
 from rotor_sim_ros.core.simulation import Chunk, Simulation  # noqa: E402
 from rotor_sim_ros.messages.diagnostics import (  # noqa: E402
@@ -49,7 +51,6 @@ from rotor_sim_ros.messages.diagnostics import (  # noqa: E402
     status_values,
     time_message,
 )
-from rotor_sim_ros.messages.status import Controls, Pacer, per_node  # noqa: E402
 from rotor_sim_ros.messages.streams import GROUP_TOPICS  # noqa: E402
 from rotor_sim_ros.messages.waveform import (  # noqa: E402
     H_DT,

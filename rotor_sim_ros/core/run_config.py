@@ -82,6 +82,9 @@ SETTINGS = {s.name: s for s in (
 """Every run setting by name (the node's parameter names)."""
 
 DEFAULT_METHOD = "rosw"
+METHOD_NAMES = ("rosw", "rk4")
+"""The integration methods (the keys of :data:`~.simulation.METHODS`, named here so that
+command lines can list them without loading the kernels)."""
 
 
 def default(name: str) -> float | int:
@@ -216,3 +219,20 @@ def check_run(stage, n_steps: int, labels: dict[str, str], history: int = 0,
     return check_memory(n_steps, n_out, n_channels,
                         f"{sizing} with {labels['chunk_duration']} {span:g} s", history,
                         available)
+
+
+@dataclass(frozen=True)
+class RunConfig:
+    """The settings of one run, defaults from :data:`SETTINGS` (the node's parameters).
+
+    ``dt`` 0 is the method's default step; ``samples_per_rev`` 0 is uniform sampling at
+    ``sample_rate``.
+    """
+
+    method: str = DEFAULT_METHOD
+    dt: float = SETTINGS["dt"].default
+    sample_rate: float = SETTINGS["sample_rate"].default
+    samples_per_rev: int = SETTINGS["samples_per_rev"].default
+    chunk_duration: float = SETTINGS["chunk_duration"].default
+    real_time_factor: float = SETTINGS["real_time_factor"].default
+    seed: int = SETTINGS["seed"].default

@@ -92,6 +92,12 @@ def simulator_status(model_name: str, level: bytes, message: str,
     return status(STATUS_PREFIX + model_name, level, message, values, hardware_id)
 
 
+def run_status(model_name: str, status, hardware_id: str = "") -> DiagnosticStatus:
+    """Return the simulator status message of a run's :class:`~..core.run.RunStatus`."""
+    return simulator_status(model_name, bytes([status.level]), status.message, status.values,
+                            hardware_id)
+
+
 def status(name: str, level: bytes, message: str, values: Mapping[str, object],
            hardware_id: str = "") -> DiagnosticStatus:
     """Build a ``DiagnosticStatus``; values are converted with ``str``.

@@ -401,7 +401,7 @@ def read_streams(path: str | Path, t0: float | None = None, t1: float | None = N
                 elif name == "std_msgs/msg/String" and topic not in texts:
                     texts[topic] = deserialize_message(record.data, String).data
     except InvalidMagic as exc:
-        raise BagError(f"{path}: not an MCAP bag: {exc}") from exc
+        raise BagError(f"{path}: not a readable MCAP bag (not MCAP at all: {exc})") from exc
     except (McapError, KeyError, ValueError, EOFError) as exc:  # cut short or corrupt
         if not schemas:
             raise BagError(f"{path}: not a readable MCAP bag: {exc}") from exc
