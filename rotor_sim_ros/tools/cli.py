@@ -28,24 +28,21 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..core import run_config
+from .common import (
+    DEFAULT_CHUNK_DURATION,
+    DEFAULT_DURATION,
+    DEFAULT_SAMPLE_RATE,
+    EXIT_FAILURE,
+    EXIT_INTERRUPTED,
+    EXIT_OK,
+    EXIT_SIGNAL_BASE,
+    EXIT_USAGE,
+    UsageError,
+)
 
-EXIT_OK = 0
-EXIT_USAGE = 2
-EXIT_FAILURE = 3
-EXIT_INTERRUPTED = 130
-EXIT_SIGNAL_BASE = 128
-"""A run stopped by signal ``n`` exits with ``128 + n`` (130 SIGINT, 143 SIGTERM)."""
-
-DEFAULT_SAMPLE_RATE = run_config.default("sample_rate")
-DEFAULT_CHUNK_DURATION = run_config.default("chunk_duration")
-DEFAULT_DURATION = 1.0
 METHOD_NAMES = ("rosw", "rk4")
 """The integration methods (the keys of :data:`rotor_sim_ros.core.simulation.METHODS`; listed
 here so that ``--help`` and ``plot`` do not load the physics core)."""
-
-
-class UsageError(Exception):
-    """A problem with the arguments, the model or scenario, or the files: exit code 2."""
 
 
 # -- argument types -----------------------------------------------------------------------------
@@ -137,47 +134,7 @@ def join_negative_values(argv: Sequence[str]) -> list[str]:
     return out
 
 
-# -- model and scenario -------------------------------------------------------------------------
-
-def load_inputs(model_arg: str | None, scenario_arg: str | None):
-    """Resolve and load the model and scenario of the command line.
-
-    ``model_arg`` may be omitted (``None`` or ``-``) when the scenario names its model.
-    Returns ``(model, scenario or None, notes)``; raises :class:`UsageError` with the loader's
-    message (which names the file and field) on any problem.
-    """
-    from ..core.modelfile import load_model
-    from ..core.scenario import check_scenario
-    from ..core.scenariofile import load_scenario
-    from ..core.schema import ModelFileError
-    from ..paths import resolve_model, resolve_scenario
-
-    notes: list[str] = []
-    if model_arg == "-":
-        model_arg = None
-    scenario = None
-    try:
-        if scenario_arg is not None:
-            scenario = load_scenario(resolve_scenario(scenario_arg), resolve_model)
-        if model_arg is None:
-            if scenario is None:
-                raise UsageError("give a MODEL (name or file) or a --scenario that names one")
-            if scenario.model is None:
-                raise UsageError(f"scenario {scenario.name!r} names no model (its 'model' field "
-                                 "is absent): give MODEL as well")
-            model_path = Path(scenario.model)
-        else:
-            model_path = resolve_model(model_arg)
-        model = load_model(model_path)
-        if scenario is not None:
-            if scenario.model is not None and Path(scenario.model) != model_path.resolve():
-                notes.append(f"scenario {scenario.name!r} was written for model file "
-                             f"{scenario.model}; running it on {model_path}")
-            check_scenario(scenario, model, scenario_arg)
-    except (FileNotFoundError, ModelFileError) as exc:
-        raise UsageError(str(exc)) from None
-    return model, scenario, notes
-
+# -- speed --------------------------------------------------------------------------------------
 
 def _speed_arg(args: argparse.Namespace) -> float | None:
     if args.rpm is not None:
@@ -444,6 +401,7 @@ def _check_out(out: Path, force: bool) -> Path:
 def cmd_simulate(args: argparse.Namespace) -> int:
     """Run ``rotor-sim simulate``."""
     from .bag import BagError
+    from .inputs import load_inputs
 
     model, scenario, notes = load_inputs(args.model, args.scenario)
     for note in notes:
@@ -598,6 +556,7 @@ def cmd_plot(args: argparse.Namespace) -> int:
 
 def _system(args: argparse.Namespace):
     from ..core.system import RotorSystem
+    from .inputs import load_inputs
 
     model, _, _ = load_inputs(args.model, None)
     return model, RotorSystem(model)
