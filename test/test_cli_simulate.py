@@ -32,7 +32,7 @@ from rotor_sim_ros.messages.diagnostics import ERROR, OK, clock_message  # noqa:
 from rotor_sim_ros.messages.streams import OutputStreams  # noqa: E402
 from rotor_sim_ros.messages.waveform import unpack_waveform  # noqa: E402
 from rotor_sim_ros.paths import resolve_model, resolve_scenario  # noqa: E402
-from rotor_sim_ros.tools import cli  # noqa: E402
+from rotor_sim_ros.tools import cli, common  # noqa: E402
 from rotor_sim_ros.tools.bag import (  # noqa: E402
     RESULT_METADATA,
     RUN_METADATA,
@@ -236,7 +236,7 @@ def test_failure_writes_partial_chunk_and_error(tmp_path, capsys):
     out = tmp_path / "contact.mcap"
     rc = cli.main(["simulate", "--scenario", "case2_32x_tpb", "--out", str(out)])
     err = capsys.readouterr().err
-    assert rc == cli.EXIT_FAILURE
+    assert rc == common.EXIT_FAILURE
     assert "film closed (contact)" in err
     scenario = load_scenario(resolve_scenario("case2_32x_tpb"), resolve_model)
     sim = Simulation(load_model(resolve_model("compressor8_tpb")), scenario, method="rosw")
@@ -327,11 +327,11 @@ def test_refuses_to_overwrite(tmp_path, capsys):
     out = tmp_path / "exists.mcap"
     out.write_bytes(b"precious")
     args = ["simulate", "jeffcott", "--duration", "0.05", "--out", str(out)]
-    assert cli.main(args) == cli.EXIT_USAGE
+    assert cli.main(args) == common.EXIT_USAGE
     err = capsys.readouterr().err
     assert "exists" in err and "--force" in err
     assert out.read_bytes() == b"precious"
-    assert cli.main([*args, "--force"]) == cli.EXIT_OK
+    assert cli.main([*args, "--force"]) == common.EXIT_OK
     assert read_streams(out).stream("probes").chunks == 1
 
 
@@ -375,7 +375,7 @@ def test_bad_arguments_exit_2(tmp_path, capsys, args, words):
     out = tmp_path / "x.mcap"
     rc = cli.main(["simulate", *args, "--out", str(out)])
     err = capsys.readouterr().err
-    assert rc == cli.EXIT_USAGE, err
+    assert rc == common.EXIT_USAGE, err
     for w in words:
         assert w in err, err
     assert not out.exists()
@@ -515,7 +515,7 @@ def test_unstable_step_is_not_reported_as_a_contact(tmp_path, capsys):
     rc = cli.main(["simulate", "jeffcott", "--method", "rk4", "--dt", "1e-4", "--duration",
                    "0.2", "--out", str(out)])
     err = capsys.readouterr().err
-    assert rc == cli.EXIT_FAILURE, err
+    assert rc == common.EXIT_FAILURE, err
     assert "unstable integration" in err and "the step is too large" in err
     assert "film closed (contact)" not in err
     meta = read_streams(out).metadata[RESULT_METADATA]
