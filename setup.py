@@ -18,7 +18,7 @@ setup(
         (f"share/{PACKAGE}/config/models", glob("config/models/*.yaml")),
         (f"share/{PACKAGE}/config/scenarios", glob("config/scenarios/*.yaml")),
     ],
-    package_data={PACKAGE: ["data/*.yaml", "data/*/*.yaml"]},
+    package_data={PACKAGE: ["data/*.yaml", "data/*/*.yaml", "nodes/*.xml"]},
     include_package_data=True,
     install_requires=["setuptools", "numpy", "scipy", "numba", "PyYAML"],
     zip_safe=False,

@@ -97,7 +97,8 @@ def test_colcon_build_installs_executables_and_share_files(workspace):
         assert (share / rel).is_file(), rel
     assert (prefix / "share/ament_index/resource_index/packages" / PACKAGE).is_file()
     site = prefix / "lib" / f"python{sys.version_info.major}.{sys.version_info.minor}"
-    assert (site / "site-packages" / PACKAGE / "nodes" / "simulator_node.py").is_file()
+    for rel in ("simulator_node.py", "fastdds_profile.xml"):
+        assert (site / "site-packages" / PACKAGE / "nodes" / rel).is_file(), rel
 
 
 @pytest.mark.ros

@@ -42,6 +42,7 @@ from ..monitoring import (
 from ..monitoring.alarms import DANGER_FACTOR, Level
 from ..monitoring.spectrum import AVERAGING, SCALINGS, WINDOWS, scale_peak
 from .entry import ConfigurationError, declare, float_range, int_range, run_node
+from .transport import use_package_transport_profile
 
 #: Parameters that make up :class:`MonitorConfig`; changing any but the limits restarts it.
 CONFIG_PARAMETERS = tuple(f.name for f in fields(MonitorConfig))
@@ -339,6 +340,7 @@ class FftNode(Node):
 
 def main(args: list[str] | None = None) -> None:
     """Run the FFT node until shutdown; exit status 1 if it cannot start."""
+    use_package_transport_profile()
     run_node(FftNode, "fft", args)
 
 

@@ -49,6 +49,7 @@ from ..messages.session import SimulatorSession
 from ..messages.status import Controls
 from ..paths import resolve_model, resolve_scenario
 from .entry import ConfigurationError, declare, float_range, int_range, run_node
+from .transport import use_package_transport_profile
 
 DEFAULT_MODEL = "compressor8_tpb"  # when neither the parameter nor the scenario names one
 MAX_SPEED = 1.0e4  # rad/s
@@ -545,6 +546,7 @@ class SimulatorNode(Node):
 
 def main(args: list[str] | None = None) -> None:
     """Run the simulator node until shutdown; exit status 1 if it cannot start."""
+    use_package_transport_profile()
     run_node(SimulatorNode, "simulator", args, lambda: MultiThreadedExecutor(num_threads=2))
 
 

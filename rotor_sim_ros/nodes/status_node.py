@@ -32,6 +32,7 @@ from ..messages.waveform import ChannelInfo, LayoutError, unpack_waveform
 from ..monitoring.spectrum import scale_peak
 from ..monitoring.vectors import direct_pkpk
 from .entry import declare, float_range, run_node
+from .transport import use_package_transport_profile
 
 MAX_WINDOW = 2.0  # s of probe samples kept
 
@@ -271,6 +272,7 @@ class StatusNode(Node):
 
 def main(args: list[str] | None = None) -> None:
     """Run the status node until Ctrl-C."""
+    use_package_transport_profile()
     run_node(StatusNode, "status", args)
 
 
