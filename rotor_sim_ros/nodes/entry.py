@@ -36,6 +36,7 @@ from rclpy.parameter import Parameter
 from rclpy.signals import SignalHandlerOptions
 
 from ..core import run_config
+from .transport import use_package_transport_profile
 
 NODE_OPTIONS = {"allow_undeclared_parameters": True}
 """Keyword arguments of every node's ``Node.__init__`` (see :func:`reject_unknown`)."""
@@ -143,10 +144,13 @@ def run_node(make_node: Callable[[], Node], name: str, args: list[str] | None = 
              executor: Callable[[], Executor] | None = None) -> None:
     """Create the node and spin it until Ctrl-C, SIGTERM or shutdown.
 
+    The package's Fast DDS transport profile is used unless the user chose one
+    (:mod:`.transport`).
     ``name`` is the logger used when the node cannot start; ``executor`` makes the executor to
     spin with (rclpy's default single-threaded one when ``None``).  Exits with status 1 after
     logging a :class:`ConfigurationError`.
     """
+    use_package_transport_profile()
     stop = _StopSignals(name)
     for sig in (signal.SIGINT, signal.SIGTERM):
         signal.signal(sig, stop)
