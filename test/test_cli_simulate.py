@@ -42,7 +42,7 @@ from rotor_sim_ros.tools.bag import (  # noqa: E402
 
 ROTOR_SIM = Path(sys.executable).with_name("rotor-sim")
 NS = 1_000_000_000
-#: Keys of the live node's simulator status (``SimulatorSession.status``).
+#: Keys of the live node's simulator status (``core.run.Run.status_values``).
 STATUS_KEYS = {"state", "sim_time", "integrator_time", "real_time_factor",
                "target_real_time_factor", "chunk_compute_time", "chunk_compute_time_mean",
                "capacity_real_time_factor", "chunk_duration", "chunk_integrate_time_mean",

@@ -1,6 +1,6 @@
 """``rotor-sim simulate``: the live simulator's publishing loop without a ROS graph, to a bag.
 
-:class:`OfflineSimulator` runs the node's chunk loop (:mod:`~rotor_sim_ros.messages.session`)
+:class:`OfflineSimulator` runs the node's chunk loop (:class:`~rotor_sim_ros.core.run.Run`)
 as fast as possible and writes every message the node would publish to an MCAP bag;
 :func:`simulate_to_bag` adds the checks and the signal handling, :func:`cmd_simulate` the
 command line.
@@ -19,10 +19,9 @@ from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
 
 from ..core import run_config
-from ..core.output import OutputStage
-from ..core.simulation import Simulation
-from ..messages.diagnostics import clock_message, diagnostic_array, time_message
-from ..messages.session import SimulatorSession
+from ..core.run import open_run
+from ..messages.diagnostics import clock_message, diagnostic_array, run_status, time_message
+from ..messages.streams import OutputStreams
 from .bag import RESULT_METADATA, RUN_METADATA, BagError, BagWriter, model_summary
 from .bag_output import Interrupt, check_out, record_topics
 from .common import (
@@ -40,8 +39,8 @@ from .progress import Progress
 
 NODE_NAME = "/simulator"
 """Fully qualified name of the live simulator node (the ``hardware_id`` of its status)."""
-RUN_LABELS = {"sample_rate": "--sample-rate", "samples_per_rev": "--samples-per-rev",
-              "chunk_duration": "--chunk-duration"}
+RUN_LABELS = {"dt": "--dt", "sample_rate": "--sample-rate",
+              "samples_per_rev": "--samples-per-rev", "chunk_duration": "--chunk-duration"}
 """How the run settings are named on this command line (in check messages)."""
 
 
@@ -68,20 +67,24 @@ class OfflineSimulator:
     """The live simulator's publishing loop without a ROS graph, written to a bag.
 
     Per chunk of ``round(chunk_duration / dt)`` integrator steps, with the node's
-    :class:`~rotor_sim_ros.messages.session.SimulatorSession` (pacing target 0: as fast as
-    possible): every stream's message is written on ``/<topic>``, then ``/clock`` (the sim time
-    of the chunk's last output sample), then one ``/diagnostics`` array with the simulator
-    status (stamped with the sim time of the chunk end, which stands in for the node's
-    clock).  The latched ``/<topic>/info`` descriptions come first, at time 0.  Every message
-    of a chunk is logged at the sim time of the chunk's end (integer ns).
+    :class:`~rotor_sim_ros.core.run.Run` (pacing target 0: as fast as possible; the sampling
+    and the chunk are checked against the model by :func:`~rotor_sim_ros.core.run.open_run`,
+    :class:`~rotor_sim_ros.core.run_config.RunConfigError` if they do not fit): every stream's
+    message is written on ``/<topic>``, then ``/clock`` (the sim time of the chunk's last
+    output sample), then one ``/diagnostics`` array with the simulator status (stamped with
+    the sim time of the chunk end, which stands in for the node's clock).  The latched
+    ``/<topic>/info`` descriptions come first, at time 0.  Every message of a chunk is logged
+    at the sim time of the chunk's end (integer ns).
     """
 
     def __init__(self, model, scenario=None, method: str = "rosw", dt: float | None = None,
                  sample_rate: float = DEFAULT_SAMPLE_RATE,
                  chunk_duration: float = DEFAULT_CHUNK_DURATION, seed: int = 0):
-        self.sim = Simulation(model, scenario, method=method, dt=dt, seed=seed)
-        self.stage = OutputStage(self.sim, sample_rate)
-        self.session = SimulatorSession(self.sim, self.stage, chunk_duration)
+        config = run_config.RunConfig(method=method, dt=dt or 0.0, sample_rate=sample_rate,
+                                      chunk_duration=chunk_duration, real_time_factor=0.0,
+                                      seed=seed)
+        self.run_state = open_run(model, scenario, config, OutputStreams, RUN_LABELS)
+        self.sim, self.stage = self.run_state.sim, self.run_state.stage
 
     def chunk_steps(self, duration: float) -> list[int]:
         """Integrator steps of each chunk to reach ``duration`` (s, rounded to whole steps).
@@ -90,22 +93,17 @@ class OfflineSimulator:
         multiple of it.
         """
         total = max(1, round(duration / self.sim.dt))
-        full, rest = divmod(total, self.session.n_steps)
-        return [self.session.n_steps] * full + ([rest] if rest else [])
+        full, rest = divmod(total, self.run_state.n_steps)
+        return [self.run_state.n_steps] * full + ([rest] if rest else [])
 
     def check(self, duration: float, out: Path) -> None:
         """Refuse, before any file is created, a run that cannot give what it is asked for.
 
-        The sampling must pass the running speed's 2X and a chunk fit in memory
-        (:func:`~..core.run_config.check_run`); ``duration`` must outlast the output filter's
-        delay (else no sample is written); the bag's estimated size must fit on the disk.
-        Raises :class:`UsageError` naming the argument.
+        ``duration`` must outlast the output filter's delay (else no sample is written) and
+        the bag's estimated size fit on the disk (the sampling and the chunk were checked when
+        the run was set up).  Raises :class:`UsageError` naming the argument.
         """
         stage = self.stage
-        try:
-            run_config.check_run(stage, self.session.n_steps, RUN_LABELS)
-        except run_config.RunConfigError as exc:
-            raise UsageError(str(exc)) from None
         first = stage.latency + stage.dt_out
         if duration < first:
             raise UsageError(
@@ -123,7 +121,7 @@ class OfflineSimulator:
 
     def _register(self, bag) -> None:
         for name, msg_type, latched, depth in record_topics(
-                data_topics=[s.topic for s in self.session.streams.streams]):
+                data_topics=[s.topic for s in self.run_state.packer.streams]):
             bag.add_topic(name, msg_type, latched=latched, depth=depth)
 
     def run_metadata(self, duration: float, command: str) -> dict[str, str]:
@@ -137,8 +135,8 @@ class OfflineSimulator:
                 "scenario": sim.scenario.name if sim.scenario else "none",
                 "method": sim.method, "integrator_dt": repr(sim.dt), "seed": str(sim.seed),
                 "sample_rate": repr(self.stage.sample_rate),
-                "chunk_duration": repr(self.session.chunk_sim_time),
-                "chunk_steps": str(self.session.n_steps),
+                "chunk_duration": repr(self.run_state.chunk_sim_time),
+                "chunk_steps": str(self.run_state.n_steps),
                 "duration_requested": repr(duration), "command": command,
                 "package_version": package, "time_base": "sim time, ns from t = 0",
                 "model_summary": json.dumps(model_summary(sim.model), sort_keys=True)}
@@ -149,32 +147,32 @@ class OfflineSimulator:
 
         Writes ``out`` (refusing to replace it unless ``force``: :class:`FileExistsError`).
         """
-        sim, session = self.sim, self.session
+        sim, state = self.sim, self.run_state
         steps = self.chunk_steps(duration)
         meter = Progress(sum(steps) * sim.dt, enabled=progress)
         started = time.monotonic()
-        session.start(started)
+        state.start(started)
         status = "complete"
         with BagWriter(out, overwrite=force) as bag:
             bag.add_metadata(RUN_METADATA, self.run_metadata(duration, command))
             self._register(bag)
-            for topic, msg in session.streams.info_messages():
+            for topic, msg in state.packer.info_messages():
                 bag.write(f"/{topic}", msg, 0)
             try:
                 for n_steps in steps:
                     if stop():
                         status = "interrupted"
                         break
-                    result = session.compute(n_steps)
+                    result = state.compute(n_steps)
                     stamp = to_ns(sim.t)
                     for topic, msg in result.messages:
                         bag.write(f"/{topic}", msg, stamp)
                     if result.messages:
-                        bag.write("/clock", clock_message(session.sample_time(result.out)),
+                        bag.write("/clock", clock_message(state.sample_time(result.out)),
                                   stamp)
-                    session.record(result, time.monotonic())
-                    bag.write("/diagnostics",
-                              diagnostic_array(sim.t, [session.status(NODE_NAME)]), stamp)
+                    state.record(result, time.monotonic())
+                    report = run_status(sim.model.name, state.status(), NODE_NAME)
+                    bag.write("/diagnostics", diagnostic_array(sim.t, [report]), stamp)
                     bag.flush()
                     meter.update(sim.t)
                     if result.failure is not None:
@@ -183,14 +181,14 @@ class OfflineSimulator:
             except KeyboardInterrupt:
                 status = "interrupted"
             wall = time.monotonic() - started
-            failure = session.failure
+            failure = state.failure
             bag.add_metadata(RESULT_METADATA, {
                 "status": status, "sim_time": repr(sim.t),
-                "last_sample_time": repr(session.last_sample_time),
-                "chunks": str(session.chunks), "wall_time_s": f"{wall:.3f}",
+                "last_sample_time": repr(state.last_sample_time),
+                "chunks": str(state.chunks), "wall_time_s": f"{wall:.3f}",
                 "failure": failure.describe() if failure is not None else ""})
         meter.finish(sim.t)
-        return RunResult(status, sim.t, wall, session.chunks, dict(bag.counts), failure)
+        return RunResult(status, sim.t, wall, state.chunks, dict(bag.counts), failure)
 
 
 def simulate_to_bag(model, scenario, out: Path, method: str = "rosw", dt: float | None = None,
@@ -208,7 +206,7 @@ def simulate_to_bag(model, scenario, out: Path, method: str = "rosw", dt: float 
     try:
         runner = OfflineSimulator(model, scenario, method=method, dt=dt, sample_rate=sample_rate,
                                   chunk_duration=chunk_duration, seed=seed)
-    except ValueError as exc:
+    except (ValueError, run_config.RunConfigError) as exc:
         raise UsageError(str(exc)) from None
     except RuntimeError as exc:
         raise UsageError(f"cannot set up model {model.name!r}: {exc}") from None
