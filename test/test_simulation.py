@@ -205,7 +205,7 @@ def test_core_imports_nothing_from_ros():
         "    sys.modules[m] = None\n"
         "import rotor_sim_ros.core.simulation, rotor_sim_ros.core.output, "
         "rotor_sim_ros.core.linearize, rotor_sim_ros.core.modelfile, "
-        "rotor_sim_ros.core.scenariofile\n"
+        "rotor_sim_ros.core.scenariofile, rotor_sim_ros.core.run, rotor_sim_ros.core.worker\n"
         "from rotor_sim_ros.core.warmup import tiny_model\n"
         "from rotor_sim_ros.core.simulation import Simulation\n"
         "print(Simulation(tiny_model(), method='rosw').advance(3).n)\n")
