@@ -23,6 +23,10 @@ module                 responsibility
 ``speed``              the speed profile: ramps, rotor angle (SpeedSegment, speed_at)
 ``simulation``         chunked driver: events, speed and unbalance control, outputs
 ``run_config``         run settings: defaults, ranges, anti-alias and memory checks
+``controls``           the live controls (unbalance per node, target speed) and their checks
+``pacing``             wall-clock pacing of the chunks, achieved real-time factor
+``run``                the run loop's state shared by the node and the CLI: chunks, status
+``worker``             the thread that owns a live run: pacing, commands between chunks
 ``resample``           streaming anti-alias resampling to the output rate
 ``linearize``          bearing coefficients, natural frequencies and log decrements
 ``failures``           contact and numerical-failure events
