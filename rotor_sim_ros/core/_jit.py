@@ -33,8 +33,9 @@ import numba
 from numba.core.caching import UserProvidedCacheLocator
 
 _CORE = Path(__file__).resolve().parent
-KEEP_CACHES = 4
-"""Cache directories (source versions) kept; older ones are removed."""
+KEEP_CACHES = 16
+"""Cache directories (source versions, about 9 MB each) kept; older ones are removed, so several
+checkouts of different versions on one machine do not evict each other."""
 
 FASTMATH = frozenset({"contract", "nsz"})
 """LLVM fast-math flags of every kernel: fused multiply-add (``contract``) and no signed zeros
