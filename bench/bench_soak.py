@@ -23,8 +23,10 @@ def main():
     parser.add_argument("--model", default="compressor8_tpb")
     parser.add_argument("--real-time-factor", type=float, default=1.0)
     args = parser.parse_args()
+    # the FFT node and the consumer subscribe before the first chunk: the run from sample 0
     nodes = {"simulator": node_argv("simulator", "-p", f"model:={args.model}",
-                                    "-p", f"real_time_factor:={float(args.real_time_factor)}"),
+                                    "-p", f"real_time_factor:={float(args.real_time_factor)}",
+                                    "-p", "wait_for_subscribers:=2"),
              "fft": node_argv("fft")}
     result = run_session(f"soak: simulator + fft, {args.model}, real_time_factor "
                          f"{args.real_time_factor:g}", nodes, 60.0 * args.minutes, with_fft=True)
