@@ -16,6 +16,7 @@ import math
 
 import numpy as np
 
+from . import run_config
 from .resample import Resampler
 from .simulation import Chunk, Simulation
 from .system import Channel
@@ -24,7 +25,8 @@ from .system import Channel
 class OutputStage:
     """Resample a simulation's chunks to the output sampling (state kept across chunks)."""
 
-    def __init__(self, sim: Simulation, sample_rate: float | None = 25600.0,
+    def __init__(self, sim: Simulation,
+                 sample_rate: float | None = run_config.default("sample_rate"),
                  samples_per_rev: int | None = None):
         if (sample_rate is None) == (samples_per_rev is None):
             raise ValueError("give exactly one of sample_rate (Hz) or samples_per_rev")

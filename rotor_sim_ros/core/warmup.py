@@ -43,7 +43,7 @@ def main() -> None:
     model = tiny_model()
     for method in METHODS:
         sim = Simulation(model, method=method)
-        out = OutputStage(sim, 25600.0)
+        out = OutputStage(sim)
         out.process(sim.advance(20))
     print(f"rotor_sim_ros: numba kernels compiled and cached in {time.perf_counter() - t0:.1f} s")
 

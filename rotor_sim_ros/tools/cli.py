@@ -39,9 +39,8 @@ from .common import (
     UsageError,
 )
 
-METHOD_NAMES = ("rosw", "rk4")
-"""The integration methods (the keys of :data:`rotor_sim_ros.core.simulation.METHODS`; listed
-here so that ``--help`` and ``plot`` do not load the physics core)."""
+METHOD_NAMES = run_config.METHOD_NAMES
+"""The integration methods (``--help`` and ``plot`` do not load the physics core)."""
 COMMANDS = {"simulate": "simulate", "record": "record", "plot": "plot_command",
             "modes": "linear", "coefficients": "linear"}
 """The module of :mod:`rotor_sim_ros.tools` whose ``cmd_<command>`` runs each subcommand; only
