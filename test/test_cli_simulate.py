@@ -527,3 +527,18 @@ def test_negative_values_are_joined_to_their_option():
         "--dt=-1e-6", "--seed=-5", "-f", "x"]
     assert cli.join_negative_values(["--t0", "-.5"]) == ["--t0=-.5"]
     assert cli.join_negative_values(["--out", "-x.mcap"]) == ["--out", "-x.mcap"]
+
+
+def test_out_of_memory_under_a_tighter_limit_is_reported_not_a_traceback(tmp_path, capsys,
+                                                                        monkeypatch):
+    """The sizes are checked against the available memory; a process limit below it (ulimit,
+    a cgroup) can still end a run in MemoryError: reported, exit 3, the bag closed."""
+    from rotor_sim_ros.tools import simulate
+
+    def exhausted(*args, **kwargs):
+        raise MemoryError
+
+    monkeypatch.setattr(simulate.OfflineSimulator, "run", exhausted)
+    rc = cli.main(["simulate", "jeffcott", "--out", str(tmp_path / "x.mcap")])
+    err = capsys.readouterr().err
+    assert rc == 3 and "out of memory" in err and "Traceback" not in err

@@ -43,8 +43,9 @@ class Packer(Protocol):
 class ChunkResult:
     """One computed chunk: its messages, output samples, failure and compute time (s).
 
-    ``phases`` splits the compute time into ``integrate``, ``resample`` and ``pack`` (s);
-    :meth:`Run.record` adds ``publish``.
+    ``out`` is the chunk at the output sampling, ``raw`` the same span at the integrator rate
+    (``None`` when no step was taken); ``phases`` splits the compute time into
+    ``integrate``, ``resample`` and ``pack`` (s); :meth:`Run.record` adds ``publish``.
     """
 
     messages: list[tuple[str, object]]
@@ -53,6 +54,7 @@ class ChunkResult:
     compute_time: float
     events: list[tuple[float, Event]]
     phases: dict[str, float]
+    raw: Chunk | None = None
 
 
 @dataclass(frozen=True)
@@ -69,9 +71,11 @@ class Run:
 
     ``chunk_duration`` (s) is rounded to whole integrator steps; ``real_time_factor`` is the
     pacing target (0: as fast as possible); ``packer`` makes the messages of each chunk.
+    ``stage`` ``None`` keeps the integrator's own sampling (``out`` is ``raw``): what offline
+    analyses of integrator-rate samples use (the paper study).
     """
 
-    def __init__(self, sim: Simulation, stage: OutputStage, packer: Packer,
+    def __init__(self, sim: Simulation, stage: OutputStage | None, packer: Packer,
                  chunk_duration: float, real_time_factor: float = 0.0):
         self.sim, self.stage, self.packer = sim, stage, packer
         self.nodes = tuple(int(n) for n in sim.system.unbalance_nodes)
@@ -125,7 +129,8 @@ class Run:
         except SimulationFailure as exc:
             failure, chunk = exc.event, exc.partial
         integrated = time.perf_counter()
-        out = self.stage.process(chunk) if chunk is not None and chunk.n else None
+        raw = chunk if chunk is not None and chunk.n else None
+        out = self.stage.process(raw) if raw is not None and self.stage is not None else raw
         resampled = time.perf_counter()
         messages = self.packer.pack(out) if out is not None else []
         packed = time.perf_counter()
@@ -133,7 +138,7 @@ class Run:
         phases = {"integrate": integrated - start, "resample": resampled - integrated,
                   "pack": packed - resampled}
         self._computed = packed
-        return ChunkResult(messages, out, failure, packed - start, events, phases)
+        return ChunkResult(messages, out, failure, packed - start, events, phases, raw)
 
     def record(self, result: ChunkResult, now: float) -> None:
         """Account for a chunk published (or written) at wall time ``now`` (monotonic, s).
@@ -158,7 +163,7 @@ class Run:
 
     def sample_time(self, out: Chunk) -> float:
         """Sim time of the last sample of an output chunk, s."""
-        if self.stage.samples_per_rev is None:
+        if self.stage is None or self.stage.samples_per_rev is None:
             return (out.first_index + out.n - 1) * out.dt
         names = [c.name for c in self.stage.channels["keyphasor"]]
         return float(out.data["keyphasor"][names.index("sample_time"), -1])
@@ -185,7 +190,8 @@ class Run:
     def reset(self, now: float) -> None:
         """Back to the initial state at t = 0 (simulation, filters, controls, failure)."""
         self.sim.reset()
-        self.stage.reset()
+        if self.stage is not None:
+            self.stage.reset()
         self.failure, self.last_event = None, "none"
         self._apply_initial()
         self.last_sample_time = 0.0

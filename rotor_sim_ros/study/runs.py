@@ -1,10 +1,12 @@
 """One run of the study: integrate until the end or a film closing, keep statistics and records.
 
-:func:`run` drives a :class:`~rotor_sim_ros.core.simulation.Simulation` chunk by chunk and
-returns a :class:`RunResult`: the contact (if any), the extremes of the run, a resampled window
-and the raw tail at the integrator rate.  A run in which a journal or housing moves by more
-than :data:`JUMP_LIMIT` of its clearance between two recorded samples is :attr:`suspect`
-(labelled NOT PHYSICAL: a fast-method step accepted beyond its tolerance).
+:func:`run` drives a :class:`~rotor_sim_ros.core.simulation.Simulation` chunk by chunk
+through the core's run loop (:class:`~rotor_sim_ros.core.run.Run`, at the integrator's own
+sampling and without messages) and returns a :class:`RunResult`: the contact (if any), the
+extremes of the run, a resampled window and the raw tail at the integrator rate.  A run in
+which a journal or housing moves by more than :data:`JUMP_LIMIT` of its clearance between two
+recorded samples is :attr:`suspect` (labelled NOT PHYSICAL: a fast-method step accepted
+beyond its tolerance).
 """
 
 from __future__ import annotations
@@ -17,9 +19,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..core.failures import FailureEvent, SimulationFailure
+from ..core.failures import FailureEvent
 from ..core.model import Model
 from ..core.output import OutputStage
+from ..core.run import Run
 from ..core.scenario import Scenario
 from ..core.simulation import Chunk, Simulation
 
@@ -29,6 +32,16 @@ JUMP_LIMIT = 0.5
 """Largest plausible change of a journal (over Cb) or housing (over Cd) between two recorded
 samples: 0.5 clearance in one 156 µs step is a speed of about 0.5–1.6 m/s, far beyond the
 orbits here (≤ 0.2 m/s).  A larger jump marks a numerically failed step."""
+
+
+class _NoMessages:
+    """The study publishes nothing: a packer that makes no messages."""
+
+    sequence = 0
+
+    def pack(self, chunk: Chunk) -> list:
+        """Return no messages."""
+        return []
 
 
 def select(chunk: Chunk, keep: np.ndarray) -> Chunk:
@@ -185,7 +198,8 @@ def run(model: Model, scenario: Scenario, method: str = "rosw", dt: float | None
     sim = Simulation(model, scenario, method=method, dt=dt, basis=basis)
     if stats_from is None:
         stats_from = scenario.events[0].time if scenario.events else 0.0
-    n_chunk = max(int(round(chunk / sim.dt)), 1)
+    loop = Run(sim, None, _NoMessages(), chunk)
+    n_chunk = loop.n_steps
     n_total = int(round(t_end / sim.dt))
     fs = min(fs, 1.0 / sim.dt)
     raw_rate = fs * sim.dt > 1.0 - 1e-9     # no decimation: keep the integrator's samples
@@ -197,12 +211,10 @@ def run(model: Model, scenario: Scenario, method: str = "rosw", dt: float | None
     next_report = 0.5
     t_loop = time.perf_counter()
     while sim.step_index < n_total:
-        n = min(n_chunk, n_total - sim.step_index)
-        try:
-            c = sim.advance(n)
-        except SimulationFailure as exc:
-            failure, c = exc.event, exc.partial
-        if c is not None and c.n:
+        result = loop.compute(min(n_chunk, n_total - sim.step_index))
+        loop.record(result, time.monotonic())
+        failure, c = result.failure, result.raw
+        if c is not None:
             _update_stats(stats, c, sim, stats_from)
             raw_tail.append(c)
             while len(raw_tail) > 1 and raw_tail[-1].t0 - raw_tail[1].t0 >= tail:

@@ -33,6 +33,7 @@ from .common import (
     DEFAULT_CHUNK_DURATION,
     DEFAULT_DURATION,
     DEFAULT_SAMPLE_RATE,
+    EXIT_FAILURE,
     EXIT_INTERRUPTED,
     EXIT_OK,
     EXIT_USAGE,
@@ -264,6 +265,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print(f"rotor-sim {args.command}: interrupted", file=sys.stderr)
         return EXIT_INTERRUPTED
+    except MemoryError:  # the sizes are checked first; a tighter limit (ulimit, cgroup) remains
+        print(f"rotor-sim {args.command}: error: out of memory (a process memory limit "
+              "lower than the memory available?); a bag written so far is closed",
+              file=sys.stderr)
+        return EXIT_FAILURE
     except BrokenPipeError:
         return EXIT_OK
 
