@@ -2,9 +2,10 @@
 
 A node that cannot start because of its configuration (a parameter outside its range, a bad
 model or scenario file) raises :class:`ConfigurationError`; the executable then logs the reason
-and exits with status 1 instead of printing a traceback.  Ctrl-C at any moment, start-up
-included, stops the node quietly (status 0); further signals while it shuts down are noted and
-otherwise ignored, so the worker finishes its chunk and the process still exits 0.
+and exits with status 1 instead of printing a traceback.  Ctrl-C or SIGTERM at any moment,
+start-up included, stops the node quietly (status 0); further signals while it shuts down are
+noted and otherwise ignored, so the worker finishes its chunk and the process still exits 0
+(:mod:`.launcher`).
 
 Parameters: every node is created with ``allow_undeclared_parameters`` so that
 :func:`reject_unknown` can refuse a live set of an unknown name with a reason naming it (rclpy's
@@ -15,7 +16,7 @@ parameter file or ``-p``) that no declared parameter takes.
 from __future__ import annotations
 
 import re
-import signal
+import threading
 from collections.abc import Callable, Iterable
 
 import rclpy
@@ -30,15 +31,23 @@ from rclpy.exceptions import (
     InvalidParameterValueException,
     ParameterException,
 )
-from rclpy.executors import Executor, ExternalShutdownException
+from rclpy.executors import (
+    Executor,
+    ExternalShutdownException,
+    ShutdownException,
+    SingleThreadedExecutor,
+)
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.signals import SignalHandlerOptions
 
 from ..core import run_config
+from .launcher import STOP
 from .transport import use_package_transport_profile
 
 NODE_OPTIONS = {"allow_undeclared_parameters": True}
+STOP_TIMEOUT = 10.0
+"""s the executor is given to finish its callbacks when the node stops."""
 """Keyword arguments of every node's ``Node.__init__`` (see :func:`reject_unknown`)."""
 
 
@@ -119,25 +128,13 @@ def warn_unknown_overrides(node: Node) -> list[str]:
     return unknown
 
 
-class _StopSignals:
-    """SIGINT/SIGTERM handler: the first signal stops the node, later ones are only noted.
-
-    rclpy's own handlers are not installed: after its shutdown they leave the default action
-    behind, so a second Ctrl-C while the node finished its chunk killed the process (status
-    -2).  This one raises :class:`KeyboardInterrupt` in the spinning main thread once, and
-    only notes later signals.
-    """
-
-    def __init__(self, name: str):
-        self.name = name
-        self.stopping = False
-
-    def __call__(self, signum: int, _frame: object) -> None:
-        if not self.stopping:
-            self.stopping = True
-            raise KeyboardInterrupt
-        rclpy.logging.get_logger(self.name).info(
-            f"{signal.Signals(signum).name}: already stopping (finishing the chunk in progress)")
+def _spin(executor: Executor, failures: list[BaseException]) -> None:
+    try:
+        executor.spin()
+    except (ExternalShutdownException, ShutdownException):
+        pass
+    except Exception as exc:  # re-raised in the main thread after the clean-up
+        failures.append(exc)
 
 
 def run_node(make_node: Callable[[], Node], name: str, args: list[str] | None = None,
@@ -145,30 +142,43 @@ def run_node(make_node: Callable[[], Node], name: str, args: list[str] | None = 
     """Create the node and spin it until Ctrl-C, SIGTERM or shutdown.
 
     The package's Fast DDS transport profile is used unless the user chose one
-    (:mod:`.transport`).
-    ``name`` is the logger used when the node cannot start; ``executor`` makes the executor to
-    spin with (rclpy's default single-threaded one when ``None``).  Exits with status 1 after
-    logging a :class:`ConfigurationError`.
+    (:mod:`.transport`).  The executor spins on a thread of its own while the main thread
+    waits for a stop signal (:data:`~.launcher.STOP`: a flag, never an exception), so the node
+    stops within 0.1 s of a Ctrl-C and a second one cannot interrupt the clean-up.  ``name``
+    is the logger used when the node cannot start; ``executor`` makes the executor
+    (single-threaded when ``None``).  Exits with status 1 after logging a
+    :class:`ConfigurationError`.
     """
     use_package_transport_profile()
-    stop = _StopSignals(name)
-    for sig in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(sig, stop)
-    node = None
+    stop = STOP.install(name)
+    node = spinning = thread = None
+    failures: list[BaseException] = []
     status = 0
     try:
         rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
-        node = make_node()
-        rclpy.spin(node, executor=None if executor is None else executor())
+        if not stop.requested:
+            node = make_node()
+            spinning = executor() if executor is not None else SingleThreadedExecutor()
+            spinning.add_node(node)
+            thread = threading.Thread(target=_spin, args=(spinning, failures),
+                                      name=f"{name}-executor", daemon=True)
+            thread.start()
+            while thread.is_alive() and not stop.wait(0.1):
+                pass
     except ConfigurationError as exc:
         rclpy.logging.get_logger(name).error(f"cannot start: {exc}")
         status = 1
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
     finally:
-        stop.stopping = True
+        stop.set()  # from here on signals are only noted
+        if spinning is not None:
+            spinning.shutdown(timeout_sec=STOP_TIMEOUT)
+        if thread is not None:  # its wait set holds the node's entities: out before destroying
+            thread.join(timeout=STOP_TIMEOUT)
         if node is not None:
             node.destroy_node()
         rclpy.try_shutdown()
+        stop.ignore()
+    if failures:
+        raise failures[0]
     if status:
         raise SystemExit(status)

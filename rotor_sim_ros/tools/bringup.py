@@ -22,7 +22,7 @@ import subprocess
 import sys
 import threading
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 import rclpy
@@ -39,10 +39,6 @@ STOP_TIMEOUT = 10.0  # s a child gets after SIGINT (the simulator finishes its c
 BRINGUP_SUBSCRIBERS = 2
 """The simulator's ``wait_for_subscribers``: the FFT node and the status line subscribe to
 ``probes`` before the first chunk is computed."""
-
-
-class TerminatedError(Exception):
-    """Raised in the main thread when SIGTERM arrives."""
 
 
 def parse_args(argv: Sequence[str] | None = None) -> argparse.Namespace:
@@ -93,23 +89,38 @@ class Child:
         for line in self.proc.stdout:
             display.message(f"[{self.name}] {line.rstrip()}")
 
-    def stop(self) -> int:
-        """Stop the child (SIGINT, then SIGTERM, then SIGKILL); returns its exit status."""
+    def stop(self, hurry: Callable[[], bool] = lambda: False) -> int:
+        """Stop the child (SIGINT, then SIGTERM, then SIGKILL); returns its exit status.
+
+        ``hurry()`` true (a second Ctrl-C) skips to SIGKILL.
+        """
         for sig, timeout in ((signal.SIGINT, STOP_TIMEOUT), (signal.SIGTERM, 5.0),
                              (signal.SIGKILL, 5.0)):
             if self.proc.poll() is not None:
                 break
-            self.proc.send_signal(sig)
-            try:
-                self.proc.wait(timeout=timeout)
-            except subprocess.TimeoutExpired:
-                continue
+            self.proc.send_signal(signal.SIGKILL if hurry() else sig)
+            end = time.monotonic() + timeout
+            while self.proc.poll() is None and time.monotonic() < end and not (
+                    hurry() and sig != signal.SIGKILL):
+                time.sleep(0.05)
         self._reader.join(timeout=2.0)
         return self.proc.wait()
 
 
-def _raise_terminate(_signum: int, _frame: object) -> None:
-    raise TerminatedError
+class _Signals:
+    """SIGINT/SIGTERM, counted and never raised.
+
+    An exception could be swallowed by a library or interrupt the clean-up: the first signal
+    stops the bring-up, a second one stops the children at once.
+    """
+
+    def __init__(self) -> None:
+        self.count = 0
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            signal.signal(sig, self)
+
+    def __call__(self, _signum: int, _frame: object) -> None:
+        self.count += 1
 
 
 def run(args: argparse.Namespace, display: Display) -> int:
@@ -125,6 +136,7 @@ def run(args: argparse.Namespace, display: Display) -> int:
     os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
     children: list[Child] = []
     status = 0
+    signals = _Signals()
     rclpy.init(signal_handler_options=SignalHandlerOptions.NO)
     node = None
     try:
@@ -137,7 +149,7 @@ def run(args: argparse.Namespace, display: Display) -> int:
         executor = SingleThreadedExecutor()
         executor.add_node(node)
         deadline = None if args.duration is None else time.monotonic() + args.duration
-        while deadline is None or time.monotonic() < deadline:
+        while not signals.count and (deadline is None or time.monotonic() < deadline):
             executor.spin_once(timeout_sec=0.2)
             exited = [c for c in children if c.proc.poll() is not None]
             if exited:
@@ -145,19 +157,13 @@ def run(args: argparse.Namespace, display: Display) -> int:
                     f"{c.name} exited with status {c.proc.returncode}" for c in exited))
                 status = 1
                 break
-    except (KeyboardInterrupt, TerminatedError):
-        pass
     finally:
         if node is not None:
             node.destroy_node()
         rclpy.try_shutdown()
         codes = {}
         for child in reversed(children):
-            try:
-                codes[child.name] = child.stop()
-            except KeyboardInterrupt:  # a second Ctrl-C: do not wait any longer
-                child.proc.kill()
-                codes[child.name] = child.proc.wait()
+            codes[child.name] = child.stop(hurry=lambda: signals.count > 1)
         if codes:
             display.message("bringup: stopped " + ", ".join(
                 f"{name} (status {code})" for name, code in codes.items()))
@@ -167,7 +173,6 @@ def run(args: argparse.Namespace, display: Display) -> int:
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of ``python -m rotor_sim_ros.tools.bringup``."""
     args = parse_args(argv)
-    signal.signal(signal.SIGTERM, _raise_terminate)
     return run(args, Display())
 
 
