@@ -27,7 +27,7 @@ SOURCE_CONFIG = Path(rotor_sim_ros.__file__).resolve().parent.parent / "config"
 MODELS = sorted(p.stem for p in (SOURCE_CONFIG / "models").glob("*.yaml"))
 SCENARIOS = sorted(p.stem for p in (SOURCE_CONFIG / "scenarios").glob("*.yaml"))
 
-# Totals of shared/models/compressor8.json (the reconstruction the compressor files copy).
+# Totals of the project's reconstruction of the paper's rotor (the compressor files hold it).
 JSON_ROTOR_MASS = 1292.28
 JSON_SHAFT_MASS = 620.5639652155782
 JSON_LENGTH = 2.9591

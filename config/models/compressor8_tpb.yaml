@@ -4,8 +4,8 @@ format: rotor_sim_ros/model/1
 name: compressor8_tpb
 description: >-
   Reconstructed (plausible, NOT the paper's true) geometry of the 8-stage back-to-back
-  centrifugal compressor of the paper (Sec. VI, Tables 1, 4, 5), copied from
-  shared/models/compressor8.json. Only the total mass (1292.28 kg), length (2.9591 m),
+  centrifugal compressor of the paper (Sec. VI, Tables 1, 4, 5), the project's
+  reconstruction (docs/model_files.md). Only the total mass (1292.28 kg), length (2.9591 m),
   30 elements / 31 nodes, bearing nodes (paper 5 and 27 = indices 4 and 26), journal
   diameter and speed (837.76 rad/s) come from the paper; shaft diameters and the 8 disks
   are assumed. Both bearings are the Table 1 four-pad tilting-pad bearing, load between

@@ -18,7 +18,7 @@ of the nodal values of ``h̄³/kx`` and ``h̄³/kz``; the leakage term and the l
 
 so a converging film (``h̄' < 0``) builds positive pressure.  A pad has ``p̃ = 0`` at its two
 edges (eq (3)); a damper is periodic, ``p̃(0) = p̃(2π)``, ``p̃'(0) = p̃'(2π)`` (eq (A2) as fixed by
-CONVENTIONS), which gives a cyclic tridiagonal system.
+project conventions, docs/model.md), which gives a cyclic tridiagonal system.
 
 Cavitation (``CAV_*``): the default is the Reynolds (Swift–Stieber) condition as the linear
 complementarity problem ``p̃ ≥ 0``, ``A p̃ − b ≥ 0``, ``p̃ᵀ(A p̃ − b) = 0``, solved exactly by a

@@ -1,6 +1,6 @@
 """Timoshenko shaft element and rigid disk (paper Sec. III).
 
-Each shaft node carries four DOFs in the order ``x, y, θx, θy`` (CONVENTIONS: rotations about
+Each shaft node carries four DOFs in the order ``x, y, θx, θy`` (docs/model.md: rotations about
 ``+x`` and ``+y``).  In the ``x–z`` plane the slope of the deflection is ``dx/dz = θy``; in the
 ``y–z`` plane it is ``dy/dz = −θx``.  The element uses the interdependent interpolation of
 the Timoshenko beam (cubic deflection, quadratic rotation, constant shear strain, exact for the

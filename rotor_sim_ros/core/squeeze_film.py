@@ -4,7 +4,7 @@ The bearing housing inside the damper is a 2-DOF mass ``(x_sd, y_sd)``.  The 360
 not rotate (``ω = 0``) and is laminar; with ``h̄ = h/Cd`` and dimensional time,
 
     h̄ = 1 − X̄ cos θ − Ȳ sin θ                                    (A5)
-    ∂h̄/∂t = −Ẋ/Cd cos θ − Ẏ/Cd sin θ                 (A6, sign as fixed by CONVENTIONS)
+    ∂h̄/∂t = −Ẋ/Cd cos θ − Ẏ/Cd sin θ                 (A6, sign fixed: docs/model.md)
     ∂h̄/∂θ = X̄ sin θ − Ȳ cos θ                                     (A7)
 
 and eq (A4) is solved by :mod:`.film` on ``n_elements`` periodic elements (eq (A2) as
