@@ -104,11 +104,10 @@ class Run:
 
     def _apply_initial(self) -> None:
         start, model = self.initial, self.model_controls
-        if (start.magnitudes, start.phases_deg) != (model.magnitudes, model.phases_deg):
-            self.sim.set_unbalance(start.unbalance(self.nodes))
-        if start.speed != model.speed:
-            self.sim.set_speed(start.speed, self.speed_rate)
-        self.controls = start
+        changed = {"unbalance"} if (start.magnitudes, start.phases_deg) != (
+            model.magnitudes, model.phases_deg) else set()
+        changed |= {"speed"} if start.speed != model.speed else set()
+        self.set_controls(start, changed, self.speed_rate)
 
     def start(self, now: float) -> None:
         """Start the run's wall clock (monotonic, s): the first chunk's latency counts from it."""
@@ -292,8 +291,8 @@ def open_run(model: Model, scenario: Scenario | None, config: run_config.RunConf
         else:
             stage = OutputStage(sim, config.sample_rate)
     except ValueError as exc:
-        raise run_config.RunConfigError(f"{labels['samples_per_rev']}/"
-                                        f"{labels['sample_rate']}: {exc}") from None
+        label = labels["samples_per_rev" if config.samples_per_rev > 0 else "sample_rate"]
+        raise run_config.RunConfigError(f"{label}: {exc}") from None
     run = Run(sim, stage, make_packer(stage), config.chunk_duration, config.real_time_factor)
     run_config.check_run(stage, run.n_steps, labels, history)
     return run

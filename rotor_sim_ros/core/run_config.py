@@ -51,11 +51,15 @@ class Setting:
         unit = f" {self.unit}" if self.unit else ""
         return f"[{self.lo:g}, {self.hi:g}]{unit}"
 
+    def rule(self) -> str:
+        """Return what a value must be, e.g. ``must be in [1, 1e+06] Hz (output sample …)``."""
+        return f"must be in {self.range_text()} ({self.description})"
+
     def problem(self, value: float | int) -> str | None:
         """Why ``value`` is not allowed (``None``: it is), without the setting's name."""
         if math.isfinite(value) and self.lo <= value <= self.hi:
             return None
-        return f"must be in {self.range_text()} ({self.description})"
+        return self.rule()
 
     def check(self, value: float | int, label: str) -> None:
         """Raise :class:`RunConfigError` naming ``label`` if ``value`` is not allowed."""
@@ -190,26 +194,23 @@ def run_speeds(sim) -> list[float]:
 
 
 def check_run(stage, n_steps: int, labels: dict[str, str], history: int = 0,
-              speeds: Iterable[float] | None = None, available: int | None = None) -> int:
+              available: int | None = None) -> int:
     """Check an output stage and chunk size against the model before a run starts.
 
     ``stage`` is the run's :class:`~.output.OutputStage`, ``n_steps`` the integrator steps per
     chunk, ``labels`` the names of ``sample_rate`` / ``samples_per_rev`` / ``chunk_duration``
-    in the caller's words, ``history`` the chunks a publisher keeps, ``speeds`` the running
-    speeds (default :func:`run_speeds`).  Raises :class:`RunConfigError`; returns the chunk's
-    memory estimate, bytes.
+    in the caller's words (``samples_per_rev`` only for synchronous sampling), ``history`` the
+    chunks a publisher keeps; the running speeds are :func:`run_speeds`.  Raises
+    :class:`RunConfigError`; returns the chunk's memory estimate, bytes.
     """
     sim = stage.sim
     spr = stage.samples_per_rev or 0
-    if spr:
-        rate_label = f"{labels['samples_per_rev']}"
-    else:
-        rate_label = labels["sample_rate"]
-    check_band(stage.sample_rate, spr, run_speeds(sim) if speeds is None else speeds,
-               rate_label)
+    rate_label = labels["samples_per_rev" if spr else "sample_rate"]
+    speeds = run_speeds(sim)
+    check_band(stage.sample_rate, spr, speeds, rate_label)
     span = n_steps * sim.dt
     if spr:
-        top = max(run_speeds(sim) if speeds is None else speeds)
+        top = max(speeds)
         n_out = math.ceil(span * top / stage.dt_out) + 1
         sizing = f"{rate_label} {spr}"
     else:

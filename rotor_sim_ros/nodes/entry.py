@@ -73,8 +73,7 @@ def declare(node: Node, name: str, default: object, descriptor: ParameterDescrip
         found = _VALUE.search(str(exc))
         if setting is not None and found and isinstance(exc, InvalidParameterValueException):
             raise ConfigurationError(f"parameter {name} = {found.group(1)}: "
-                                     f"must be in {setting.range_text()} "
-                                     f"({setting.description})") from None
+                                     f"{setting.rule()}") from None
         raise ConfigurationError(f"parameter {name}: {exc}") from None
 
 

@@ -131,8 +131,13 @@ class SimulatorNode(Node):
         problem = self._problem(values, self.get_parameter("speed_rate").value)
         if problem:
             raise ConfigurationError(problem)
-        return Controls(tuple(values["unbalance_magnitudes"]),
-                        tuple(values["unbalance_phases_deg"]), values["speed"])
+        return self._controls()
+
+    def _controls(self) -> Controls:
+        """Return the controls the parameters hold now."""
+        return Controls(tuple(self._value("unbalance_magnitudes")),
+                        tuple(self._value("unbalance_phases_deg")),
+                        self.get_parameter("speed").value)
 
     def _value(self, name: str) -> object:
         """Return a control parameter's value (the unbalance arrays as lists, unset: empty)."""
@@ -177,9 +182,7 @@ class SimulatorNode(Node):
             return
         names = {p.name for p in params}
         rtf = self.get_parameter("real_time_factor").value
-        controls = Controls(tuple(self._value("unbalance_magnitudes")),
-                            tuple(self._value("unbalance_phases_deg")),
-                            self.get_parameter("speed").value)
+        controls = self._controls()
         rate = self.get_parameter("speed_rate").value
         changed = {"unbalance"} if names & {"unbalance_magnitudes", "unbalance_phases_deg"} \
             else set()
@@ -202,13 +205,13 @@ class SimulatorNode(Node):
         """Make the parameters show what events and resets changed."""
         if self.worker.parameters_pending:
             return  # a user change is still queued; the worker signals again after it
-        c = self.run.controls
-        wanted = {"unbalance_magnitudes": c.magnitudes, "unbalance_phases_deg": c.phases_deg,
-                  "speed": c.speed}
-        changes = [Parameter(n, value=list(v) if isinstance(v, tuple) else v)
-                   for n, v in wanted.items()
-                   if v != (tuple(self._value(n)) if isinstance(v, tuple) else self._value(n))
-                   and v != ()]
+        wanted, shown = self.run.controls, self._controls()
+        changes = [Parameter(name, value=list(v) if isinstance(v, tuple) else v)
+                   for name, v, now in (
+                       ("unbalance_magnitudes", wanted.magnitudes, shown.magnitudes),
+                       ("unbalance_phases_deg", wanted.phases_deg, shown.phases_deg),
+                       ("speed", wanted.speed, shown.speed))
+                   if v != now and v != ()]
         if changes:
             self._syncing = True
             try:

@@ -39,8 +39,7 @@ from .progress import Progress
 
 NODE_NAME = "/simulator"
 """Fully qualified name of the live simulator node (the ``hardware_id`` of its status)."""
-RUN_LABELS = {"dt": "--dt", "sample_rate": "--sample-rate",
-              "samples_per_rev": "--samples-per-rev", "chunk_duration": "--chunk-duration"}
+RUN_LABELS = {"dt": "--dt", "sample_rate": "--sample-rate", "chunk_duration": "--chunk-duration"}
 """How the run settings are named on this command line (in check messages)."""
 
 
