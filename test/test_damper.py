@@ -26,18 +26,27 @@ def radial_tangential(fx, fy, phase):
             -fx * math.sin(phase) + fy * math.cos(phase))
 
 
-def test_force_converges_with_elements():
-    state, _ = cco_state(0.4, 837.76, TABLE2["clearance"])
-    f = {}
-    for n in (20, 40, 60, 80, 120, 240):
-        r = SqueezeFilmDamper(**TABLE2, n_elements=n).forces(state)
-        f[n] = math.hypot(r.fx[0], r.fy[0])
-    # above 40 elements the force changes by less than 0.5 % (paper Fig. 9)
-    for a, b in ((40, 60), (60, 80), (80, 120), (120, 240)):
-        assert abs(f[b] / f[a] - 1) < 5e-3
-    # and converges at second order
-    e = [abs(f[n] / f[240] - 1) for n in (20, 40, 80)]
-    assert e[0] / e[1] == pytest.approx(4.0, rel=0.3)
+@pytest.mark.parametrize("cavitation", ["none", "reynolds"])
+def test_force_converges_with_elements(cavitation):
+    # L/D = 0.6 (Table 2), circular centred orbit at ε = 0.5, against 1920 elements
+    state, _ = cco_state(0.5, 837.76, TABLE2["clearance"])
+
+    def force(n):
+        r = SqueezeFilmDamper(**TABLE2, n_elements=n, cavitation=cavitation).forces(state)
+        return math.hypot(r.fx[0], r.fy[0])
+
+    ref = force(1920)
+    err = {n: abs(force(n) / ref - 1) for n in (30, 60, 120)}
+    # the default mesh is within 0.1 % of the converged force
+    default = SqueezeFilmDamper(**TABLE2).n_elements
+    assert abs(force(default) / ref - 1) < 1e-3
+    # the observed order: 2 for the smooth full film (linear elements, exact element
+    # integrals); the Reynolds film's free rupture boundary costs it some of that
+    rate = math.log2(err[30] / err[60]), math.log2(err[60] / err[120])
+    if cavitation == "none":
+        assert rate == pytest.approx((2.0, 2.0), abs=0.05)
+    else:
+        assert min(rate) > 1.5
 
 
 def short_damper_cco(eps, whirl, mu, R, L, C, pi_film):

@@ -20,7 +20,9 @@ from rotor_sim_ros.core.modelfile import load_model, model_from_dict
 from rotor_sim_ros.core.scenario import check_speed
 from rotor_sim_ros.core.scenariofile import load_scenario, scenario_from_dict
 from rotor_sim_ros.core.schema import ModelFileError, YamlLoader
-from rotor_sim_ros.core.tilting_pad import pad_mass_properties
+from rotor_sim_ros.core.squeeze_film import D_CONTACT
+from rotor_sim_ros.core.system import RotorSystem
+from rotor_sim_ros.core.tilting_pad import P_CONTACT, pad_mass_properties
 from rotor_sim_ros.core.turbulence import RE_MAX
 
 SOURCE_CONFIG = Path(rotor_sim_ros.__file__).resolve().parent.parent / "config"
@@ -270,14 +272,14 @@ def minimal_model() -> dict:
 def test_defaults_are_applied():
     m = model_from_dict(minimal_model(), "minimal")
     assert m.description == "" and m.gravity == 9.80665 and m.dt == 8e-6
-    assert m.probe_noise == 0.0 and m.contact_threshold == 0.0
-    assert (m.record_nodes, m.disk_names, m.source, m.contact_threshold_m) == (
-        (), (), "minimal", 0.0)
+    assert m.probe_noise == 0.0
+    assert (m.record_nodes, m.disk_names, m.source) == ((), (), "minimal")
     assert m.rotor.disks == () and m.rotor.damping.kind == "none"
     assert all(e.shear_coefficient is None for e in m.rotor.elements)
     for s in m.supports:
         b = s.tilting_pad
         assert (b.n_elements, b.axial_exponent, b.turbulence) == (30, 2.25, True)
+        assert (b.pivot_location, b.pad_weight, b.contact_threshold) == ("face", True, 0.0)
         assert (b.cavitation, b.pivot_force) == ("reynolds", "printed")
         for p in b.pads:
             assert (p.offset, p.preload) == (0.5, 0.0)
@@ -330,20 +332,39 @@ def test_alternative_units_and_per_pad_lists():
     assert b.pads[0].inertia < b.pads[1].inertia     # an off-centre pivot raises the inertia
 
 
-def test_contact_threshold_is_a_fraction_of_the_first_pad_clearance():
+def test_contact_threshold_is_a_thickness_per_film_kind():
     d = raw(model_path("compressor8_tpb_sfd"))
+    # one number: the same thickness (m) in the pads and in the dampers
     d["integration"]["contact_threshold"] = 1.524e-5
     m = model_from_dict(d)
-    assert m.contact_threshold == pytest.approx(0.1)
-    assert m.contact_threshold_m == 1.524e-5
+    assert {s.tilting_pad.contact_threshold for s in m.supports} == {1.524e-5}
+    assert {s.damper.contact_threshold for s in m.supports} == {1.524e-5}
+    # or one per film kind
+    d["integration"]["contact_threshold"] = {"pads": 1.0e-5, "dampers": 5.0e-5}
+    m = model_from_dict(d)
+    assert {s.tilting_pad.contact_threshold for s in m.supports} == {1.0e-5}
+    assert {s.damper.contact_threshold for s in m.supports} == {5.0e-5}
+    S = RotorSystem(m).arrays
+    assert np.all(S.pad_params[:, P_CONTACT] == 1.0e-5)
+    assert np.all(S.dmp_params[:, D_CONTACT] == 5.0e-5)
     d["integration"]["contact_threshold"] = 1.524e-4
     with pytest.raises(ModelFileError, match=r"integration\.contact_threshold = 0\.0001524: "
-                                             r"must be in \[0, 0\.0001524\)"):
+                                             r"must be in \[0, 0\.0001524\) \(m, below the pad "
+                                             r"clearance 0\.0001524 of support 'left'\)"):
         model_from_dict(d)
+    d["integration"]["contact_threshold"] = {"dampers": 6e-4}
+    with pytest.raises(ModelFileError, match=r"integration\.contact_threshold\.dampers = 0\.0006: "
+                                             r"must be in \[0, 0\.000508\)"):
+        model_from_dict(d)
+    tpb = raw(model_path("compressor8_tpb"))
+    tpb["integration"]["contact_threshold"] = {"dampers": 1e-5}
+    with pytest.raises(ModelFileError, match=r"contact_threshold\.dampers = 1e-05: must be in "
+                                             r"\[0, 0\] \(m; 0 for a model without dampers\)"):
+        model_from_dict(tpb)
     lin = raw(model_path("jeffcott_linear"))
     lin["integration"]["contact_threshold"] = 1e-6
     with pytest.raises(ModelFileError, match=r"contact_threshold = 1e-06: must be in \[0, 0\] "
-                                             r"\(m; 0 for a model without fluid films\)"):
+                                             r"\(m; 0 for a model without pads\)"):
         model_from_dict(lin)
 
 

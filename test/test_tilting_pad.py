@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from rotor_sim_ros.core import turbulence
+from rotor_sim_ros.core.dynamics import PD_KPIV, PD_KROT, pad_weight_loads
 from rotor_sim_ros.core.equilibrium import static_equilibrium
 from rotor_sim_ros.core.linearize import bearing_coefficients
 from rotor_sim_ros.core.modelfile import load_model
@@ -101,9 +102,12 @@ def test_static_equilibrium_under_rotor_weight():
     # the films carry the weight
     assert f.fy.sum() == pytest.approx(weight, rel=1e-9)
     assert abs(f.fx.sum()) < 1e-6 * weight
-    # pad moments and pivot forces in balance with the pad supports
-    assert np.allclose(f.mp, S.pad_dyn[:, 2] * eq.pads[:, 0], atol=1e-6)
-    assert np.allclose(f.fp, S.pad_dyn[:, 4] * eq.pads[:, 1], atol=1e-6 * weight)
+    # pad moments and pivot forces, with the pads' weight, in balance with the pad supports
+    q_delta, q_gamma, _ = pad_weight_loads(S, model.gravity)
+    assert np.all(q_delta != 0.0)
+    assert np.allclose(f.mp + q_delta, S.pad_dyn[:, PD_KROT] * eq.pads[:, 0], atol=1e-6)
+    assert np.allclose(f.fp + q_gamma, S.pad_dyn[:, PD_KPIV] * eq.pads[:, 1],
+                       atol=1e-6 * weight)
     # load between pads 3 and 4: symmetric sharing, journal below the centre
     left = f.fp[:4]
     assert left[2] == pytest.approx(left[3], rel=0.05)

@@ -81,12 +81,14 @@ supports:
       turbulence: true
       cavitation: reynolds
       pivot_force: printed
+      pivot_location: face         # tilt about a point of the pad face (eqs (7), (13))
+      pad_weight: true             # the pads' weight force and moment
       pads:
         pivot_angles_deg: [45, 135, 225, 315]
         arc_deg: 75                # 5π/12
         offset: 0.5
         mass: 3.5422               # kg: pad_mass_properties of the geometry below
-        inertia: 5.2238e-3         # kg·m² about the pivot, likewise
+        inertia: 4.2127e-3         # kg·m² about the pivot (face), likewise
         geometry: {thickness: 0.0254, density: 7850.0}
         pivot_stiffness: 8.756e+8
         pivot_damping: 350.0
@@ -107,12 +109,14 @@ supports:
       turbulence: true
       cavitation: reynolds
       pivot_force: printed
+      pivot_location: face         # tilt about a point of the pad face (eqs (7), (13))
+      pad_weight: true             # the pads' weight force and moment
       pads:
         pivot_angles_deg: [45, 135, 225, 315]
         arc_deg: 75                # 5π/12
         offset: 0.5
         mass: 3.5422               # kg: pad_mass_properties of the geometry below
-        inertia: 5.2238e-3         # kg·m² about the pivot, likewise
+        inertia: 4.2127e-3         # kg·m² about the pivot (face), likewise
         geometry: {thickness: 0.0254, density: 7850.0}
         pivot_stiffness: 8.756e+8
         pivot_damping: 350.0

@@ -83,12 +83,15 @@ supports:
       turbulence: true
       cavitation: reynolds
       pivot_force: printed
+      pivot_location: face         # tilt about a point of the pad face (eqs (7), (13))
+      pad_weight: true             # the pads' weight force and moment
+      housing_acceleration: true   # the pads feel the housing's acceleration
       pads:
         pivot_angles_deg: [45, 135, 225, 315]
         arc_deg: 75                # 5π/12
         offset: 0.5
         mass: 3.5422               # kg: pad_mass_properties of the geometry below
-        inertia: 5.2238e-3         # kg·m² about the pivot, likewise
+        inertia: 4.2127e-3         # kg·m² about the pivot (face), likewise
         geometry: {thickness: 0.0254, density: 7850.0}
         pivot_stiffness: 8.756e+8
         pivot_damping: 350.0
@@ -100,7 +103,7 @@ supports:
       clearance: 5.08e-4
       viscosity: 0.04
       housing_mass: 27.22
-      n_elements: 60
+      n_elements: 120               # within 0.1 % of the converged force up to ε = 0.5 (docs/model.md)
       axial_exponent: 2.0          # Shelley–Ettles n = 2 for short films; not given by the paper
       cavitation: reynolds
       centering_stiffness: 0.0     # "w/o center spring"
@@ -120,12 +123,15 @@ supports:
       turbulence: true
       cavitation: reynolds
       pivot_force: printed
+      pivot_location: face         # tilt about a point of the pad face (eqs (7), (13))
+      pad_weight: true             # the pads' weight force and moment
+      housing_acceleration: true   # the pads feel the housing's acceleration
       pads:
         pivot_angles_deg: [45, 135, 225, 315]
         arc_deg: 75                # 5π/12
         offset: 0.5
         mass: 3.5422               # kg: pad_mass_properties of the geometry below
-        inertia: 5.2238e-3         # kg·m² about the pivot, likewise
+        inertia: 4.2127e-3         # kg·m² about the pivot (face), likewise
         geometry: {thickness: 0.0254, density: 7850.0}
         pivot_stiffness: 8.756e+8
         pivot_damping: 350.0
@@ -137,7 +143,7 @@ supports:
       clearance: 5.08e-4
       viscosity: 0.04
       housing_mass: 27.22
-      n_elements: 60
+      n_elements: 120               # within 0.1 % of the converged force up to ε = 0.5 (docs/model.md)
       axial_exponent: 2.0          # Shelley–Ettles n = 2 for short films; not given by the paper
       cavitation: reynolds
       centering_stiffness: 0.0     # "w/o center spring"

@@ -44,12 +44,14 @@ supports:
       turbulence: false
       cavitation: reynolds
       pivot_force: printed
+      pivot_location: face         # tilt about a point of the pad face (eqs (7), (13))
+      pad_weight: true             # the pads' weight force and moment
       pads:
         pivot_angles_deg: [45, 135, 225, 315]
         arc_deg: 80
         offset: 0.5
         mass: 0.042177             # kg: pad_mass_properties of the geometry below
-        inertia: 5.3777e-6         # kg·m² about the pivot, likewise
+        inertia: 4.2386e-6         # kg·m² about the pivot (face), likewise
         geometry: {thickness: 0.008, density: 7850.0}
         pivot_stiffness: 2.0e+8
         pivot_damping: 100.0

@@ -10,9 +10,20 @@ with ``A_K = M⁻¹K``, ``A_C = M⁻¹C``, ``A_G = M⁻¹G``, ``a_g`` the accele
 load, ``B_j`` the inputs of the support-node forces ``f_j`` (film bearings and linear bearings)
 and ``B_u`` of the unbalance forces.  ``T_j`` gives the support-node displacements ``T_j q``.
 
-Pads (eq (24)): ``I_pad δ̈ = M_p − c_rot δ̇ − k_rot δ`` and
-``M_pad γ̈ = F_p − c_piv γ̇ − k_piv γ``.  A housing in a damper:
-``m_h ẍ_sd = F_sfd + Σ_pads [(k_piv γ + c_piv γ̇) e_r + F_t e_t] − k_c x_sd − c_c ẋ_sd − m_h g ŷ``.
+Pads (eq (24)) with their body forces: ``I_pad δ̈ = M_p − c_rot δ̇ − k_rot δ + m_pad (d × b)``
+and ``m_pad γ̈ = F_p − c_piv γ̇ − k_piv γ + m_pad b·e_r``, where ``d`` is the pad's centre of
+mass relative to its pivot point, ``e_r``/``e_t`` the radial/tangential unit vectors at the
+pivot angle and ``b = −g ŷ − a_h`` the body force per unit mass in the housing's frame: the
+pad's weight (``pad_weight``) and the inertial force of the housing's acceleration ``a_h``
+(``housing_acceleration``); the paper's eq (23) has neither (``b = 0``).  A housing in a
+damper, with ``m_t = Σ m_pad e_t e_tᵀ`` the pads' tangential inertia it carries when
+``housing_acceleration`` is on:
+
+    (m_h I + m_t) a_h = F_sfd + Σ_pads [(k_piv γ + c_piv γ̇) e_r + (F_t − m_pad g ŷ·e_t) e_t]
+                        − k_c x_sd − c_c ẋ_sd − m_h g ŷ
+
+(the weight term with ``pad_weight`` only): the pivot carries each pad's radial force through
+its spring and its tangential force rigidly.
 Unbalance ``U`` at phase ``φ_k`` on a rotor turned by ``φ(t)``:
 ``f_u = U (Ω² cos(φ + φ_k) + Ω̇ sin(φ + φ_k), Ω² sin(φ + φ_k) − Ω̇ cos(φ + φ_k))``.
 """
@@ -27,9 +38,18 @@ import numpy as np
 from ._jit import njit
 from .film import N_WORK_ROWS, scratch
 from .speed import speed_at
-from .squeeze_film import D_CD, DAMPER_FX, DAMPER_FY, DAMPER_HMIN, N_DAMPER_RESULTS, damper_films
+from .squeeze_film import (
+    D_CD,
+    D_CONTACT,
+    DAMPER_FX,
+    DAMPER_FY,
+    DAMPER_HMIN,
+    N_DAMPER_RESULTS,
+    damper_films,
+)
 from .tilting_pad import (
     N_PAD_RESULTS,
+    P_CONTACT,
     P_CP,
     PAD_FP,
     PAD_FT,
@@ -41,9 +61,15 @@ from .tilting_pad import (
 )
 
 # pad dynamic parameters: columns of SystemArrays.pad_dyn
-PD_I, PD_M, PD_KROT, PD_CROT, PD_KPIV, PD_CPIV, PD_COS, PD_SIN = range(8)
-# damper dynamic parameters: columns of SystemArrays.damper_dyn
-DD_MASS, DD_K, DD_C, DD_SUPPORT = range(4)
+# (PD_WEIGHT, PD_HACC: 1 when the pad's weight / the housing's acceleration act on it;
+# PD_DX, PD_DY: its centre of mass relative to the pivot point, m)
+(PD_I, PD_M, PD_KROT, PD_CROT, PD_KPIV, PD_CPIV, PD_COS, PD_SIN, PD_WEIGHT, PD_HACC, PD_DX,
+ PD_DY) = range(12)
+N_PAD_DYN = 12
+# damper dynamic parameters: columns of SystemArrays.damper_dyn (DD_AXX … DD_AYY: the inverse
+# of the housing's mass matrix m_h I + m_t, symmetric)
+DD_MASS, DD_K, DD_C, DD_SUPPORT, DD_AXX, DD_AXY, DD_AYY = range(7)
+N_DAMPER_DYN = 7
 
 
 class SystemArrays(NamedTuple):
@@ -60,8 +86,8 @@ class SystemArrays(NamedTuple):
     gravity: float
     brg_support: np.ndarray      # support index of each tilting-pad bearing
     brg_damper: np.ndarray       # damper index of each bearing, −1 if its housing is fixed
-    pad_dyn: np.ndarray          # (n_pads, 8)
-    damper_dyn: np.ndarray       # (n_dampers, 4)
+    pad_dyn: np.ndarray          # (n_pads, N_PAD_DYN)
+    damper_dyn: np.ndarray       # (n_dampers, N_DAMPER_DYN)
     lin_support: np.ndarray      # support index of each linear bearing
     lin_kc: np.ndarray           # (n_lin, 8): kxx kxy kyx kyy cxx cxy cyx cyy
     # pad-film kernel constants
@@ -101,8 +127,9 @@ class Workspace(NamedTuple):
 def rhs(t, y, dy, S, W, ctrl, unb):
     """Evaluate ``dy = f(t, y)`` of eq (23).
 
-    Evaluate ``dy = f(t, y)`` of eq (23); returns the smallest film thickness over all pads
-    and dampers as a fraction of its clearance (``≤ 0``: a film has closed).
+    Evaluate ``dy = f(t, y)`` of eq (23); returns the smallest contact margin over all pads
+    and dampers, ``(h_min − h_contact)/C`` with each film's clearance ``C`` and contact
+    threshold ``h_contact`` (m): ``≤ 0`` when a film has closed to its threshold.
 
     ``ctrl`` is the speed segment (:func:`.speed.speed_at`); ``unb[k] = (U, φ_k)`` of each
     unbalance.
@@ -157,14 +184,14 @@ def rhs(t, y, dy, S, W, ctrl, unb):
         pad_films(W.journal, W.pads, om, S.pad_params, S.pad_bearing, S.pad_node_off, S.pad_trig,
                   S.pad_weights, W.pad_res, W.pad_pressure, W.pad_work, W.pad_fixed)
         for k in range(n_pads):
-            rel = W.pad_res[k, PAD_HMIN] / S.pad_params[k, P_CP]
+            rel = (W.pad_res[k, PAD_HMIN] - S.pad_params[k, P_CONTACT]) / S.pad_params[k, P_CP]
             if rel < hmin:
                 hmin = rel
     if n_dmp > 0:
         damper_films(W.housing, S.dmp_params, S.dmp_node_off, S.dmp_trig, S.dmp_weights,
                      W.dmp_res, W.dmp_pressure, W.dmp_work, W.dmp_fixed)
         for d in range(n_dmp):
-            rel = W.dmp_res[d, DAMPER_HMIN] / S.dmp_params[d, D_CD]
+            rel = (W.dmp_res[d, DAMPER_HMIN] - S.dmp_params[d, D_CONTACT]) / S.dmp_params[d, D_CD]
             if rel < hmin:
                 hmin = rel
     # support forces: pad films on the journal, linear bearings
@@ -199,17 +226,7 @@ def rhs(t, y, dy, S, W, ctrl, unb):
         for c in range(2 * unb.shape[0]):
             acc += S.Bu[r, c] * W.fu[c]
         dy[nu + r] = acc
-    # pads
-    for k in range(n_pads):
-        pd = S.pad_dyn[k]
-        i = nq + 2 * k
-        dy[i] = y[nu + i]
-        dy[i + 1] = y[nu + i + 1]
-        dy[nu + i] = (W.pad_res[k, PAD_MP] - pd[PD_CROT] * y[nu + i] - pd[PD_KROT] * y[i]) \
-            / pd[PD_I]
-        dy[nu + i + 1] = (W.pad_res[k, PAD_FP] - pd[PD_CPIV] * y[nu + i + 1]
-                          - pd[PD_KPIV] * y[i + 1]) / pd[PD_M]
-    # housings
+    # housings first: the pads ride on them
     for d in range(n_dmp):
         dd = S.damper_dyn[d]
         i = h0 + 2 * d
@@ -224,12 +241,41 @@ def rhs(t, y, dy, S, W, ctrl, unb):
             pd = S.pad_dyn[k]
             j = nq + 2 * k
             fr = pd[PD_KPIV] * y[j + 1] + pd[PD_CPIV] * y[nu + j + 1]
-            ft = W.pad_res[k, PAD_FT]
+            ft = W.pad_res[k, PAD_FT] - pd[PD_WEIGHT] * pd[PD_M] * S.gravity * pd[PD_COS]
             fx += fr * pd[PD_COS] - ft * pd[PD_SIN]
             fy += fr * pd[PD_SIN] + ft * pd[PD_COS]
-        dy[nu + i] = fx / dd[DD_MASS]
-        dy[nu + i + 1] = fy / dd[DD_MASS]
+        dy[nu + i] = dd[DD_AXX] * fx + dd[DD_AXY] * fy
+        dy[nu + i + 1] = dd[DD_AXY] * fx + dd[DD_AYY] * fy
+    # pads
+    for k in range(n_pads):
+        pd = S.pad_dyn[k]
+        i = nq + 2 * k
+        bx = 0.0
+        by = -pd[PD_WEIGHT] * S.gravity
+        d = S.brg_damper[S.pad_bearing[k]]
+        if pd[PD_HACC] > 0.0 and d >= 0:
+            bx -= dy[nu + h0 + 2 * d]
+            by -= dy[nu + h0 + 2 * d + 1]
+        m = pd[PD_M]
+        dy[i] = y[nu + i]
+        dy[i + 1] = y[nu + i + 1]
+        dy[nu + i] = (W.pad_res[k, PAD_MP] - pd[PD_CROT] * y[nu + i] - pd[PD_KROT] * y[i]
+                      + m * (pd[PD_DX] * by - pd[PD_DY] * bx)) / pd[PD_I]
+        dy[nu + i + 1] = (W.pad_res[k, PAD_FP] - pd[PD_CPIV] * y[nu + i + 1]
+                          - pd[PD_KPIV] * y[i + 1] + m * (bx * pd[PD_COS] + by * pd[PD_SIN])) / m
     return hmin
+
+
+def pad_weight_loads(S: SystemArrays, gravity: float
+                     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Return the static loads of the pads' weight (``b = −g ŷ`` in :func:`rhs`), per pad.
+
+    ``(Q_δ, Q_γ, F_t)``: the generalised forces on the tilt (N·m) and the radial DOF (N), and
+    the tangential force the pivot carries to the housing (N); zero where ``pad_weight`` is off.
+    """
+    pd = S.pad_dyn
+    mg = pd[:, PD_WEIGHT] * pd[:, PD_M] * gravity
+    return -mg * pd[:, PD_DX], -mg * pd[:, PD_SIN], -mg * pd[:, PD_COS]
 
 
 def make_workspace(S: SystemArrays, n_unbalance: int) -> Workspace:

@@ -4,8 +4,9 @@ The shaft is condensed onto the ``x, y`` DOFs of its support nodes (``s``):
 
     K_c u_s = F_c + f_s(u_s, pads),   K_c = K_ss − K_so K_oo⁻¹ K_os,   F_c = F_s − K_so K_oo⁻¹ F_o
 
-and solved together with each pad's balance ``M_p = k_rot δ``, ``F_p = k_piv γ`` and, for a
-damper with a centering spring, the housing balance ``k_c x_sd = Σ pivot forces − m_h g ŷ``.
+and solved together with each pad's balance ``M_p + Q_δ = k_rot δ``, ``F_p + Q_γ = k_piv γ``
+(``Q``: the pad's weight, :func:`.dynamics.pad_weight_loads`) and, for a damper with a
+centering spring, the housing balance ``k_c x_sd = Σ pivot forces − m_h g ŷ``.
 A damper without a centering spring has no static load capacity (the squeeze film carries load
 only while the housing moves, eq (A4) with ``∂h/∂t = 0`` gives ``p = 0``): its housing is held
 at the damper centre for the equilibrium and released at ``t = 0``.  The film model is only
@@ -22,12 +23,12 @@ from dataclasses import dataclass, replace
 import numpy as np
 import scipy.optimize
 
-from .dynamics import DD_K, DD_MASS, PD_COS, PD_KPIV, PD_KROT, PD_SIN
+from .dynamics import DD_K, DD_MASS, PD_COS, PD_KPIV, PD_KROT, PD_SIN, pad_weight_loads
 from .integrators import ROSW
 from .speed import SpeedSegment
 from .squeeze_film import D_CD
 from .system import RotorSystem
-from .tilting_pad import P_CP, P_R
+from .tilting_pad import P_ARM, P_CP
 
 
 @dataclass(frozen=True)
@@ -49,27 +50,29 @@ class EquilibriumError(RuntimeError):
     """The static equilibrium could not be found."""
 
 
-def _pads_in_equilibrium(pk, S, journal: np.ndarray, om: float,
-                         iterations: int = 60) -> tuple[np.ndarray, np.ndarray]:
+def _pads_in_equilibrium(pk, S, journal: np.ndarray, om: float, q_delta: np.ndarray,
+                         q_gamma: np.ndarray, iterations: int = 60
+                         ) -> tuple[np.ndarray, np.ndarray]:
     """Tilt and pivot displacement of every pad in equilibrium for given journal positions.
 
     The pads are independent once the journals are fixed.  ``γ`` follows from the fixed point
-    ``γ = F_p / k_piv`` (the pivot is much stiffer than the film); ``δ`` from
-    ``G(δ) = M_p − k_rot δ = 0``, decreasing in ``δ``, by bracketing and bisection, all pads
-    at once (an unloaded pad stays at ``δ = 0``; a closed film counts as too far).
+    ``γ = (F_p + Q_γ) / k_piv`` (the pivot is much stiffer than the film); ``δ`` from
+    ``G(δ) = M_p − k_rot δ + Q_δ = 0``, decreasing in ``δ`` (``Q``: the pad's weight), by
+    bracketing and bisection, all pads at once (a pad without moment at ``δ = 0`` stays there;
+    a closed film counts as too far).
     """
     n = S.pad_dyn.shape[0]
     kpiv = S.pad_dyn[:, PD_KPIV]
     krot = S.pad_dyn[:, PD_KROT]
-    step = 0.05 * S.pad_params[:, P_CP] / S.pad_params[:, P_R]
+    step = 0.05 * S.pad_params[:, P_CP] / S.pad_params[:, P_ARM]
     gm = np.zeros(n)
 
     def tilt_moment(dl):
         nonlocal gm
         res = pk.evaluate(journal, np.column_stack([dl, gm, 0 * dl, 0 * gm]), om)
         closed = res.h_min <= 0.0
-        gm = np.where(closed, gm, res.fp / kpiv)
-        return res.mp - krot * dl, closed
+        gm = np.where(closed, gm, (res.fp + q_gamma) / kpiv)
+        return res.mp - krot * dl + q_delta, closed
 
     for _ in range(8):
         g0, _ = tilt_moment(np.zeros(n))
@@ -146,10 +149,11 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
     spring = [d for d in range(n_d) if S.damper_dyn[d, DD_K] > 0.0]
     weight = max(abs(g) * model.rotor.mass, 1.0)
     cp = S.pad_params[:, P_CP] if n_p else np.zeros(0)
-    radius = S.pad_params[:, P_R] if n_p else np.zeros(0)
+    radius = S.pad_params[:, P_ARM] if n_p else np.zeros(0)
     c_ref = float(cp.min()) if n_p else 1e-4
     dmp_cd = S.dmp_params[:, D_CD] if n_d else np.zeros(0)
     pk = system.pad_kernel
+    q_delta, q_gamma, f_weight = pad_weight_loads(S, g)
 
     def unpack(z):
         us = z[:2 * n_s] * c_ref
@@ -181,15 +185,16 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
                 s = S.brg_support[S.pad_bearing[k]]
                 f[2 * s] += res.fx[k]
                 f[2 * s + 1] += res.fy[k]
-            r_pad[:n_p] = (res.mp - S.pad_dyn[:, PD_KROT] * dl) / (weight * radius)
-            r_pad[n_p:] = (res.fp - S.pad_dyn[:, PD_KPIV] * gm) / weight
+            r_pad[:n_p] = (res.mp - S.pad_dyn[:, PD_KROT] * dl + q_delta) / (weight * radius)
+            r_pad[n_p:] = (res.fp - S.pad_dyn[:, PD_KPIV] * gm + q_gamma) / weight
             for d in spring:
                 fx, fy = 0.0, -S.damper_dyn[d, DD_MASS] * g
                 for k in range(n_p):
                     if S.brg_damper[S.pad_bearing[k]] == d:
                         fr = S.pad_dyn[k, PD_KPIV] * gm[k]
-                        fx += fr * S.pad_dyn[k, PD_COS] - res.ft[k] * S.pad_dyn[k, PD_SIN]
-                        fy += fr * S.pad_dyn[k, PD_SIN] + res.ft[k] * S.pad_dyn[k, PD_COS]
+                        ft = res.ft[k] + f_weight[k]
+                        fx += fr * S.pad_dyn[k, PD_COS] - ft * S.pad_dyn[k, PD_SIN]
+                        fy += fr * S.pad_dyn[k, PD_SIN] + ft * S.pad_dyn[k, PD_COS]
                 r_h += [(fx - S.damper_dyn[d, DD_K] * hs[d, 0]) / weight,
                         (fy - S.damper_dyn[d, DD_K] * hs[d, 1]) / weight]
         for i, s in enumerate(S.lin_support):
@@ -204,7 +209,7 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
         z = np.concatenate([zs[:2 * n_s], np.zeros(2 * n_p), zs[2 * n_s:]])
         us, _, _, hs = unpack(z)
         if n_p:
-            dl, gm = _pads_in_equilibrium(pk, S, journals(us, hs), om)
+            dl, gm = _pads_in_equilibrium(pk, S, journals(us, hs), om, q_delta, q_gamma)
             z[2 * n_s:2 * n_s + n_p] = dl * radius / cp
             z[2 * n_s + n_p:2 * n_s + 2 * n_p] = gm / cp
         r = residual(z)

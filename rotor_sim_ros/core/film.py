@@ -10,9 +10,12 @@ the damper (``ω = 0``, eq (A4)).  ``p̃ = ω p̄`` is the pressure scaled by ``
 (``p = p̃ μ R² / C²``, with ``C = Cp`` on a pad and ``C = Cd`` in a damper), ``B1`` and ``B2``
 are those of eq (6).
 
-Discretisation: ``n_el`` linear elements of equal size ``Δθ``; element coefficients are the mean
-of the nodal values of ``h̄³/kx`` and ``h̄³/kz``; the leakage term and the load use the consistent
-(``Δθ/6 [2 1; 1 2]``) element matrices.  The weak form is
+Discretisation: ``n_el`` linear elements of equal size ``Δθ``.  On a pad, element coefficients
+are the mean of the nodal values of ``h̄³/kx`` and ``h̄³/kz`` (the Ng–Pan–Elrod factors vary
+along the film); the leakage term and the load use the consistent (``Δθ/6 [2 1; 1 2]``) element
+matrices.  The laminar damper film integrates ``h̄³`` exactly over each element with ``h̄``
+linear (:func:`assemble_laminar_matrix`): the nodal mean overestimates the ``h̄³`` of a thin
+film and costs the 360° film a finer mesh for the same accuracy.  The weak form is
 
     Σ_e ∫ B1 a p̃' w' + 3 (D/L)² c p̃ w dθ = −B2 ∫ (½ ω h̄' + ∂h̄/∂t) w dθ
 
@@ -24,6 +27,15 @@ Cavitation (``CAV_*``): the default is the Reynolds (Swift–Stieber) condition 
 complementarity problem ``p̃ ≥ 0``, ``A p̃ − b ≥ 0``, ``p̃ᵀ(A p̃ − b) = 0``, solved exactly by a
 primal–dual active-set iteration (finite for the M-matrix ``A``); the Gümbel option solves the
 unconstrained problem and integrates the positive part only; ``CAV_NONE`` keeps the full film.
+
+``CAV_NO_REFORMATION`` is the Reynolds condition without re-formation: the complementarity
+solution, then every node after the film's first rupture is held at ``p̃ = 0``
+(:func:`hold_after_rupture`).  On a pad the film runs from the leading edge, so the first
+interior node held at zero ends it and the rest of the pad to the trailing edge stays
+ruptured; a 360° damper has no leading edge, so the pressure zone holding the peak pressure
+stays and every other zone (a re-formed film) is held at zero.  Holding a node at zero cuts the
+tridiagonal chain, so the kept zone's pressures are those of the complementarity solution, and
+the held set is what the exact derivatives use.
 """
 
 from __future__ import annotations
@@ -35,7 +47,9 @@ from ._jit import njit
 CAV_REYNOLDS = 0
 CAV_GUMBEL = 1
 CAV_NONE = 2
-CAVITATION_MODELS = {"reynolds": CAV_REYNOLDS, "gumbel": CAV_GUMBEL, "none": CAV_NONE}
+CAV_NO_REFORMATION = 3
+CAVITATION_MODELS = {"reynolds": CAV_REYNOLDS, "gumbel": CAV_GUMBEL, "none": CAV_NONE,
+                     "reynolds_no_reformation": CAV_NO_REFORMATION}
 
 MAX_ACTIVE_SET_ITERATIONS = 100
 
@@ -96,6 +110,84 @@ def assemble_matrix(h, ikx, ikz, dth, b1, axial, periodic, sub, dia, sup):
         dia[j] += a + 2.0 * c
         sup[i] += -a + c
         sub[j] += -a + c
+
+
+@njit
+def assemble_laminar_matrix(h, dth, b1, axial, periodic, sub, dia, sup):
+    """Assemble eq (5)'s matrix of a laminar film (``kx = kz = 12``) by exact element integrals.
+
+    With ``h̄`` linear on each element, ``h̄ = h_i N_i + h_j N_j``, the element matrices are
+    integrated exactly instead of averaging the nodal ``h̄³``: the flow coefficient
+    ``B1/(12 Δθ) ∫₀¹ h̄³ ds = B1/(12 Δθ) (h_i³ + h_i² h_j + h_i h_j² + h_j³)/4`` and the leakage
+    block ``3 (D/L)² Δθ/12 ∫₀¹ h̄³ N_a N_b ds`` (:func:`_leakage_integrals`).
+    """
+    nn = h.shape[0]
+    n_el = nn if periodic else nn - 1
+    for i in range(nn):
+        sub[i] = 0.0
+        dia[i] = 0.0
+        sup[i] = 0.0
+    fa = b1 / (12.0 * dth)
+    fc = axial * dth / 12.0
+    for e in range(n_el):
+        i = e
+        j = e + 1 if e + 1 < nn else 0
+        hi = h[i]
+        hj = h[j]
+        a = fa * 0.25 * (hi * hi * hi + hi * hi * hj + hi * hj * hj + hj * hj * hj)
+        c_ii, c_ij, c_jj = _leakage_integrals(hi, hj)
+        dia[i] += a + fc * c_ii
+        dia[j] += a + fc * c_jj
+        sup[i] += -a + fc * c_ij
+        sub[j] += -a + fc * c_ij
+
+
+@njit
+def _leakage_integrals(hi, hj):
+    """``∫₀¹ h³ N_a N_b ds`` for ``h = hi (1 − s) + hj s``: ``(ii, ij, jj)``.
+
+    From ``∫₀¹ (1 − s)ᵃ sᵇ ds = a! b!/(a + b + 1)!`` on the expanded cube; a constant ``h``
+    gives the consistent ``h³ [1/3 1/6; 1/6 1/3]``.
+    """
+    hi2 = hi * hi
+    hj2 = hj * hj
+    c_ii = hi2 * hi / 6.0 + hi2 * hj / 10.0 + hi * hj2 / 20.0 + hj2 * hj / 60.0
+    c_ij = (hi2 * hi + hj2 * hj) / 30.0 + (hi2 * hj + hi * hj2) / 20.0
+    c_jj = hj2 * hj / 6.0 + hj2 * hi / 10.0 + hj * hi2 / 20.0 + hi2 * hi / 60.0
+    return c_ii, c_ij, c_jj
+
+
+@njit
+def subtract_laminar_matrix_change(h, s_h, p, dth, b1, axial, periodic, rhs):
+    """Subtract ``(∂A/∂x) p`` of :func:`assemble_laminar_matrix` from ``rhs``.
+
+    ``h``: the nodal ``h̄``; ``s_h``: its change per unit input.  The element integrals are
+    differentiated exactly in ``h_i`` and ``h_j``.
+    """
+    nn = p.shape[0]
+    n_el = nn if periodic else nn - 1
+    fa = b1 / (12.0 * dth)
+    fc = axial * dth / 12.0
+    for e in range(n_el):
+        i = e
+        j = e + 1 if e + 1 < nn else 0
+        hi = h[i]
+        hj = h[j]
+        si = s_h[i]
+        sj = s_h[j]
+        hi2 = hi * hi
+        hj2 = hj * hj
+        hij = hi * hj
+        da = fa * 0.25 * ((3.0 * hi2 + 2.0 * hij + hj2) * si + (hi2 + 2.0 * hij + 3.0 * hj2) * sj)
+        dc_ii = (hi2 / 2.0 + hij / 5.0 + hj2 / 20.0) * si + (hi2 + hij) / 10.0 * sj \
+            + hj2 / 20.0 * sj
+        dc_ij = (hi2 / 10.0 + (2.0 * hij + hj2) / 20.0) * si \
+            + (hj2 / 10.0 + (hi2 + 2.0 * hij) / 20.0) * sj
+        dc_jj = (hj2 / 2.0 + hij / 5.0 + hi2 / 20.0) * sj + (hj2 + hij) / 10.0 * si \
+            + hi2 / 20.0 * si
+        off = -da + fc * dc_ij
+        rhs[i] -= (da + fc * dc_ii) * p[i] + off * p[j]
+        rhs[j] -= off * p[i] + (da + fc * dc_jj) * p[j]
 
 
 @njit
@@ -352,7 +444,8 @@ def solve_film(sub, dia, sup, rhs, periodic, cavitation, p, fixed, ws):
     if cavitation != CAV_NONE and _no_pressure(sup, rhs, periodic):
         set_unloaded(rhs, periodic, p, fixed)
         return 0
-    if cavitation != CAV_REYNOLDS:
+    complementarity = cavitation == CAV_REYNOLDS or cavitation == CAV_NO_REFORMATION
+    if not complementarity:
         for i in range(n):
             fixed[i] = False
     if not periodic:
@@ -360,7 +453,7 @@ def solve_film(sub, dia, sup, rhs, periodic, cavitation, p, fixed, ws):
         fixed[n - 1] = True
     _solve_masked(sub, dia, sup, rhs, fixed, periodic, p, w_sub, w_dia, w_sup, w_rhs, work, z,
                   u, dmod)
-    if cavitation != CAV_REYNOLDS:
+    if not complementarity:
         if cavitation == CAV_GUMBEL:
             for i in range(n):
                 if p[i] < 0.0:
@@ -386,10 +479,65 @@ def solve_film(sub, dia, sup, rhs, periodic, cavitation, p, fixed, ws):
                 fixed[i] = True
                 changed = True
         if not changed:
+            if cavitation == CAV_NO_REFORMATION:
+                hold_after_rupture(p, fixed, periodic)
             return it
         _solve_masked(sub, dia, sup, rhs, fixed, periodic, p, w_sub, w_dia, w_sup, w_rhs, work,
                       z, u, dmod)
     return -1
+
+
+@njit
+def hold_after_rupture(p, fixed, periodic):
+    """Hold at ``p̃ = 0`` every node after the film's first rupture (no re-formation).
+
+    ``p``, ``fixed``: a complementarity solution and its set of nodes held at zero.  An open
+    (pad) film from its leading edge (node 0): from the first interior node in ``fixed`` to the
+    trailing edge.  A periodic (damper) film: every node outside the contiguous free zone that
+    holds the largest pressure (all of them if no node carries pressure).
+    """
+    n = p.shape[0]
+    if not periodic:
+        cut = n
+        for i in range(1, n - 1):
+            if fixed[i]:
+                cut = i
+                break
+        for i in range(cut, n):
+            p[i] = 0.0
+            fixed[i] = True
+        return
+    peak = -1
+    any_held = False
+    for i in range(n):
+        any_held = any_held or fixed[i]
+        if not fixed[i] and p[i] > 0.0 and (peak < 0 or p[i] > p[peak]):
+            peak = i
+    if not any_held:
+        return  # the whole ring is one free zone
+    if peak < 0:
+        for i in range(n):
+            p[i] = 0.0
+            fixed[i] = True
+        return
+    # the free zone around the peak: walk forward and back to the first held node
+    last = peak
+    for step in range(1, n):
+        j = (peak + step) % n
+        if fixed[j]:
+            break
+        last = j
+    first = peak
+    for step in range(1, n):
+        j = (peak - step) % n
+        if fixed[j]:
+            break
+        first = j
+    i = (last + 1) % n
+    while i != first:
+        p[i] = 0.0
+        fixed[i] = True
+        i = (i + 1) % n
 
 
 class FilmKernel:

@@ -8,7 +8,8 @@ never accumulate round-off), the linear outputs ``O y_n`` and the film results o
 stage (the forces at ``y_n``).  Running ``N`` steps in chunks gives bit-for-bit the states and
 records of one run of ``N`` steps.
 
-Each step checks the films: a film thickness at or below the contact threshold in any stage,
+Each step checks the films: a film thickness at or below its contact threshold in any stage
+(the contact margin of :func:`.dynamics.rhs` at or below 0),
 a non-finite state or a state component beyond ``DIVERGENCE_LIMIT`` stops the integrator
 (``status = "failed"``) without taking the step.  State components below ``FLUSH_BELOW`` are
 set to zero (they would otherwise become slow subnormal numbers).
@@ -25,7 +26,7 @@ from ._jit import njit
 from .dynamics import Workspace, rhs
 from .jacobian import assemble_jacobian, jacobian_times, make_jacobian_work, solve_stage
 from .squeeze_film import D_CD
-from .tilting_pad import P_CP, P_R
+from .tilting_pad import P_ARM, P_CP
 
 OK, CONTACT, NON_FINITE, DIVERGED = 0, 1, 2, 3
 DIVERGENCE_LIMIT = 1.0e3
@@ -83,7 +84,7 @@ def _record(n, y, W, o_ptr, o_idx, o_val, rec_lin, rec_pad, rec_dmp):
 
 
 @njit
-def _rk4_stages(t, h, y, S, W, ctrl, unb, threshold, stage):
+def _rk4_stages(t, h, y, S, W, ctrl, unb, stage):
     """Stages 2–4 of a classical RK4 step of ``h`` from ``(t, y)``, given ``k1`` in ``stage[0]``.
 
     Writes ``y + h/6 (k1 + 2 k2 + 2 k3 + k4)`` into ``stage[4]`` (``k2 … k4`` in
@@ -95,17 +96,17 @@ def _rk4_stages(t, h, y, S, W, ctrl, unb, threshold, stage):
     for i in range(n_y):
         yt[i] = y[i] + 0.5 * h * k1[i]
     hm = rhs(t + 0.5 * h, yt, k2, S, W, ctrl, unb)
-    if hm <= threshold:
+    if hm <= 0.0:
         return False, t + 0.5 * h, hm
     for i in range(n_y):
         yt[i] = y[i] + 0.5 * h * k2[i]
     hm = rhs(t + 0.5 * h, yt, k3, S, W, ctrl, unb)
-    if hm <= threshold:
+    if hm <= 0.0:
         return False, t + 0.5 * h, hm
     for i in range(n_y):
         yt[i] = y[i] + h * k3[i]
     hm = rhs(t + h, yt, k4, S, W, ctrl, unb)
-    if hm <= threshold:
+    if hm <= 0.0:
         return False, t + h, hm
     for i in range(n_y):
         yt[i] = y[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
@@ -113,7 +114,7 @@ def _rk4_stages(t, h, y, S, W, ctrl, unb, threshold, stage):
 
 
 @njit
-def rk4_advance(n_steps, i0, t_origin, dt, y, S, W, ctrl, unb, threshold, o_ptr, o_idx, o_val,
+def rk4_advance(n_steps, i0, t_origin, dt, y, S, W, ctrl, unb, o_ptr, o_idx, o_val,
                 rec_lin, rec_pad, rec_dmp, stage):
     """Classical 4th-order Runge–Kutta, ``n_steps`` steps from step index ``i0``.
 
@@ -125,10 +126,10 @@ def rk4_advance(n_steps, i0, t_origin, dt, y, S, W, ctrl, unb, threshold, o_ptr,
     for n in range(n_steps):
         t = t_origin + (i0 + n) * dt
         h = rhs(t, y, stage[0], S, W, ctrl, unb)
-        if h <= threshold:
+        if h <= 0.0:
             return n, CONTACT, t, h
         _record(n, y, W, o_ptr, o_idx, o_val, rec_lin, rec_pad, rec_dmp)
-        ok, t_stage, h = _rk4_stages(t, dt, y, S, W, ctrl, unb, threshold, stage)
+        ok, t_stage, h = _rk4_stages(t, dt, y, S, W, ctrl, unb, stage)
         if not ok:
             return n, CONTACT, t_stage, h
         code = _check(yt)
@@ -165,8 +166,6 @@ class Integrator(ABC):
         Speed segment and unbalance table (arrays, may be changed between calls).
     observation
         CSR triple ``(indptr, indices, data)`` of the recorded linear outputs ``O``.
-    contact_threshold
-        Relative film thickness at or below which a film counts as closed.
 
     """
 
@@ -176,8 +175,7 @@ class Integrator(ABC):
 
     def __init__(self, system_arrays, workspace: Workspace, t_origin: float, step_index: int,
                  y0: np.ndarray, dt: float, ctrl: np.ndarray, unbalance: np.ndarray,
-                 observation: tuple[np.ndarray, np.ndarray, np.ndarray],
-                 contact_threshold: float = 0.0):
+                 observation: tuple[np.ndarray, np.ndarray, np.ndarray]):
         if not dt > 0:
             raise ValueError(f"dt = {dt}: must be > 0 s")
         self.S = system_arrays
@@ -189,7 +187,6 @@ class Integrator(ABC):
         self.ctrl = ctrl
         self.unbalance = unbalance
         self.obs = observation
-        self.threshold = float(contact_threshold)
         self.status = "running"
         self.message = ""
         self.failure: StepFailure | None = None
@@ -241,7 +238,7 @@ class RK4(Integrator):
 
     def _run(self, n_steps, rec_lin, rec_pad, rec_dmp):
         return rk4_advance(n_steps, self.step_index, self.t_origin, self.dt, self.y, self.S,
-                           self.W, self.ctrl, self.unbalance, self.threshold, *self.obs,
+                           self.W, self.ctrl, self.unbalance, *self.obs,
                            rec_lin, rec_pad, rec_dmp, self._stage)
 
 
@@ -263,7 +260,7 @@ ROSW_BHAT = np.array([0.37810903145819369, -0.096042292212423178, 0.5, 0.2179332
 
 
 @njit
-def _rosw_step(t, h, y, y_out, S, W, ctrl, unb, threshold, J, alpha, gam, b, bhat, g, stage,
+def _rosw_step(t, h, y, y_out, S, W, ctrl, unb, J, alpha, gam, b, bhat, g, stage,
                scale, record_n, o_ptr, o_idx, o_val, rec_lin, rec_pad, rec_dmp, jac):
     """One ROS34PW2 step of size ``h`` from ``(t, y)`` into ``y_out``.
 
@@ -295,7 +292,7 @@ def _rosw_step(t, h, y, y_out, S, W, ctrl, unb, threshold, J, alpha, gam, b, bha
                 corr[j] += gg * ks[m, j]
         ti = t + (alpha[i, 0] + alpha[i, 1] + alpha[i, 2] + alpha[i, 3]) * h
         hm = rhs(ti, yt, f, S, W, ctrl, unb)
-        if hm <= threshold:
+        if hm <= 0.0:
             return False, 0.0, ti, hm
         h_film = min(h_film, hm)
         if i == 0:
@@ -337,7 +334,7 @@ RK4_FALLBACK_SUBSTEPS = 512
 
 
 @njit
-def _rk4_substeps(t, dt, m, y, y_out, S, W, ctrl, unb, threshold, stage):
+def _rk4_substeps(t, dt, m, y, y_out, S, W, ctrl, unb, stage):
     """Classical RK4 over ``[t, t + dt]`` in ``m`` sub-steps from ``y`` into ``y_out``.
 
     Returns ``(ok, t_stage, h_min)``; ``ok`` is false if a stage closed a film.
@@ -350,9 +347,9 @@ def _rk4_substeps(t, dt, m, y, y_out, S, W, ctrl, unb, threshold, stage):
     for sub in range(m):
         ts = t + sub * h
         hm = rhs(ts, y_out, stage[0], S, W, ctrl, unb)
-        if hm <= threshold:
+        if hm <= 0.0:
             return False, ts, hm
-        ok, t_stage, hm = _rk4_stages(ts, h, y_out, S, W, ctrl, unb, threshold, stage)
+        ok, t_stage, hm = _rk4_stages(ts, h, y_out, S, W, ctrl, unb, stage)
         if not ok:
             return False, t_stage, hm
         for i in range(n_y):
@@ -361,7 +358,7 @@ def _rk4_substeps(t, dt, m, y, y_out, S, W, ctrl, unb, threshold, stage):
 
 
 @njit
-def rosw_advance(n_steps, i0, t_origin, dt, y, S, W, ctrl, unb, threshold, o_ptr, o_idx, o_val,
+def rosw_advance(n_steps, i0, t_origin, dt, y, S, W, ctrl, unb, o_ptr, o_idx, o_val,
                  rec_lin, rec_pad, rec_dmp, stage, J, jac_interval, alpha, gam, b, bhat, g,
                  scale, max_split, ysub, stats):
     """ROS34PW2 Rosenbrock-W steps on the fixed output grid ``t_n = t_origin + n·dt``.
@@ -380,7 +377,7 @@ def rosw_advance(n_steps, i0, t_origin, dt, y, S, W, ctrl, unb, threshold, o_ptr
     for n in range(n_steps):
         t = t_origin + (i0 + n) * dt
         jac = (i0 + n) % jac_interval == 0 or J.valid[0] == 0
-        ok, err, tf, hm = _rosw_step(t, dt, y, ysub[0], S, W, ctrl, unb, threshold, J, alpha,
+        ok, err, tf, hm = _rosw_step(t, dt, y, ysub[0], S, W, ctrl, unb, J, alpha,
                                      gam, b, bhat, g, stage, scale, n, o_ptr, o_idx, o_val,
                                      rec_lin, rec_pad, rec_dmp, jac)
         J.valid[0] = 1
@@ -396,7 +393,7 @@ def rosw_advance(n_steps, i0, t_origin, dt, y, S, W, ctrl, unb, threshold, o_ptr
                 # closing, a housing landing on its damper film): take this grid step with
                 # explicit RK4 at a tiny step instead, which follows such transients
                 ok, tf, hm = _rk4_substeps(t, dt, RK4_FALLBACK_SUBSTEPS, y, ysub[1], S, W,
-                                           ctrl, unb, threshold, stage)
+                                           ctrl, unb, stage)
                 stats[1] += RK4_FALLBACK_SUBSTEPS
                 if not ok:
                     return n, CONTACT, tf, hm
@@ -409,7 +406,7 @@ def rosw_advance(n_steps, i0, t_origin, dt, y, S, W, ctrl, unb, threshold, o_ptr
             err = 0.0
             for sub in range(m):
                 ts = t + sub * h
-                ok, e, tf, hm = _rosw_step(ts, h, ysub[1], ysub[0], S, W, ctrl, unb, threshold,
+                ok, e, tf, hm = _rosw_step(ts, h, ysub[1], ysub[0], S, W, ctrl, unb,
                                            J, alpha, gam, b, bhat, g, stage, scale, -1, o_ptr,
                                            o_idx, o_val, rec_lin, rec_pad, rec_dmp, True)
                 if not ok:
@@ -485,7 +482,7 @@ class ROSW(Integrator):
         cp_of[~np.isfinite(cp_of)] = default
         scale = [c for c in cp_of for _ in (0, 1)]
         for k in range(S.pad_dyn.shape[0]):
-            cp, r = S.pad_params[k, P_CP], S.pad_params[k, P_R]
+            cp, r = S.pad_params[k, P_CP], S.pad_params[k, P_ARM]
             scale += [cp / r, cp]
         for d in range(S.damper_dyn.shape[0]):
             scale += [S.dmp_params[d, D_CD]] * 2
@@ -493,7 +490,7 @@ class ROSW(Integrator):
 
     def _run(self, n_steps, rec_lin, rec_pad, rec_dmp):
         return rosw_advance(n_steps, self.step_index, self.t_origin, self.dt, self.y, self.S,
-                            self.W, self.ctrl, self.unbalance, self.threshold, *self.obs,
+                            self.W, self.ctrl, self.unbalance, *self.obs,
                             rec_lin, rec_pad, rec_dmp, self._stage, self.J, self.jac_interval,
                             ROSW_ALPHA, ROSW_GAMMA_IJ, ROSW_B, ROSW_BHAT, ROSW_GAMMA,
                             self._scale, self.max_split, self._ysub, self.stats)

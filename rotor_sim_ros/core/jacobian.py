@@ -22,12 +22,17 @@ import numpy as np
 
 from ._jit import njit
 from .dynamics import (
+    DD_AXX,
+    DD_AXY,
+    DD_AYY,
     DD_C,
     DD_K,
-    DD_MASS,
     PD_COS,
     PD_CPIV,
     PD_CROT,
+    PD_DX,
+    PD_DY,
+    PD_HACC,
     PD_I,
     PD_KPIV,
     PD_KROT,
@@ -179,23 +184,21 @@ def assemble_jacobian(t, S, W, J, ctrl, hg):
                 elif o == PAD_MP:
                     for c in range(nu):
                         target[ip, c] += row[c] / pd[PD_I]
-                elif d >= 0:  # PAD_FT, carried to the housing
+                elif d >= 0:  # PAD_FT, carried to the housing (a force row until scaled)
                     ih = h0 + 2 * d
-                    m_h = S.damper_dyn[d, DD_MASS]
                     for c in range(nu):
-                        target[ih, c] -= pd[PD_SIN] * row[c] / m_h
-                        target[ih + 1, c] += pd[PD_COS] * row[c] / m_h
+                        target[ih, c] -= pd[PD_SIN] * row[c]
+                        target[ih + 1, c] += pd[PD_COS] * row[c]
         Jp[ip, ip] -= pd[PD_KROT] / pd[PD_I]
         Jv[ip, ip] -= pd[PD_CROT] / pd[PD_I]
         Jp[ip + 1, ip + 1] -= pd[PD_KPIV] / pd[PD_M]
         Jv[ip + 1, ip + 1] -= pd[PD_CPIV] / pd[PD_M]
         if d >= 0:
             ih = h0 + 2 * d
-            m_h = S.damper_dyn[d, DD_MASS]
-            Jp[ih, ip + 1] += pd[PD_KPIV] * pd[PD_COS] / m_h
-            Jp[ih + 1, ip + 1] += pd[PD_KPIV] * pd[PD_SIN] / m_h
-            Jv[ih, ip + 1] += pd[PD_CPIV] * pd[PD_COS] / m_h
-            Jv[ih + 1, ip + 1] += pd[PD_CPIV] * pd[PD_SIN] / m_h
+            Jp[ih, ip + 1] += pd[PD_KPIV] * pd[PD_COS]
+            Jp[ih + 1, ip + 1] += pd[PD_KPIV] * pd[PD_SIN]
+            Jv[ih, ip + 1] += pd[PD_CPIV] * pd[PD_COS]
+            Jv[ih + 1, ip + 1] += pd[PD_CPIV] * pd[PD_SIN]
     # structural rows: B_j times the support-force derivatives
     for r in range(nq):
         for a in range(ns2):
@@ -210,11 +213,32 @@ def assemble_jacobian(t, S, W, J, ctrl, hg):
         dd = S.damper_dyn[d]
         for a in range(2):
             for c in range(2):
-                Jp[ih + a, ih + c] += J.Dd[d, DAMPER_FX + a, DAMPER_X + c] / dd[DD_MASS]
-                Jv[ih + a, ih + c] += J.Dd[d, DAMPER_FX + a, DAMPER_RATE + DAMPER_X + c] \
-                    / dd[DD_MASS]
-            Jp[ih + a, ih + a] -= dd[DD_K] / dd[DD_MASS]
-            Jv[ih + a, ih + a] -= dd[DD_C] / dd[DD_MASS]
+                Jp[ih + a, ih + c] += J.Dd[d, DAMPER_FX + a, DAMPER_X + c]
+                Jv[ih + a, ih + c] += J.Dd[d, DAMPER_FX + a, DAMPER_RATE + DAMPER_X + c]
+            Jp[ih + a, ih + a] -= dd[DD_K]
+            Jv[ih + a, ih + a] -= dd[DD_C]
+        # the housing rows are force rows so far: times the inverse mass matrix
+        for M in (Jp, Jv):
+            for c in range(nu):
+                fx = M[ih, c]
+                fy = M[ih + 1, c]
+                M[ih, c] = dd[DD_AXX] * fx + dd[DD_AXY] * fy
+                M[ih + 1, c] = dd[DD_AXY] * fx + dd[DD_AYY] * fy
+    # pads riding on an accelerating housing: b = −a_h in their body forces
+    for k in range(n_pads):
+        pd = S.pad_dyn[k]
+        d = S.brg_damper[S.pad_bearing[k]]
+        if pd[PD_HACC] == 0.0 or d < 0:
+            continue
+        ip = nq + 2 * k
+        ih = h0 + 2 * d
+        ratio = pd[PD_M] / pd[PD_I]
+        for M in (Jp, Jv):
+            for c in range(nu):
+                ax = M[ih, c]
+                ay = M[ih + 1, c]
+                M[ip, c] -= ratio * (pd[PD_DX] * ay - pd[PD_DY] * ax)
+                M[ip + 1, c] -= pd[PD_COS] * ax + pd[PD_SIN] * ay
     Sm = J.Sm
     for r in range(nu):
         for c in range(nu):

@@ -33,7 +33,7 @@ from .equilibrium import static_equilibrium
 from .jacobian import assemble_jacobian, make_jacobian_work
 from .speed import SpeedSegment
 from .system import RotorSystem
-from .tilting_pad import P_CP, P_R
+from .tilting_pad import P_ARM, P_CP
 
 RELATIVE_STEP = 1e-5
 """Central-difference step as a fraction of the pad clearance (per second for rates ×Ω)."""
@@ -78,7 +78,7 @@ def bearing_film_derivatives(system: RotorSystem, journal: np.ndarray, pads: np.
     pads_of = np.flatnonzero(S.pad_bearing == bearing)
     n = len(pads_of)
     cp = S.pad_params[pads_of[0], P_CP]
-    radius = S.pad_params[pads_of[0], P_R]
+    radius = S.pad_params[pads_of[0], P_ARM]
 
     def forces(jr: np.ndarray, pd: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         jarr = np.array(journal, dtype=float).reshape(-1, 4).copy()

@@ -95,8 +95,7 @@ class Model:
     Besides the physics, a model carries what its file says about outputs and names:
     ``record_nodes`` (shaft nodes whose ``x, y`` are recorded besides the supports),
     ``disk_names`` (``(name, node)`` of each disk, in file order; ``dict(disk_names)`` maps
-    names to nodes), ``contact_threshold_m`` (the contact threshold as written, m; 0 for a
-    model not read from a file) and ``source`` (where it was read from: the file's absolute
+    names to nodes) and ``source`` (where it was read from: the file's absolute
     path, or the label given to :func:`~.modelfile.model_from_dict`).  They are tuples, not
     lists or dicts, so that a model stays hashable.
 
@@ -115,10 +114,8 @@ class Model:
     gravity: float = 9.80665
     dt: float = 8e-6
     probe_noise: float = 0.0
-    contact_threshold: float = 0.0
     record_nodes: tuple[int, ...] = ()
     disk_names: tuple[tuple[str, int], ...] = ()
-    contact_threshold_m: float = 0.0
     source: str = field(default="", compare=False)
 
     @property

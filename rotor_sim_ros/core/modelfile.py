@@ -8,17 +8,14 @@ Conventions of the mapping to the data classes (all SI, angles in radians):
 
 * ``*_deg`` fields are degrees and are converted; their radian twins (``arc``, ``phase``, ...)
   are the alternative, never both.  A field set to ``null`` counts as absent.
-* ``integration.contact_threshold`` is given in metres and stored in
-  :attr:`Model.contact_threshold <.model.Model.contact_threshold>` as a **fraction** of the
-  clearance: metres divided by the pad clearance ``Cp`` of the first tilting-pad support.  The
-  integrator applies that fraction to every film's own clearance (``h/Cp`` for the pads,
-  ``h/Cd`` for the dampers).  A model without fluid films (linear supports only) must leave it
-  at 0.
+* ``integration.contact_threshold`` is a film thickness in metres, one number for both film
+  kinds or ``{pads, dampers}``; it is stored on every bearing and damper
+  (``contact_threshold``, m) and each film is compared with its own threshold.  A film kind
+  the model does not have must leave its threshold at 0.
 * Without ``probes`` every support gets an API 670 pair on the casing: ``<support>_x`` at 45°
   and ``<support>_y`` at 135°.
 * ``outputs.record_nodes`` becomes :attr:`Model.record_nodes <.model.Model.record_nodes>`, the
-  disks' names :attr:`Model.disk_names <.model.Model.disk_names>`, the threshold as written
-  :attr:`Model.contact_threshold_m <.model.Model.contact_threshold_m>` and the file's absolute
+  disks' names :attr:`Model.disk_names <.model.Model.disk_names>` and the file's absolute
   path (or the ``source`` given to :func:`model_from_dict`) :attr:`Model.source
   <.model.Model.source>`.
 
@@ -29,7 +26,7 @@ scenario files (:mod:`.scenariofile`).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -245,20 +242,33 @@ def _record_nodes(top: Section, n_nodes: int) -> tuple[int, ...]:
     return tuple(nodes)
 
 
-def _contact_fraction(integ: Section, supports: tuple[Support, ...]) -> tuple[float, float]:
-    """``(threshold in m, threshold as a fraction of the first pad clearance)``."""
+def _contact_thresholds(integ: Section, supports: tuple[Support, ...]) -> tuple[Support, ...]:
+    """Apply ``integration.contact_threshold`` (m) to every film: pads and dampers.
+
+    A number sets the same thickness for both film kinds; a mapping ``{pads, dampers}`` sets
+    each (absent: 0).  Each must stay below the smallest clearance of its film kind.
+    """
     tpb = [s for s in supports if s.tilting_pad is not None]
-    if not tpb:
-        metres = integ.number("contact_threshold", "m; 0 for a model without fluid films",
-                              Range(0.0, 0.0), 0.0)
-        return metres, 0.0
-    first = tpb[0]
-    cp = first.tilting_pad.pad_clearance
-    metres = integ.number("contact_threshold",
-                          f"m, below the pad clearance Cp = {fmt(cp)} of support "
-                          f"{first.name!r}; stored as a fraction of each film's clearance",
-                          Range(0.0, cp, hi_open=True), 0.0)
-    return metres, metres / cp
+    dmp = [s for s in supports if s.damper is not None]
+    mapping = isinstance(integ.raw("contact_threshold", 0.0, "a thickness, m"), dict)
+    sec = integ.section("contact_threshold", ("pads", "dampers")) if mapping else integ
+
+    def read(kind: str, films: list[tuple[str, float]], what: str) -> float:
+        key = kind if mapping else "contact_threshold"
+        if films:
+            name, c = min(films, key=lambda f: f[1])
+            return sec.number(key, f"m, below the {what} clearance {fmt(c)} of support "
+                                   f"{name!r}", Range(0.0, c, hi_open=True), 0.0)
+        if mapping or not (tpb or dmp):
+            return sec.number(key, f"m; 0 for a model without {what}s", Range(0.0, 0.0), 0.0)
+        return 0.0
+
+    h_pad = read("pads", [(s.name, s.tilting_pad.pad_clearance) for s in tpb], "pad")
+    h_dmp = read("dampers", [(s.name, s.damper.clearance) for s in dmp], "damper")
+    return tuple(replace(s, tilting_pad=replace(s.tilting_pad, contact_threshold=h_pad)
+                         if s.tilting_pad is not None else None,
+                         damper=replace(s.damper, contact_threshold=h_dmp)
+                         if s.damper is not None else None) for s in supports)
 
 
 def _build_model(d: Any, source: str, origin: str) -> Model:
@@ -277,12 +287,12 @@ def _build_model(d: Any, source: str, origin: str) -> Model:
     record_nodes = _record_nodes(top, rotor.n_nodes)
     integ = top.section("integration", _INTEGRATION_KEYS, {})
     dt = integ.number("dt", "s", Range(0.0, MAX_DT, lo_open=True), 8.0e-6)
-    threshold_m, threshold = _contact_fraction(integ, supports)
+    supports = _contact_thresholds(integ, supports)
     noise = top.number("sensor_noise", "m RMS", NON_NEGATIVE, 0.0)
     return Model(name=name, description=description, rotor=rotor, supports=supports,
                  speed=speed, unbalance=unbalance or (), probes=probes, gravity=gravity, dt=dt,
-                 probe_noise=noise, contact_threshold=threshold, record_nodes=record_nodes,
-                 disk_names=disk_names, contact_threshold_m=threshold_m, source=origin)
+                 probe_noise=noise, record_nodes=record_nodes, disk_names=disk_names,
+                 source=origin)
 
 
 def model_from_dict(d: Any, source: str = "<dict>") -> Model:

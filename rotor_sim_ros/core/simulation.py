@@ -41,9 +41,9 @@ from .failures import (
 )
 from .model import Model, Unbalance
 from .speed import SpeedSegment
-from .squeeze_film import D_CD, DAMPER_FX, DAMPER_FY, DAMPER_HMIN
+from .squeeze_film import D_CD, D_CONTACT, DAMPER_FX, DAMPER_FY, DAMPER_HMIN
 from .system import Channel, RotorSystem
-from .tilting_pad import P_CP, PAD_FP, PAD_FX, PAD_FY, PAD_HMIN, PAD_MP
+from .tilting_pad import P_CONTACT, P_CP, PAD_FP, PAD_FX, PAD_FY, PAD_HMIN, PAD_MP
 
 GROUPS = ("probes", "journal", "bearing", "pads", "dampers", "nodes", "keyphasor")
 FILM_JUMP = 0.5
@@ -236,8 +236,7 @@ class Simulation:
         self.pending_events = list(self._events_all)
         self.integrator = self._integrator_cls(
             self.system.arrays, self.system.workspace(), 0.0, 0, self.equilibrium.state, self.dt,
-            self._ctrl, self._unb, self._obs,
-            self.model.contact_threshold)
+            self._ctrl, self._unb, self._obs)
         self.failure: FailureEvent | None = None
         self._rng = np.random.Generator(np.random.PCG64(self.seed))
         self._last_films = np.full(self.system.n_pads + self.system.n_dampers, np.nan)
@@ -445,7 +444,9 @@ class Simulation:
         films = self._relative_films(W.pad_res, W.dmp_res)
         names_tpb = [s.name for s in self.model.tilting_pad_supports]
         names_dmp = [s.name for s in self.model.damper_supports]
-        i = int(np.argmin(films)) if films.size else -1
+        margins = films - np.concatenate([S.pad_params[:, P_CONTACT] / S.pad_params[:, P_CP],
+                                          S.dmp_params[:, D_CONTACT] / S.dmp_params[:, D_CD]])
+        i = int(np.argmin(margins)) if films.size else -1
         where: tuple[str | None, str | None, int | None] = (None, None, None)
         clearance = math.nan
         if 0 <= i < self.system.n_pads:

@@ -32,29 +32,28 @@ from .film import (
     W_SIN,
     WORK_DH,
     WORK_DIA,
-    WORK_DU,
     WORK_H,
     WORK_HT,
-    WORK_IKX,
     WORK_RHS,
     WORK_SUB,
     WORK_SUP,
     FilmKernel,
+    assemble_laminar_matrix,
     assemble_load,
-    assemble_matrix,
     axial_factors,
     element_weights,
     factor_fixed_set,
     solve_factored,
     solve_film,
-    subtract_matrix_change,
+    subtract_laminar_matrix_change,
 )
 
 # Layout of the damper kernels (the scratch ``work`` rows are :mod:`.film`'s ``WORK_*``; the
 # nodal tables hold film's rows (cos θ, sin θ) only).
 # columns of the per-damper parameter table
-D_CD, D_DTH, D_B1, D_B2, D_AXIAL, D_CAV = range(6)
-N_DAMPER_PARAMS = 6
+# (D_CONTACT: the contact threshold, m)
+D_CD, D_DTH, D_B1, D_B2, D_AXIAL, D_CAV, D_CONTACT = range(7)
+N_DAMPER_PARAMS = 7
 # columns of the per-damper result table; the first N_DAMPER_OUTPUTS are the film's outputs,
 # the rows of damper_film_derivatives
 DAMPER_FX, DAMPER_FY, DAMPER_HMIN, DAMPER_ITER = range(4)
@@ -80,11 +79,12 @@ class SqueezeFilmDamper:
     clearance: float
     viscosity: float
     housing_mass: float
-    n_elements: int = 60
+    n_elements: int = 120
     axial_exponent: float = 2.0
     cavitation: str = "reynolds"
     centering_stiffness: float = 0.0
     centering_damping: float = 0.0
+    contact_threshold: float = 0.0
 
     @property
     def radius(self) -> float:
@@ -129,7 +129,7 @@ class DamperFilmKernel(FilmKernel):
             r = d.radius
             scale = r * d.length * ax_frac * d.viscosity * r * r / d.clearance**2
             rows.append([d.clearance, th[1] - th[0], b1, b2, 3.0 * (d.diameter / d.length) ** 2,
-                         CAVITATION_MODELS[d.cavitation]])
+                         CAVITATION_MODELS[d.cavitation], d.contact_threshold])
             trig.append(np.stack([np.cos(th), np.sin(th)]))
             weights.append(element_weights(th, [np.cos, np.sin], periodic=True) * scale)
             theta.append(th)
@@ -159,8 +159,8 @@ class DamperFilmKernel(FilmKernel):
 def damper_film_geometry(k, housing, params, node_off, trig, work):
     """Film thickness and its rate on damper ``k``.
 
-    ``h̄`` and ``∂h̄/∂t`` (eqs (A5), (A6)) in ``work[WORK_H]`` and ``work[WORK_HT]``, and the
-    laminar ``1/12`` in ``work[WORK_IKX]``, at its nodes; returns the smallest ``h̄``.  The
+    ``h̄`` and ``∂h̄/∂t`` (eqs (A5), (A6)) in ``work[WORK_H]`` and ``work[WORK_HT]`` at its
+    nodes; returns the smallest ``h̄``.  The
     journal does not spin in the damper (``ω = 0``), so ``∂h̄/∂θ`` (eq (A7)) has no wedge load
     to make.
     """
@@ -177,7 +177,6 @@ def damper_film_geometry(k, housing, params, node_off, trig, work):
         s = trig[T_SIN, o0 + i]
         work[WORK_H, i] = 1.0 - x * c - y * s
         work[WORK_HT, i] = -xd * c - yd * s
-        work[WORK_IKX, i] = 1.0 / 12.0
         hmin = min(hmin, work[WORK_H, i])
     return hmin
 
@@ -210,7 +209,7 @@ def damper_films(housing, params, node_off, trig, weights, out, pressure, work, 
         o0 = node_off[k]
         nn = node_off[k + 1] - o0
         hmin = damper_film_geometry(k, housing, params, node_off, trig, work)
-        h, ht, ik = work[WORK_H, :nn], work[WORK_HT, :nn], work[WORK_IKX, :nn]
+        h, ht = work[WORK_H, :nn], work[WORK_HT, :nn]
         out[k, DAMPER_HMIN] = hmin * cd
         p = pressure[o0:o0 + nn]
         if hmin <= 0.0:
@@ -225,8 +224,8 @@ def damper_films(housing, params, node_off, trig, weights, out, pressure, work, 
         sup = work[WORK_SUP, :nn]
         rhs = work[WORK_RHS, :nn]
         assemble_load(ht, params[k, D_DTH], params[k, D_B2], True, rhs)  # ω = 0: squeeze only
-        assemble_matrix(h, ik, ik, params[k, D_DTH], params[k, D_B1], params[k, D_AXIAL], True,
-                        sub, dia, sup)
+        assemble_laminar_matrix(h, params[k, D_DTH], params[k, D_B1], params[k, D_AXIAL], True,
+                                sub, dia, sup)
         it = solve_film(sub, dia, sup, rhs, True, int(params[k, D_CAV]), p, fixed[o0:o0 + nn],
                         work[:N_SOLVER_ROWS, :nn])
         damper_outputs(weights, o0, nn, p, out[k, :N_DAMPER_OUTPUTS])
@@ -252,7 +251,7 @@ def damper_film_derivatives(housing, params, node_off, trig, weights, fixed, out
         o0 = node_off[k]
         nn = node_off[k + 1] - o0
         hmin = damper_film_geometry(k, housing, params, node_off, trig, work)
-        h, ht, ik = work[WORK_H, :nn], work[WORK_HT, :nn], work[WORK_IKX, :nn]
+        h, ht = work[WORK_H, :nn], work[WORK_HT, :nn]
         for o in range(N_DAMPER_OUTPUTS):
             for c in range(N_DAMPER_INPUTS):
                 out[k, o, c] = 0.0
@@ -263,7 +262,7 @@ def damper_film_derivatives(housing, params, node_off, trig, weights, fixed, out
         sup = work[WORK_SUP, :nn]
         rhs = work[WORK_RHS, :nn]
         assemble_load(ht, dth, b2, True, rhs)
-        assemble_matrix(h, ik, ik, dth, b1, axial, True, sub, dia, sup)
+        assemble_laminar_matrix(h, dth, b1, axial, True, sub, dia, sup)
         fx_set = fixed[o0:o0 + nn]
         fac = work[:N_FACTOR_ROWS, :nn]
         factor_fixed_set(sub, dia, sup, fx_set, True, fac)
@@ -271,9 +270,6 @@ def damper_film_derivatives(housing, params, node_off, trig, weights, fixed, out
         solve_factored(fac, rhs, fx_set, True, p0)
         dp = work[WORK_DH, :nn]     # the damper has no wedge term: the row is free
         s_h = work[WORK_HT, :nn]    # ∂h̄/∂t is not needed any more: the sensitivity of h̄ or ḣ
-        du = work[WORK_DU, :nn]
-        for i in range(nn):
-            du[i] = 0.25 * h[i] * h[i]  # d(h̄³/12)/dh̄
         for c in range(N_DAMPER_INPUTS):
             # x, y move h̄ (eq (A5)), ẋ, ẏ move ∂h̄/∂t (eq (A6)) by −(cos θ, sin θ)/Cd
             for i in range(nn):
@@ -282,7 +278,7 @@ def damper_film_derivatives(housing, params, node_off, trig, weights, fixed, out
                 # ω = 0: no wedge load; only the matrix changes
                 for i in range(nn):
                     rhs[i] = 0.0
-                subtract_matrix_change(du, du, s_h, p0, dth, b1, axial, True, rhs)
+                subtract_laminar_matrix_change(h, s_h, p0, dth, b1, axial, True, rhs)
             else:
                 assemble_load(s_h, dth, b2, True, rhs)
             solve_factored(fac, rhs, fx_set, True, dp)

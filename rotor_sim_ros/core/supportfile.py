@@ -28,6 +28,7 @@ from .schema import (
 from .squeeze_film import SqueezeFilmDamper
 from .tilting_pad import (
     PIVOT_FORCE_MODELS,
+    PIVOT_LOCATIONS,
     STEEL_DENSITY,
     Pad,
     TiltingPadBearing,
@@ -50,7 +51,8 @@ _OVERLAP_EPS = 1e-9
 _SUPPORT_KEYS = ("name", "node", "type", "bearing", "damper", "coefficients")
 _BEARING_KEYS = ("diameter", "length", "pad_clearance", "bearing_clearance", "preload",
                  "viscosity", "density", "n_elements", "axial_exponent", "turbulence",
-                 "cavitation", "pivot_force", "pads")
+                 "cavitation", "pivot_force", "pivot_location", "pad_weight",
+                 "housing_acceleration", "pads")
 _PAD_KEYS = ("pivot_angles_deg", "pivot_angles", "arc_deg", "arc", "offset", "mass", "inertia",
              "geometry", "pivot_stiffness", "pivot_damping", "rot_stiffness", "rot_damping")
 _GEOMETRY_KEYS = ("thickness", "density")
@@ -72,8 +74,8 @@ def _per_pad(sec: Section, key: str, n_pads: int, unit: str, rng: Range,
     return [check_number(sec.src, path, v, unit, rng)] * n_pads
 
 
-def _pads(bsec: Section, radius: float, cp: float, length: float,
-          preload: float) -> tuple[Pad, ...]:
+def _pads(bsec: Section, radius: float, cp: float, length: float, preload: float,
+          pivot_location: str, needs_geometry: str | None) -> tuple[Pad, ...]:
     sec = bsec.section("pads", _PAD_KEYS)
     src = sec.src
     key = sec.either("pivot_angles_deg", "pivot_angles", True, "pivot angles from +x towards +y")
@@ -107,17 +109,24 @@ def _pads(bsec: Section, radius: float, cp: float, length: float,
         raise fail(src, sec.sub("mass"), "missing required field (give mass (kg, > 0) and "
                                          "inertia (kg·m², > 0), or geometry {thickness, density} "
                                          "to derive them)")
+    if needs_geometry and not sec.has("geometry"):
+        raise fail(src, sec.sub("geometry"), f"missing required field: {needs_geometry} needs "
+                                             "the pad geometry {thickness, density} (the pad's "
+                                             "centre of mass and pivot); give it, or set "
+                                             f"{needs_geometry} off")
     mass = sec.number("mass", "kg", POSITIVE) if given else None
-    inertia = sec.number("inertia", "kg·m² about the pivot", POSITIVE) if given else None
+    inertia = sec.number("inertia", f"kg·m² about the pivot ({pivot_location})",
+                         POSITIVE) if given else None
     props = [(mass, inertia)] * n
+    thickness = 0.0
     if sec.has("geometry"):
         geo = sec.section("geometry", _GEOMETRY_KEYS)
         thickness = geo.number("thickness", "m", POSITIVE)
         density = geo.number("density", "kg/m³", POSITIVE, STEEL_DENSITY)
         derived = [pad_mass_properties(radius, cp, length, arcs[k], offsets[k], thickness,
-                                       density) for k in range(n)]
+                                       density, pivot_location) for k in range(n)]
         if given:
-            _check_pad_mass(sec, derived, mass, inertia, thickness, density)
+            _check_pad_mass(sec, derived, mass, inertia, thickness, density, pivot_location)
         else:
             props = derived
     piv_k = sec.number("pivot_stiffness", "N/m", POSITIVE)
@@ -125,11 +134,12 @@ def _pads(bsec: Section, radius: float, cp: float, length: float,
     rot_k = sec.number("rot_stiffness", "N·m/rad", NON_NEGATIVE, 0.0)
     rot_c = sec.number("rot_damping", "N·m·s/rad", NON_NEGATIVE, 0.0)
     return tuple(Pad(angles[k], arcs[k], offsets[k], preload, props[k][0], props[k][1], piv_k,
-                     piv_c, rot_k, rot_c) for k in range(n))
+                     piv_c, rot_k, rot_c, thickness) for k in range(n))
 
 
 def _check_pad_mass(sec: Section, derived: list[tuple[float, float]], mass: float,
-                    inertia: float, thickness: float, density: float) -> None:
+                    inertia: float, thickness: float, density: float,
+                    pivot_location: str) -> None:
     for k, (m_geo, i_geo) in enumerate(derived):
         for key, given, geo, unit in (("mass", mass, m_geo, "kg"),
                                       ("inertia", inertia, i_geo, "kg·m²")):
@@ -138,7 +148,7 @@ def _check_pad_mass(sec: Section, derived: list[tuple[float, float]], mass: floa
                           f"must agree within {PAD_MASS_TOLERANCE:.1%} with the value "
                           f"{geo:.6g} {unit} that pad_mass_properties gives for pad {k + 1} "
                           f"of geometry thickness = {fmt(thickness)} m, density = "
-                          f"{fmt(density)} kg/m³")
+                          f"{fmt(density)} kg/m³, about its pivot on the {pivot_location}")
 
 
 def _check_overlap(sec: Section, angles: list[float], arcs: list[float],
@@ -191,16 +201,26 @@ def _tilting_pad(sec: Section, node: int, speed: float) -> TiltingPadBearing:
     else:
         preload = b.number("preload", "m = 1 − Cb/Cp", Range(0.0, 1.0, hi_open=True), 0.0)
     radius = 0.5 * diameter
+    pivot_location = b.choice("pivot_location", PIVOT_LOCATIONS, "face")
+    pad_weight = b.flag("pad_weight", True)
+    housing_acceleration = b.flag("housing_acceleration", True)
+    needs = [k for k, on in (("pad_weight", pad_weight),
+                             ("housing_acceleration", housing_acceleration and
+                              sec.has("damper")),
+                             ("pivot_location: back", pivot_location == "back")) if on]
     brg = TiltingPadBearing(
         node=node, diameter=diameter, length=length, pad_clearance=cp,
         viscosity=b.number("viscosity", "Pa·s", POSITIVE),
         density=b.number("density", "kg/m³", POSITIVE),
-        pads=_pads(b, radius, cp, length, preload),
+        pads=_pads(b, radius, cp, length, preload, pivot_location,
+                   needs[0] if needs else None),
         n_elements=b.integer("n_elements", MIN_PAD_ELEMENTS, "finite elements per pad", 30),
         axial_exponent=b.number("axial_exponent", "n of eq (4)", POSITIVE, 2.25),
         turbulence=b.flag("turbulence", True),
         cavitation=b.choice("cavitation", tuple(CAVITATION_MODELS), "reynolds"),
-        pivot_force=b.choice("pivot_force", PIVOT_FORCE_MODELS, "printed"))
+        pivot_force=b.choice("pivot_force", PIVOT_FORCE_MODELS, "printed"),
+        pivot_location=pivot_location, pad_weight=pad_weight,
+        housing_acceleration=housing_acceleration and sec.has("damper"))
     check_reynolds(b.src, b.path, brg, speed, "the operating speed")
     return brg
 
@@ -216,7 +236,7 @@ def _damper(sec: Section, node: int, bearing: TiltingPadBearing) -> SqueezeFilmD
         viscosity=d.number("viscosity", "Pa·s", POSITIVE),
         housing_mass=d.number("housing_mass", "kg", POSITIVE),
         n_elements=d.integer("n_elements", MIN_DAMPER_ELEMENTS, "finite elements around the "
-                                                                 "360° film", 60),
+                                                                 "360° film", 120),
         axial_exponent=d.number("axial_exponent", "n of eq (4)", POSITIVE, 2.0),
         cavitation=d.choice("cavitation", tuple(CAVITATION_MODELS), "reynolds"),
         centering_stiffness=d.number("centering_stiffness", "N/m", NON_NEGATIVE, 0.0),

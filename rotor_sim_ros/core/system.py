@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .dynamics import SystemArrays, Workspace, make_workspace, rhs
+from .dynamics import N_DAMPER_DYN, N_PAD_DYN, SystemArrays, Workspace, make_workspace, rhs
 from .model import Model
 from .reduction import Basis, craig_bampton, full_basis
 from .squeeze_film import DamperFilmKernel
@@ -98,13 +98,25 @@ class RotorSystem:
         dmp = [i for i, s in enumerate(supports) if s.damper is not None]
         lin = [i for i, s in enumerate(supports) if s.linear is not None]
         pad_dyn = []
-        for s in self.model.tilting_pad_supports:
-            for p in s.tilting_pad.pads:
+        carried = {i: np.zeros((2, 2)) for i in dmp}  # pads' tangential inertia, per damper
+        for i in tpb:
+            brg = supports[i].tilting_pad
+            for p in brg.pads:
+                body = brg.pad_weight or brg.housing_acceleration
+                com = brg.center_of_mass(p) if body else np.zeros(2)
+                e_t = np.array([-np.sin(p.pivot_angle), np.cos(p.pivot_angle)])
+                if brg.housing_acceleration and i in carried:
+                    carried[i] += p.mass * np.outer(e_t, e_t)
                 pad_dyn.append([p.inertia, p.mass, p.rot_stiffness, p.rot_damping,
                                 p.pivot_stiffness, p.pivot_damping, np.cos(p.pivot_angle),
-                                np.sin(p.pivot_angle)])
-        damper_dyn = [[supports[i].damper.housing_mass, supports[i].damper.centering_stiffness,
-                       supports[i].damper.centering_damping, i] for i in dmp]
+                                np.sin(p.pivot_angle), float(brg.pad_weight),
+                                float(brg.housing_acceleration), com[0], com[1]])
+        damper_dyn = []
+        for i in dmp:
+            dmp_i = supports[i].damper
+            a = np.linalg.inv(dmp_i.housing_mass * np.eye(2) + carried[i])
+            damper_dyn.append([dmp_i.housing_mass, dmp_i.centering_stiffness,
+                               dmp_i.centering_damping, i, a[0, 0], a[0, 1], a[1, 1]])
         lin_kc = [[*supports[i].linear.K.ravel(), *supports[i].linear.C.ravel()] for i in lin]
         pk, dk = self.pad_kernel, self.damper_kernel
         c = lambda a: np.ascontiguousarray(a, dtype=float)  # noqa: E731
@@ -116,8 +128,8 @@ class RotorSystem:
             brg_support=np.array(tpb, dtype=np.int64),
             brg_damper=np.array([dmp.index(i) if i in dmp else -1 for i in tpb],
                                 dtype=np.int64),
-            pad_dyn=c(np.array(pad_dyn).reshape(-1, 8)),
-            damper_dyn=c(np.array(damper_dyn, dtype=float).reshape(-1, 4)),
+            pad_dyn=c(np.array(pad_dyn).reshape(-1, N_PAD_DYN)),
+            damper_dyn=c(np.array(damper_dyn, dtype=float).reshape(-1, N_DAMPER_DYN)),
             lin_support=np.array(lin, dtype=np.int64), lin_kc=c(np.array(lin_kc).reshape(-1, 8)),
             pad_params=pk.params, pad_bearing=pk.pad_bearing, pad_node_off=pk.node_off,
             pad_trig=pk.trig, pad_weights=pk.weights, dmp_params=dk.params,

@@ -7,8 +7,13 @@ Per pad, the film thickness and its derivatives are eqs (7)–(9),
     ∂h̄/∂θ = X̄ sin θ − Ȳ cos θ + (m − γ̄) sin(θ − θp) − δ̄ cos(θ − θp)                  (9)
 
 with ``X̄ = X/Cp`` (journal centre relative to the bearing housing), ``γ̄ = γ/Cp``,
-``δ̄ = δ R/Cp`` and ``m = 1 − Cb/Cp``.  Eq (5) is solved by :mod:`.film` with the Ng–Pan–Elrod
-factors of :mod:`.turbulence` at every node (``Re_h = ρ R ω h/μ``) or laminar ``kx = kz = 12``.
+``δ̄ = δ a/Cp`` and ``m = 1 − Cb/Cp``.  ``a`` is the lever arm of the tilt: the paper's pad
+tilts about a point of its face, ``a = R`` (``pivot_location="face"``); a pad rocking on a
+pivot on its back, at radius ``R + t`` for a pad of thickness ``t``, has ``a = R + t``
+(``"back"``): a rotation ``δ`` about a pivot at radius ``a`` on the ray ``θp`` moves the pad
+face at ``θ`` radially by ``−a δ sin(θ − θp)``, whatever the face radius.  Eq (5) is solved
+by :mod:`.film` with the Ng–Pan–Elrod factors of :mod:`.turbulence` at every node
+(``Re_h = ρ R ω h/μ``) or laminar ``kx = kz = 12``.
 Forces, with the axial profile integrated (``∫ (1 − |z̄|ⁿ) dz = L n/(n+1)``) and reported as the
 force of the film **on the journal** (minus eqs (10)–(11)):
 
@@ -16,12 +21,13 @@ force of the film **on the journal** (minus eqs (10)–(11)):
     F_p = R L n/(n+1) ∫ p dθ                   (12; ``pivot_force="printed"``)
     F_p = R L n/(n+1) ∫ p cos(θ − θp) dθ       (``pivot_force="projected"``: the generalised
                                                  force of the pad's radial DOF, ∂h/∂γ)
-    M_p = R L n/(n+1) ∫ p (−R sin(θ − θp)) dθ  (13; the generalised force of δ, ∂h/∂δ)
+    M_p = R L n/(n+1) ∫ p (−a sin(θ − θp)) dθ  (13; the generalised force of δ, ∂h/∂δ)
 
 with ``p = p̃ μ R²/Cp²``.  Each pad moves as ``M_pad γ̈ + c_piv γ̇ + k_piv γ = F_p`` and
-``I_pad δ̈ + c_rot δ̇ + k_rot δ = M_p`` (eq (23)/(24)); the pivot passes ``k_piv γ + c_piv γ̇``
-radially and the film's tangential force ``R L n/(n+1) ∫ p sin(θ − θp) dθ`` rigidly to the
-housing.
+``I_pad δ̈ + c_rot δ̇ + k_rot δ = M_p`` (eq (23)/(24)), ``I_pad`` about the same pivot point
+as the kinematics; the pivot passes ``k_piv γ + c_piv γ̇`` radially and the film's tangential
+force ``R L n/(n+1) ∫ p sin(θ − θp) dθ`` rigidly to the housing.  Body forces on the pads (their
+weight and, in a damper, the housing's acceleration) are added by :mod:`.dynamics`.
 """
 
 from __future__ import annotations
@@ -67,6 +73,7 @@ from .film import (
 from .turbulence import RE_MAX, inverse_kx_kz, inverse_kx_kz_slope
 
 PIVOT_FORCE_MODELS = ("printed", "projected")
+PIVOT_LOCATIONS = ("face", "back")
 STEEL_DENSITY = 7850.0
 
 
@@ -75,7 +82,9 @@ class Pad:
     """One tilting pad: geometry (rad, m), inertia and pivot/rotational support.
 
     ``offset`` is the pivot position as a fraction of the arc from the leading edge (where the
-    journal surface enters the pad); ``preload`` is ``m = 1 − Cb/Cp``.
+    journal surface enters the pad); ``preload`` is ``m = 1 − Cb/Cp``; ``inertia`` is about the
+    bearing's pivot point (:attr:`TiltingPadBearing.pivot_location`); ``thickness`` (m, 0 when
+    not known) places the pad's centre of mass, which its body forces need.
     """
 
     pivot_angle: float
@@ -88,6 +97,7 @@ class Pad:
     pivot_damping: float
     rot_stiffness: float
     rot_damping: float
+    thickness: float = 0.0
 
     @property
     def leading_edge(self) -> float:
@@ -101,24 +111,51 @@ class Pad:
 
 
 def pad_mass_properties(radius: float, pad_clearance: float, length: float, arc: float,
-                        offset: float, thickness: float,
-                        density: float = STEEL_DENSITY) -> tuple[float, float]:
+                        offset: float, thickness: float, density: float = STEEL_DENSITY,
+                        pivot_location: str = "face") -> tuple[float, float]:
     """Mass (kg) and moment of inertia about the pivot (kg·m²) of a pad of annular-sector shape.
 
     The pad spans ``arc`` between radii ``Ri = R + Cp`` and ``Ro = Ri + thickness`` over the
-    bearing length; the pivot sits on its back (radius ``Ro``) at ``offset`` of the arc.  The
-    inertia about the pivot is ``I_O − m r_c² + m d²`` with ``I_O = ρ L arc (Ro⁴ − Ri⁴)/4``, the
-    centroid radius ``r_c = 2 (Ro³ − Ri³) sin(arc/2) / (3 (Ro² − Ri²) arc/2)`` and ``d`` the
-    centroid–pivot distance.
+    bearing length; the pivot sits at ``offset`` of the arc, on the pad's face (radius ``R``,
+    the tilt point of eqs (7) and (13)) or on its back (radius ``R + thickness``), as
+    :func:`pivot_radius`.  The inertia about the pivot is ``I_O − m r_c² + m d²`` with
+    ``I_O = ρ L arc (Ro⁴ − Ri⁴)/4``, the centroid radius
+    ``r_c = 2 (Ro³ − Ri³) sin(arc/2) / (3 (Ro² − Ri²) arc/2)`` and ``d`` the centroid–pivot
+    distance.
     """
     ri = radius + pad_clearance
     ro = ri + thickness
     mass = density * length * 0.5 * arc * (ro**2 - ri**2)
     i_o = density * length * arc * (ro**4 - ri**4) / 4.0
-    rc = 2.0 * (ro**3 - ri**3) * np.sin(0.5 * arc) / (3.0 * (ro**2 - ri**2) * 0.5 * arc)
-    alpha = (offset - 0.5) * arc
-    d2 = rc**2 + ro**2 - 2.0 * rc * ro * np.cos(alpha)
-    return float(mass), float(i_o - mass * rc**2 + mass * d2)
+    dr, dt = pad_centroid(radius, pad_clearance, arc, offset, thickness, pivot_location)
+    rc = centroid_radius(ri, ro, arc)
+    return float(mass), float(i_o - mass * rc**2 + mass * (dr * dr + dt * dt))
+
+
+def pivot_radius(radius: float, thickness: float, pivot_location: str) -> float:
+    """Radius of the pad's pivot point, m: ``R`` on the face (the paper), ``R + t`` on the back."""
+    if pivot_location not in PIVOT_LOCATIONS:
+        raise ValueError(f"pivot_location {pivot_location!r}: allowed {PIVOT_LOCATIONS}")
+    return radius + (thickness if pivot_location == "back" else 0.0)
+
+
+def centroid_radius(ri: float, ro: float, arc: float) -> float:
+    """Centroid radius of an annular sector between radii ``ri`` and ``ro`` over ``arc``, m."""
+    return 2.0 * (ro**3 - ri**3) * np.sin(0.5 * arc) / (3.0 * (ro**2 - ri**2) * 0.5 * arc)
+
+
+def pad_centroid(radius: float, pad_clearance: float, arc: float, offset: float,
+                 thickness: float, pivot_location: str) -> tuple[float, float]:
+    """Centre of mass of a pad relative to its pivot point, ``(radial, tangential)``, m.
+
+    Components along ``e_r = (cos θp, sin θp)`` and ``e_t = (−sin θp, cos θp)`` at the pivot
+    angle: the centroid lies on the mid-arc ray, ``(0.5 − offset) arc`` from the pivot.
+    """
+    ri = radius + pad_clearance
+    rc = centroid_radius(ri, ri + thickness, arc)
+    alpha = (0.5 - offset) * arc
+    return (rc * np.cos(alpha) - pivot_radius(radius, thickness, pivot_location),
+            rc * np.sin(alpha))
 
 
 @dataclass(frozen=True)
@@ -141,11 +178,38 @@ class TiltingPadBearing:
     turbulence: bool = True
     cavitation: str = "reynolds"
     pivot_force: str = "printed"
+    pivot_location: str = "face"
+    pad_weight: bool = False
+    housing_acceleration: bool = False
+    contact_threshold: float = 0.0
+
+    def __post_init__(self) -> None:
+        if self.pivot_location not in PIVOT_LOCATIONS:
+            raise ValueError(f"pivot_location {self.pivot_location!r}: allowed "
+                             f"{PIVOT_LOCATIONS}")
+        needs = [k for k, on in (("pad_weight", self.pad_weight),
+                                 ("housing_acceleration", self.housing_acceleration),
+                                 ("pivot_location='back'", self.pivot_location == "back"))
+                 if on]
+        if needs and any(p.thickness <= 0.0 for p in self.pads):
+            raise ValueError(f"{', '.join(needs)} needs every pad's thickness (> 0 m) to place "
+                             "its pivot or centre of mass")
 
     @property
     def radius(self) -> float:
         """Journal radius R, m."""
         return 0.5 * self.diameter
+
+    def tilt_arm(self, pad: Pad) -> float:
+        """Lever arm ``a`` of the pad's tilt in eqs (7), (8), (13): its pivot radius, m."""
+        return pivot_radius(self.radius, pad.thickness, self.pivot_location)
+
+    def center_of_mass(self, pad: Pad) -> np.ndarray:
+        """Pad centre of mass relative to its pivot point, ``(x, y)`` in the bearing frame, m."""
+        dr, dt = pad_centroid(self.radius, self.pad_clearance, pad.arc, pad.offset,
+                              pad.thickness, self.pivot_location)
+        c, s = np.cos(pad.pivot_angle), np.sin(pad.pivot_angle)
+        return np.array([dr * c - dt * s, dr * s + dt * c])
 
     @property
     def bearing_clearance(self) -> float:
@@ -209,9 +273,10 @@ class BearingForces:
 
 # Layout of the pad kernels (the scratch ``work`` rows are :mod:`.film`'s ``WORK_*``).
 # columns of the per-pad parameter table
-P_PRELOAD, P_CP, P_R, P_DTH, P_B1, P_B2, P_AXIAL, P_RE, P_SCALE, P_TURB, P_CAV, P_MMATRIX = \
-    range(12)
-N_PAD_PARAMS = 12
+# (P_ARM: the tilt's lever arm a; P_CONTACT: the contact threshold, m)
+(P_PRELOAD, P_CP, P_ARM, P_DTH, P_B1, P_B2, P_AXIAL, P_RE, P_SCALE, P_TURB, P_CAV, P_MMATRIX,
+ P_CONTACT) = range(13)
+N_PAD_PARAMS = 13
 # rows of the nodal tables after film's (cos θ, sin θ): trig (cos, sin of θ − θp), weights
 T_COS_PIVOT, T_SIN_PIVOT = 2, 3
 W_FP, W_MP, W_FT = 2, 3, 4
@@ -245,14 +310,16 @@ class PadFilmKernel(FilmKernel):
                 cp = brg.pad_clearance
                 scale = r * brg.length * ax_frac * brg.viscosity * r * r / (cp * cp)
                 axial = 3.0 * (brg.diameter / brg.length) ** 2
-                rows.append([pad.preload, cp, r, dth, b1, b2, axial,
+                arm = brg.tilt_arm(pad)
+                rows.append([pad.preload, cp, arm, dth, b1, b2, axial,
                              brg.density * r * cp / brg.viscosity, scale,
                              1.0 if brg.turbulence else 0.0, CAVITATION_MODELS[brg.cavitation],
-                             1.0 if m_matrix(axial, dth, b1, brg.turbulence) else 0.0])
+                             1.0 if m_matrix(axial, dth, b1, brg.turbulence) else 0.0,
+                             brg.contact_threshold])
                 fp = (lambda t: np.ones_like(t)) if brg.pivot_force == "printed" else \
                     (lambda t, tp=tp: np.cos(t - tp))
                 w = element_weights(th, [np.cos, np.sin, fp,
-                                         lambda t, tp=tp, r=r: -r * np.sin(t - tp),
+                                         lambda t, tp=tp, a=arm: -a * np.sin(t - tp),
                                          lambda t, tp=tp: np.sin(t - tp)], periodic=False)
                 weights.append(w * scale)
                 trig.append(np.stack([np.cos(th), np.sin(th), np.cos(th - tp), np.sin(th - tp)]))
@@ -323,7 +390,7 @@ def pad_film_geometry(k, journal, pads, params, pad_bearing, node_off, trig, wor
     b = pad_bearing[k]
     m = params[k, P_PRELOAD]
     cp = params[k, P_CP]
-    r = params[k, P_R]
+    r = params[k, P_ARM]
     x = journal[b, 0] / cp
     y = journal[b, 1] / cp
     xd = journal[b, 2] / cp
@@ -519,7 +586,7 @@ def pad_film_derivatives(journal, pads, omega, params, pad_bearing, node_off, tr
         if hmin <= 0.0 or not wetted:
             continue  # a closed film (contact) or a fully cavitated pad: no derivatives
         cp = params[k, P_CP]
-        r = params[k, P_R]
+        r = params[k, P_ARM]
         dth = params[k, P_DTH]
         b1 = params[k, P_B1]
         b2 = params[k, P_B2]
@@ -568,4 +635,5 @@ def pad_film_derivatives(journal, pads, omega, params, pad_bearing, node_off, tr
 
 __all__ = ["Pad", "TiltingPadBearing", "BearingForces", "PadFilmKernel", "pad_films",
            "pad_film_state", "pad_film_derivatives",
-           "pad_mass_properties", "PIVOT_FORCE_MODELS"]
+           "pad_mass_properties", "pad_centroid", "pivot_radius", "PIVOT_FORCE_MODELS",
+           "PIVOT_LOCATIONS"]
