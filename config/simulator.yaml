@@ -7,7 +7,7 @@ simulator:
     # else compressor8_tpb (the paper's compressor on its tilting-pad bearings).
     model: ''
 
-    scenario: api_baseline       # name in config/scenarios or a file path; '' = no scenario
+    scenario: residual_unbalance # name in config/scenarios or a file path; '' = no scenario
     method: rosw                 # rosw (fast: Craig-Bampton + Rosenbrock-W) | rk4 (paper, slow)
     dt: 0.0                      # integrator step, s; 0 = the method's default (rosw 1/6400 s)
     sample_rate: 25600.0         # output sample rate, Hz (uniform; must pass 2X of the speed)

@@ -53,7 +53,7 @@ def raw(path: Path) -> dict:
 def test_expected_files_are_shipped():
     assert MODELS == ["compressor8_tpb", "compressor8_tpb_sfd", "jeffcott", "jeffcott_linear"]
     assert SCENARIOS == ["api_baseline", "case1_16x", "case2_32x_sfd", "case2_32x_tpb",
-                         "impeller_loss_4x", "jeffcott_step"]
+                         "impeller_loss_4x", "jeffcott_step", "residual_unbalance"]
 
 
 @pytest.mark.parametrize("name", MODELS)
@@ -82,7 +82,7 @@ def test_shipped_scenario_loads(name):
     assert s.duration > 0
     times = [e.time for e in s.events]
     assert times == sorted(times)
-    if s.model is None:  # a scenario for any model (api_baseline)
+    if s.model is None:  # a scenario for any model (api_baseline, residual_unbalance)
         assert not s.events
         return
     assert Path(s.model).is_file() and Path(s.model).is_absolute()
@@ -107,8 +107,9 @@ def test_compressor_totals_equal_the_json(name):
     assert all(e.shear_coefficient is None for e in r.elements)   # Cowper per element
     assert r.damping.kind == "none"
     assert [s.node for s in m.supports] == [4, 26]
-    assert [(u.node, u.magnitude, u.phase) for u in m.unbalance] == [(13, 2.05e-3, 0.0),
-                                                                     (17, 2.05e-3, 0.0)]
+    # Table 4's API unbalance is the total over disks #4 and #5: half at each
+    assert [(u.node, u.magnitude, u.phase) for u in m.unbalance] == [(13, 1.025e-3, 0.0),
+                                                                     (17, 1.025e-3, 0.0)]
     assert m.speed == 837.76 and m.gravity == 9.80665 and m.dt == 8e-6
     assert m.record_nodes == (13, 17)
 
@@ -150,7 +151,7 @@ def test_compressor_dampers_are_table_2():
         assert d.node == s.node
         assert (d.housing_mass, d.length, d.diameter, d.clearance, d.viscosity) == (
             27.22, 0.1524, 0.254, 5.08e-4, 0.04)
-        assert (d.n_elements, d.axial_exponent, d.cavitation) == (60, 2.0, "reynolds")
+        assert (d.n_elements, d.axial_exponent, d.cavitation) == (120, 2.0, "reynolds")
         assert d.centering_stiffness == 0.0 and d.centering_damping == 0.0
     assert load_model(model_path("compressor8_tpb")).damper_supports == ()
 
@@ -230,11 +231,13 @@ def test_scenario_contents():
     assert s.duration == 9.0 and s.unbalance is None
     (ev,) = s.events
     assert ev.time == 3.0 and ev.set_speed is None
-    assert [(u.node, u.magnitude) for u in ev.set_unbalance] == [(13, 3.28e-2), (17, 3.28e-2)]
+    # the paper's 16× and 32× API (2.05e-3 kg·m) are totals: half at each of the two disks
     api = 2.05e-3
-    expected = {"case2_32x_tpb": ("compressor8_tpb", 0.2, 6.56e-2),
-                "case2_32x_sfd": ("compressor8_tpb_sfd", 0.2, 6.56e-2),
-                "impeller_loss_4x": ("compressor8_tpb", 0.1, 4 * api)}
+    assert [(u.node, u.magnitude) for u in ev.set_unbalance] == [
+        (13, pytest.approx(16 * api / 2)), (17, pytest.approx(16 * api / 2))]
+    expected = {"case2_32x_tpb": ("compressor8_tpb", 0.2, 32 * api / 2),
+                "case2_32x_sfd": ("compressor8_tpb_sfd", 0.2, 32 * api / 2),
+                "impeller_loss_4x": ("compressor8_tpb", 0.1, 4 * api / 2)}
     for name, (model, t, mag) in expected.items():
         s = load_scenario(scenario_path(name), paths.resolve_model)
         assert Path(s.model).stem == model
@@ -300,7 +303,7 @@ def test_damper_defaults_and_housing_probe():
                    {"name": "mid", "node": 15, "angle": 0.5}]
     m = model_from_dict(d)
     dmp = m.supports[1].damper
-    assert (dmp.n_elements, dmp.axial_exponent, dmp.cavitation) == (60, 2.0, "reynolds")
+    assert (dmp.n_elements, dmp.axial_exponent, dmp.cavitation) == (120, 2.0, "reynolds")
     assert (dmp.centering_stiffness, dmp.centering_damping) == (0.0, 0.0)
     assert m.probes[0].support == "right" and m.probes[0].mount == "housing"
     assert m.probes[1].mount == "casing" and m.probes[1].support is None

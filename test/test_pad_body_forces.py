@@ -146,18 +146,16 @@ def test_jacobian_with_pad_body_forces_equals_central_differences(compressor_sfd
     h0 = sys_.housing_index(0)
     y[h0:h0 + 2 * sys_.n_dampers] = np.array([0.1, -0.2, -0.1, -0.2]) * 5.08e-4
     y[nu:] = rng.normal(scale=1e-4, size=nu) * OMEGA * cp
+    y[nu + h0:nu + h0 + 4] = np.array([0.1, 0.05, -0.08, 0.06]) * 5.08e-4 * OMEGA
     A = system_jacobian(sys_, y, OMEGA)
     ctrl = SpeedSegment(0.0, 0.0, OMEGA, 0.0, 0.0, OMEGA).array()
     unb = np.zeros((len(sys_.unbalance_nodes), 2))
     W = sys_.workspace()
-    pad_fixed = None
+    held = []
 
     def f(yy):
-        nonlocal pad_fixed
         dy, _, w = sys_.evaluate(0.0, yy, ctrl, unb, W)
-        if pad_fixed is None:
-            pad_fixed = w.pad_fixed.copy()
-        assert np.array_equal(w.pad_fixed, pad_fixed)
+        held.append(np.concatenate([w.pad_fixed, w.dmp_fixed]))
         return dy
 
     f(y)
@@ -170,5 +168,6 @@ def test_jacobian_with_pad_body_forces_equals_central_differences(compressor_sfd
         e = np.zeros_like(y)
         e[c] = step
         fd = (f(y + e) - f(y - e)) / (2 * step)
+        assert all(np.array_equal(h, held[0]) for h in held), c  # the same cavitated sets
         scale = np.abs(A[:, c]).max()
         assert np.allclose(A[:, c], fd, rtol=0, atol=1e-5 * scale), c

@@ -11,8 +11,8 @@ description: >-
   are assumed. Both bearings are the Table 1 four-pad tilting-pad bearing, load between
   pads, with n = 2.25 (Sec. V) and Ng-Pan-Elrod turbulence. Pad mass and inertia are not
   in the paper: derived from a 25.4 mm thick steel pad (7850 kg/m³). Gravity is applied
-  (the json reference runs had none). Unbalance: the Table 4 API value 2.05e-3 kg·m at
-  EACH of disks #4 and #5 (nodes 13, 17), in phase. Each bearing sits in the Table 2
+  (the json reference runs had none). Unbalance: the Table 4 API value 2.05e-3 kg·m in
+  all, half at each of disks #4 and #5 (nodes 13, 17), in phase. Each bearing sits in the Table 2
   finite-length squeeze-film damper (27.22 kg housing, no centering spring, n = 2 assumed
   after Shelley-Ettles since the paper gives none for the damper): 144 DOF as in the paper.
 rotor:
@@ -152,8 +152,8 @@ operating:
   speed: 837.76                    # rad/s (8000 rpm)
   gravity: 9.80665
 unbalance:                         # Table 4 API unbalance at disks #4 and #5
-  - {node: 13, magnitude: 2.05e-3, phase_deg: 0.0}
-  - {node: 17, magnitude: 2.05e-3, phase_deg: 0.0}
+  - {node: 13, magnitude: 1.025e-3, phase_deg: 0.0}
+  - {node: 17, magnitude: 1.025e-3, phase_deg: 0.0}
 outputs:
   record_nodes: [13, 17]           # disks #4 and #5
 integration:

@@ -95,6 +95,12 @@ def _pads_in_equilibrium(pk, S, journal: np.ndarray, om: float, q_delta: np.ndar
     return np.where(sign == 0, 0.0, 0.5 * (lo + hi)), gm
 
 
+DISCONTINUOUS_RESIDUAL = 1e-3
+"""Largest residual (fraction of the rotor weight) accepted with films without re-formation:
+a pad's force jumps where its inlet ruptures (:func:`.film.hold_after_rupture`), so an exact
+equilibrium may not exist; the best state found, tried also from the Reynolds film's
+equilibrium, is the initial state and the run's first transient absorbs the rest."""
+
 SETTLE_TIME = 0.2
 """Simulated time (s) of the dynamic settling used as the last starting point."""
 
@@ -225,6 +231,9 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
         yield z0
         yield scipy.optimize.root(lambda z: residual(z, "gumbel"), z0, method="hybr",
                                   tol=tol).x
+        if discontinuous:
+            yield scipy.optimize.root(lambda z: residual(z, "reynolds"), z0, method="hybr",
+                                      tol=tol).x
         zs0 = np.concatenate([z0[:2 * n_s], z0[2 * n_s + 2 * n_p:]])
         outer = scipy.optimize.root(lambda zs: nested(zs)[0], zs0, method="hybr", tol=tol)
         yield nested(outer.x)[1]
@@ -245,6 +254,9 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
         return z
 
     z0 = np.zeros(2 * n_s + 2 * n_p + 2 * len(spring))
+    discontinuous = any(s.tilting_pad.cavitation == "reynolds_no_reformation"
+                        for s in model.tilting_pad_supports)
+    accept = DISCONTINUOUS_RESIDUAL if discontinuous else 1e-6
     best = None
     for start in starts():
         sol = scipy.optimize.root(residual, start, method="hybr", tol=tol)
@@ -255,7 +267,7 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
         if np.max(np.abs(best[1])) <= 1e-8:
             break
     sol.x, r = best
-    if np.max(np.abs(r)) > 1e-6:
+    if np.max(np.abs(r)) > accept:
         raise EquilibriumError(f"static equilibrium did not converge: {sol.message} "
                                f"(max residual {np.max(np.abs(r)) * weight:.3g} N)")
     us, dl, gm, hs = unpack(sol.x)

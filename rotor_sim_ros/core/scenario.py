@@ -10,6 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from .model import Model, Unbalance
+from .residual_unbalance import ResidualUnbalance
 from .schema import bad
 from .supportfile import check_reynolds
 
@@ -35,7 +36,9 @@ class Scenario:
 
     ``model`` is the resolved absolute path of the model file (``None``: any model);
     ``duration`` (s) is the default run length of offline tools; ``unbalance`` replaces the
-    model's unbalance at ``t = 0`` (``None``: keep the model's).
+    model's unbalance at ``t = 0`` (``None``: keep the model's); ``residual_unbalance`` adds a
+    seeded API 617 residual unbalance on every disk of the model it runs on and, with it, the
+    model's own unbalance is not used (:meth:`initial_unbalance`).
     """
 
     name: str
@@ -44,6 +47,17 @@ class Scenario:
     duration: float
     unbalance: tuple[Unbalance, ...] | None
     events: tuple[Event, ...]
+    residual_unbalance: ResidualUnbalance | None = None
+
+    def initial_unbalance(self, model: Model) -> tuple[Unbalance, ...]:
+        """Return the unbalance at ``t = 0`` on ``model``.
+
+        ``unbalance`` if given, else the model's own; with ``residual_unbalance``, the given
+        ``unbalance`` (or none) and the drawn residual unbalance of every disk.
+        """
+        if self.residual_unbalance is not None:
+            return tuple(self.unbalance or ()) + self.residual_unbalance.draw(model)
+        return tuple(self.unbalance) if self.unbalance is not None else tuple(model.unbalance)
 
 
 def check_scenario(scenario: Scenario, model: Model, source: str = "<scenario>") -> None:
@@ -66,6 +80,9 @@ def check_scenario(scenario: Scenario, model: Model, source: str = "<scenario>")
 
     """
     n_nodes = model.rotor.n_nodes
+    if scenario.residual_unbalance is not None and not model.rotor.disks:
+        raise bad(source, "residual_unbalance", "on every disk",
+                  f"needs a model with disks; model {model.name!r} has none")
     tables = [("unbalance", scenario.unbalance)]
     tables += [(f"events[{k}].set_unbalance", ev.set_unbalance)
                for k, ev in enumerate(scenario.events)]

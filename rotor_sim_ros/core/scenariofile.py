@@ -17,11 +17,14 @@ from pathlib import Path
 from typing import Any
 
 from .modelfile import load_model, read_speed, read_unbalances
+from .residual_unbalance import ResidualUnbalance
 from .scenario import Event, Scenario, check_scenario
-from .schema import NON_NEGATIVE, POSITIVE, Section, bad, fail, fmt, read_yaml, unique
+from .schema import NON_NEGATIVE, POSITIVE, Range, Section, bad, fail, fmt, read_yaml, unique
 
 SCENARIO_FORMAT = "rotor_sim_ros/scenario/1"
-_SCENARIO_KEYS = ("format", "name", "description", "model", "duration", "unbalance", "events")
+_SCENARIO_KEYS = ("format", "name", "description", "model", "duration", "unbalance",
+                  "residual_unbalance", "events")
+_RESIDUAL_KEYS = ("seed", "fraction")
 _EVENT_KEYS = ("time", "name", "set_unbalance", "set_speed")
 _SET_SPEED_KEYS = ("speed", "speed_rpm", "rate")
 
@@ -98,6 +101,13 @@ def scenario_from_dict(d: Any, source: str = "<dict>", base_dir: str | Path | No
                                       resolve_model)
     duration = top.number("duration", "s", POSITIVE)
     unbalance = read_unbalances(top, "unbalance", None)
+    residual = None
+    if top.has("residual_unbalance"):
+        r = top.section("residual_unbalance", _RESIDUAL_KEYS)
+        residual = ResidualUnbalance(
+            seed=r.integer("seed", 0, "seed of the draw of magnitudes and phases"),
+            fraction=r.number("fraction", "of the API 617 allowance",
+                              Range(0.0, 1.0, lo_open=True), 1.0))
     events, names = [], []
     for path, raw in top.items("events", [], what="events {time, name, set_unbalance, "
                                                   "set_speed}"):
@@ -109,7 +119,8 @@ def scenario_from_dict(d: Any, source: str = "<dict>", base_dir: str | Path | No
         names.append((f"{path}.name", ev.name))
         events.append(ev)
     unique(source, names, "event name")
-    scenario = Scenario(name, description, model_path, duration, unbalance, tuple(events))
+    scenario = Scenario(name, description, model_path, duration, unbalance, tuple(events),
+                        residual)
     if model_path is not None:
         check_scenario(scenario, load_model(model_path), source)
     return scenario

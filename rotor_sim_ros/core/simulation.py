@@ -133,8 +133,8 @@ class Simulation:
         if not 0.0 < self.dt <= 1e-3:
             raise ValueError(f"dt = {self.dt}: must be in (0, 1e-3] s")
         events = tuple(scenario.events) if scenario is not None else ()
-        self.initial_unbalance = tuple(scenario.unbalance) if (
-            scenario is not None and scenario.unbalance is not None) else tuple(model.unbalance)
+        self.initial_unbalance = scenario.initial_unbalance(model) if scenario is not None \
+            else tuple(model.unbalance)
         nodes = [u.node for u in self.initial_unbalance]
         for ev in events:
             nodes += [u.node for u in (ev.set_unbalance or ())]

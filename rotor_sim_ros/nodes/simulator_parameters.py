@@ -26,7 +26,7 @@ PARAMETERS = {
         description="model name in <config>/models or path to a model file; '' = the "
                     f"scenario's model if it names one, else {DEFAULT_MODEL}",
         read_only=True)),
-    "scenario": ("api_baseline", ParameterDescriptor(
+    "scenario": ("residual_unbalance", ParameterDescriptor(
         description="scenario name in <config>/scenarios or path; '' = none (no events)",
         read_only=True)),
     "method": (run_config.DEFAULT_METHOD, ParameterDescriptor(

@@ -34,8 +34,8 @@ def _pads_from_geometry(brg: TiltingPadBearing, thickness: float,
     pads = []
     for p in brg.pads:
         mass, inertia = pad_mass_properties(brg.radius, brg.pad_clearance, brg.length, p.arc,
-                                            p.offset, thickness, density)
-        pads.append(replace(p, mass=mass, inertia=inertia))
+                                            p.offset, thickness, density, brg.pivot_location)
+        pads.append(replace(p, mass=mass, inertia=inertia, thickness=thickness))
     return tuple(pads)
 
 

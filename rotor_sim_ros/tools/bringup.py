@@ -49,7 +49,7 @@ def parse_args(argv: Sequence[str] | None = None) -> argparse.Namespace:
     parser.add_argument("--model", help="model name or file (default: the scenario's, else "
                                         "compressor8_tpb)")
     parser.add_argument("--scenario", help="scenario name or file ('' for none; default "
-                                           "api_baseline)")
+                                           "residual_unbalance)")
     parser.add_argument("--method", choices=METHOD_NAMES, help="integration method")
     parser.add_argument("--duration", type=float, metavar="T",
                         help="stop after T seconds of wall-clock time (default: run until "
