@@ -12,7 +12,7 @@ from rotor_sim_ros.core.scenario import Event, Scenario
 from rotor_sim_ros.core.simulation import unbalance_scaled
 from rotor_sim_ros.core.tilting_pad import pad_mass_properties
 from rotor_sim_ros.paths import resolve_model
-from rotor_sim_ros.study import analysis, contact, report, runs, variants
+from rotor_sim_ros.study import analysis, contact, readings, report, runs, variants
 
 SPEED_HZ = 837.76 / (2 * math.pi)      # the compressor's 8000 rpm
 
@@ -60,13 +60,30 @@ def test_bearing_and_pad_support_options(case1):
     assert variants.record_all_nodes(model).record_nodes == tuple(range(31))
 
 
+def test_paper_form_and_back_pivot(case1):
+    model, _ = case1
+    paper = variants.paper_form(model)
+    for s in paper.supports:
+        b = s.tilting_pad
+        assert (b.pad_weight, b.housing_acceleration, b.cavitation) == (
+            False, False, "reynolds_no_reformation")
+    back = variants.back_pivot(model).supports[0].tilting_pad
+    face = model.supports[0].tilting_pad
+    assert back.pivot_location == "back" and face.pivot_location == "face"
+    assert back.tilt_arm(back.pads[0]) == pytest.approx(face.radius + 0.0254)
+    assert back.pads[0].inertia > 1.2 * face.pads[0].inertia
+    sfd, _ = variants.load_case("case2_32x_sfd")
+    labels = [label for label, _ in readings.forms(sfd)]
+    assert len(labels) == 6 and len(readings.forms(model)) == 5
+
+
 def test_scenario_variants(case1):
     _, sc = case1
     turned = variants.unbalance_phase(sc, variants.DISK5, math.pi)
     ev = {u.node: u for u in turned.events[0].set_unbalance}
     assert ev[variants.DISK5].phase == pytest.approx(math.pi) and ev[variants.DISK4].phase == 0.0
     half = variants.unbalance_scale(sc, 0.5)
-    assert [u.magnitude for u in half.events[0].set_unbalance] == [1.64e-2, 1.64e-2]
+    assert [u.magnitude for u in half.events[0].set_unbalance] == [8.2e-3, 8.2e-3]
     moved = variants.event_time(sc, 0.6)
     assert moved.events[0].time == 0.6 and moved.events[0].set_unbalance == \
         sc.events[0].set_unbalance

@@ -8,7 +8,8 @@ journal, prints the tables of ``docs/paper_reproduction.md`` and writes its figu
     python scripts/paper_study.py [--quick] [--out docs/figures/paper] [--only PART ...]
 
 ``--quick`` shortens every run (smoke test, about 1.3 min, figures to /tmp/paper_study_quick);
-the parts are ``case1``, ``steps1``, ``variants1``, ``checks1``, ``through1``, ``case2``,
+the parts are ``readings`` (the unbalance and bearing-model readings against the paper's
+cases), ``case1``, ``steps1``, ``variants1``, ``checks1``, ``through1``, ``case2``,
 ``steps2``, ``variants2``, ``checks2``, ``through2`` (all of them: about 21 min on 2 shared
 cores).  A run in which a journal or housing moves by more than half its clearance between two
 recorded samples is labelled NOT PHYSICAL (a fast-method step accepted beyond its tolerance).
@@ -23,6 +24,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 from .contact_study import part_case1, part_case2, part_checks, part_steps, part_variants
+from .readings import part_readings
 from .report import Study
 from .through_case1 import part_through1
 from .through_case2 import part_through2
@@ -31,6 +33,7 @@ ROOT = Path(__file__).resolve().parents[2]
 """The source tree (the report names its last commit of ``rotor_sim_ros/core``)."""
 
 PARTS: dict[str, Callable[[Study], None]] = {
+    "readings": part_readings,
     "case1": part_case1,
     "steps1": lambda study: part_steps(study, "case1"),
     "variants1": lambda study: part_variants(study, "case1"),

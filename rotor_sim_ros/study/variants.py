@@ -233,6 +233,26 @@ def event_time(scenario: Scenario, t: float) -> Scenario:
     return replace(scenario, events=(replace(ev, time=t),))
 
 
+def paper_form(model: Model) -> Model:
+    """Model with the paper's bearing equations: no pad body forces, films without re-formation.
+
+    Eq (23) as printed (the pads' weight and the housing's acceleration left out) with the
+    reading of the Reynolds condition that the paper's pad forces support
+    (``cavitation="reynolds_no_reformation"``, docs/model.md).
+    """
+    return bearing_options(model, pad_weight=False, housing_acceleration=False,
+                           cavitation="reynolds_no_reformation")
+
+
+def back_pivot(model: Model) -> Model:
+    """Model whose pads rock on a pivot on their back: lever arm and inertia about it."""
+    def one(b: TiltingPadBearing) -> TiltingPadBearing:
+        b = replace(b, pivot_location="back")
+        return replace(b, pads=_pads_from_geometry(b, b.pads[0].thickness))
+
+    return _map_bearings(model, one)
+
+
 def load_shipped(name: str) -> Model:
     """Shipped model ``name`` (e.g. ``compressor8_tpb_sfd``) recording every shaft node."""
     return record_all_nodes(load_model(resolve_model(name)))
