@@ -62,13 +62,15 @@ class Interrupt:
 
     The first signal asks the loop to stop after the chunk in progress, so the bag is closed
     with every complete chunk and its result record; later signals only repeat the request
-    (a compiled kernel cannot be interrupted anyway).  ``signum`` is the first signal received.
+    (a compiled kernel cannot be interrupted anyway).  ``signum`` is the first signal received,
+    ``count`` the number of signals (``rotor-sim sweep`` abandons its runs at the second).
     """
 
     SIGNALS = (signal.SIGINT, signal.SIGTERM)
 
     def __init__(self):
         self.signum: int | None = None
+        self.count = 0
         self._previous: dict[int, object] = {}
 
     @property
@@ -89,5 +91,6 @@ class Interrupt:
             signal.signal(sig, previous)
 
     def _handle(self, signum: int, frame: object) -> None:
+        self.count += 1
         if self.signum is None:
             self.signum = signum

@@ -7,7 +7,8 @@ Subcommands (``rotor-sim <command> --help`` for each; ``docs/offline.md``):
 * ``record`` writes the live simulator's topics from a running graph to such a bag;
 * ``plot`` draws orbits, time histories, a spectrum and a waterfall from such a bag;
 * ``modes`` prints the damped natural frequencies, log decrements and whirl directions;
-* ``coefficients`` prints the 8 frequency-reduced coefficients of each tilting-pad bearing.
+* ``coefficients`` prints the 8 frequency-reduced coefficients of each tilting-pad bearing;
+* ``sweep`` runs a sweep file's design on Dask, one bag and one index row per run.
 
 This module holds the parser, its argument types and :func:`main`; each subcommand runs in its
 own module of :mod:`rotor_sim_ros.tools` (:data:`COMMANDS`), which :func:`main` imports only
@@ -43,7 +44,7 @@ from .common import (
 METHOD_NAMES = run_config.METHOD_NAMES
 """The integration methods (``--help`` and ``plot`` do not load the physics core)."""
 COMMANDS = {"simulate": "simulate", "record": "record", "plot": "plot_command",
-            "modes": "linear", "coefficients": "linear"}
+            "modes": "linear", "coefficients": "linear", "sweep": "sweep_command"}
 """The module of :mod:`rotor_sim_ros.tools` whose ``cmd_<command>`` runs each subcommand; only
 the chosen one is imported, so that ``--help`` and ``plot`` do not load the physics core or
 rclpy's node machinery."""
@@ -244,6 +245,35 @@ def build_parser() -> argparse.ArgumentParser:
             p.add_argument("--whirl-ratio", type=_positive, default=1.0, metavar="R",
                            help="whirl frequency / shaft speed of the pad condensation "
                            "(default 1: synchronous)")
+    sweep = sub.add_parser(
+        "sweep", help="run a sweep of many labelled runs on Dask, one bag per run",
+        description="Read SPEC.yaml (a base model and scenario, the factors to vary and the "
+        "design: grid, random or latin_hypercube; docs/sweep.md), check every run, and run "
+        "those that have no bag in DIR yet on a Dask cluster: DIR/runs/<run id>.mcap per run "
+        "(the simulator's topics and /run_parameters) and DIR/index.parquet (run id, factor "
+        "values, outcome completed|contact|failed with its message, wall time, real-time "
+        "factor). Run again to resume; Ctrl-C stops after the runs in progress (twice: at "
+        "once), leaving complete bags and a consistent index.",
+        epilog="Exit codes: 0 done (failed runs are recorded in the index, not fatal), 2 bad "
+        "arguments, sweep, model or scenario, or no cluster, 130/143 interrupted by SIGINT/"
+        "SIGTERM.")
+    sweep.add_argument("spec", metavar="SPEC.yaml", help="the sweep file")
+    sweep.add_argument("--out", "-o", required=True, metavar="DIR",
+                       help="directory of the bags and the index (created if missing)")
+    sweep.add_argument("--scheduler", metavar="tcp://HOST:8786",
+                       help="run on the Dask cluster of this scheduler (default: a local "
+                       "cluster)")
+    sweep.add_argument("--workers", type=_count, metavar="N",
+                       help="worker processes of the local cluster (default: one per core)")
+    sweep.add_argument("--bags", choices=("shared", "client"),
+                       help="shared: workers write into DIR (the same path on every worker; "
+                       "default for the local cluster); client: workers send each bag back "
+                       "(default with --scheduler)")
+    sweep.add_argument("--dry-run", action="store_true",
+                       help="check and list the runs (id, done or to run, factor values) "
+                       "without running them")
+    sweep.add_argument("--progress", action=argparse.BooleanOptionalAction, default=None,
+                       help="show a progress line on stderr (default: only on a terminal)")
     return parser
 
 

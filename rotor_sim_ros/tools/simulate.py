@@ -14,6 +14,7 @@ import shutil
 import signal
 import sys
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass
 from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
@@ -141,10 +142,13 @@ class OfflineSimulator:
                 "model_summary": json.dumps(model_summary(sim.model), sort_keys=True)}
 
     def run(self, out: Path, duration: float, force: bool = False,
-            progress: bool | None = None, stop=lambda: False, command: str = "") -> RunResult:
+            progress: bool | None = None, stop=lambda: False, command: str = "",
+            latched: Sequence[tuple[str, object]] = ()) -> RunResult:
         """Simulate whole chunks until ``duration`` (s), a failure or ``stop()``.
 
         Writes ``out`` (refusing to replace it unless ``force``: :class:`FileExistsError`).
+        ``latched``: further ``(topic, message)`` pairs recorded as latched topics at t = 0,
+        after the descriptions (a sweep's ``/run_parameters``).
         """
         sim, state = self.sim, self.run_state
         steps = self.chunk_steps(duration)
@@ -157,6 +161,9 @@ class OfflineSimulator:
             self._register(bag)
             for topic, msg in state.packer.info_messages():
                 bag.write(f"/{topic}", msg, 0)
+            for topic, msg in latched:
+                bag.add_topic(topic, type(msg), latched=True, depth=1)
+                bag.write(topic, msg, 0)
             try:
                 for n_steps in steps:
                     if stop():
@@ -185,7 +192,10 @@ class OfflineSimulator:
                 "status": status, "sim_time": repr(sim.t),
                 "last_sample_time": repr(state.last_sample_time),
                 "chunks": str(state.chunks), "wall_time_s": f"{wall:.3f}",
-                "failure": failure.describe() if failure is not None else ""})
+                "failure": failure.describe() if failure is not None else "",
+                "failure_kind": failure.kind if failure is not None else "",
+                "failure_time": repr(failure.time) if failure is not None else "",
+                "failure_location": failure.location if failure is not None else ""})
         meter.finish(sim.t)
         return RunResult(status, sim.t, wall, state.chunks, dict(bag.counts), failure)
 
