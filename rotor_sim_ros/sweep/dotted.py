@@ -76,14 +76,14 @@ def assign(data: Any, path: FieldPath, value: Any) -> None:
 
 def _assign(node: Any, path: FieldPath, i: int, value: Any, where: str) -> None:
     step, last = path.steps[i], i == len(path.steps) - 1
-    if isinstance(step, str):
+    if isinstance(step, str) and step != EVERY:
         if not isinstance(node, dict):
             raise PathError(f"{where} is {_kind(node)}, not a mapping: it has no key {step!r}")
         if last:
             node[step] = value
             return
         if node.get(step) is None:
-            if not isinstance(path.steps[i + 1], str):
+            if not isinstance(path.steps[i + 1], str) or path.steps[i + 1] == EVERY:
                 raise PathError(f"{where}.{step} does not exist, so it has no entry "
                                 f"[{path.steps[i + 1]}]")
             node[step] = {}
