@@ -61,7 +61,11 @@ class ClusterError(RuntimeError):
 
 @dataclass
 class SweepResult:
-    """What :func:`run_sweep` did: planned runs, runs done before, this session's outcomes."""
+    """What :func:`run_sweep` did: planned runs, runs done before, this session's outcomes.
+
+    ``workers`` is the number of workers when the sweep started, ``busy_time`` the wall time
+    from the first submission to the last result (s; the cluster's start and stop excluded).
+    """
 
     total: int
     before: int
@@ -69,6 +73,7 @@ class SweepResult:
     interrupted: bool = False
     index: Path | None = None
     workers: int = 0
+    busy_time: float = 0.0
 
 
 def local_workers() -> int:
@@ -196,7 +201,7 @@ def run_sweep(name: str, runs: list[PlannedRun], factor_names: list[str], out: P
                 result.workers = len(client.nthreads())
                 queue = deque(pending)
                 in_flight: dict[Any, PlannedRun] = {}
-                written = time.monotonic()
+                written = first = time.monotonic()
                 target = out if bags == "shared" else None
                 try:
                     while queue or in_flight:
@@ -224,6 +229,7 @@ def run_sweep(name: str, runs: list[PlannedRun], factor_names: list[str], out: P
                             rows[run.run_id] = _row(run, outcome)
                             result.counts[outcome["outcome"]] += 1
                             sim_seconds += outcome["sim_time"]
+                            result.busy_time = time.monotonic() - first
                         if time.monotonic() - written > INDEX_INTERVAL:
                             write_index(out, list(rows.values()), factor_names, session)
                             written = time.monotonic()
