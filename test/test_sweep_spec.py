@@ -240,3 +240,15 @@ def test_index_round_trips_and_keeps_factor_columns_of_earlier_sweeps(tmp_path):
     assert back[0]["v"] == "text" and back[0]["u"] is None and back[1]["u"] == 1.5
     assert list(back[0])[:4] == ["run_id", "design_index", "u", "v"]
     assert not list(tmp_path.glob(".*"))  # the temporary file was renamed
+
+
+def test_progress_line_counts_runs_throughput_and_eta():
+    import io
+
+    from rotor_sim_ros.sweep.progress import SweepProgress
+
+    meter = SweepProgress(48, 8, enabled=True, stream=io.StringIO())
+    text = meter.line({"completed": 8, "contact": 1, "failed": 1}, 25.0, now=meter.start + 10.0)
+    # 10 runs in 10 s: the 30 left take 30 s; 25 sim s in 10 s
+    assert text == ("runs 18/48 (1 contact, 1 failed, 8 done before)  2.5 sim s per wall s  "
+                    "elapsed 10.0 s  ETA 30.0 s")
