@@ -122,9 +122,14 @@ def status_values(status: DiagnosticStatus) -> dict[str, str]:
     return {kv.key: kv.value for kv in status.values}
 
 
-def find_simulator_status(array: DiagnosticArray) -> DiagnosticStatus | None:
-    """Return the first simulator status (``simulator: <model>``) of an array, or ``None``."""
+def find_simulator_status(array: DiagnosticArray,
+                          hardware_id: str | None = None) -> DiagnosticStatus | None:
+    """Return the first simulator status (``simulator: <model>``) of an array, or ``None``.
+
+    ``hardware_id``: only the status of that simulator (its fully qualified node name, e.g.
+    ``/machine_2/simulator`` in a fleet); ``None``: any simulator's.
+    """
     for status in array.status:
-        if status.name.startswith(STATUS_PREFIX):
+        if status.name.startswith(STATUS_PREFIX) and hardware_id in (None, status.hardware_id):
             return status
     return None

@@ -1,11 +1,12 @@
 """Status node: a one-line terminal summary of the running simulation, once per second.
 
 Subscribes to ``probes`` (+ ``probes/info``), ``/diagnostics`` and, if the FFT node runs,
-``vectors`` (+ ``vectors/info``). Each line shows the simulator's sim time, achieved and target
-real-time factor and state, then the overall (direct) amplitude of every probe in µm
-peak-to-peak over the last whole revolutions spanning at least ``window`` s, and the FFT's
-1X amplitude in µm peak-to-peak. µm are display units only; the topics carry metres. On a
-terminal the line is rewritten in place; otherwise one line is printed per period.
+``vectors`` (+ ``vectors/info``); in a namespace (a machine of a fleet, ``nodes/fleet.py``) it
+shows the status of the simulator in the same namespace only. Each line shows the simulator's
+sim time, achieved and target real-time factor and state, then the overall (direct) amplitude
+of every probe in µm peak-to-peak over the last whole revolutions spanning at least ``window``
+s, and the FFT's 1X amplitude in µm peak-to-peak. µm are display units only; the topics carry
+metres. On a terminal the line is rewritten in place; otherwise one line is printed per period.
 """
 
 from __future__ import annotations
@@ -182,6 +183,8 @@ class StatusNode(Node):
         self._samples = 0
         self._next_index: int | None = None
         self._simulator: dict[str, str] | None = None
+        ns = self.get_namespace()
+        self._simulator_id = None if ns == "/" else f"{ns}/simulator"
         self._vectors_info: TableInfo | None = None
         self._one_x: dict[str, float] | None = None
         # a display may drop chunks: sensor-data QoS never holds the simulator back
@@ -225,7 +228,7 @@ class StatusNode(Node):
             self._samples -= self._chunks.popleft().shape[1]
 
     def _on_diagnostics(self, msg: DiagnosticArray) -> None:
-        status = find_simulator_status(msg)
+        status = find_simulator_status(msg, self._simulator_id)
         if status is not None:
             values = status_values(status)
             values.update(level=LEVEL_NAMES.get(status.level, "?"), message=status.message)

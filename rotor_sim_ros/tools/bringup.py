@@ -11,6 +11,11 @@ SIGKILL if they hang) and exits with status 0; a child that exits by itself ends
 with status 1.  (``make run`` itself reports status 130 after Ctrl-C: make receives the same
 SIGINT from the terminal and ends itself with it, whatever the bring-up returned.)
 ``ROS_AUTOMATIC_DISCOVERY_RANGE`` defaults to ``LOCALHOST``.
+
+**Fleets**: ``--machines N`` or ``--machine [MODEL][:SCENARIO]`` (repeated, one per machine)
+start a simulator and an FFT node per machine in the namespace ``/machine_<k>``
+(``nodes/fleet.py``), and a status node per machine whose lines are prefixed
+``[machine_<k>]``; each simulator waits for its own FFT node and status node.
 """
 
 from __future__ import annotations
@@ -29,6 +34,7 @@ import rclpy
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.signals import SignalHandlerOptions
 
+from ..nodes import fleet
 from ..nodes.status_node import Display, StatusNode
 from ..paths import config_dir
 from .cli import METHOD_NAMES
@@ -39,6 +45,8 @@ STOP_TIMEOUT = 10.0  # s a child gets after SIGINT (the simulator finishes its c
 BRINGUP_SUBSCRIBERS = 2
 """The simulator's ``wait_for_subscribers``: the FFT node and the status line subscribe to
 ``probes`` before the first chunk is computed."""
+MAX_MACHINES = 64
+"""Largest fleet of ``--machines`` (each machine is two processes and a status node)."""
 
 
 def parse_args(argv: Sequence[str] | None = None) -> argparse.Namespace:
@@ -56,15 +64,46 @@ def parse_args(argv: Sequence[str] | None = None) -> argparse.Namespace:
                              "Ctrl-C)")
     parser.add_argument("--params-file", type=Path, default=None,
                         help="parameter file of both nodes (default <config>/simulator.yaml)")
+    parser.add_argument("--machines", type=int, metavar="N",
+                        help="a fleet of N machines in the namespaces /machine_1 .. /machine_N, "
+                             "each running --model and --scenario")
+    parser.add_argument("--machine", action="append", metavar="[MODEL][:SCENARIO]",
+                        help="one machine of a fleet with its own model and scenario (an "
+                             "empty part: --model / --scenario; 'MODEL:' no scenario); repeat "
+                             "for each machine")
     args = parser.parse_args(argv)
     if args.duration is not None and not args.duration > 0:
         parser.error(f"--duration {args.duration}: must be > 0 s")
+    if args.machines is not None and args.machine:
+        parser.error("give either --machines N or one --machine per machine, not both")
+    if args.machines is not None and not 1 <= args.machines <= MAX_MACHINES:
+        parser.error(f"--machines {args.machines}: must be in [1, {MAX_MACHINES}]")
     return args
 
 
-def child_command(module: str, params_file: Path, overrides: dict[str, str]) -> list[str]:
-    """Command line of a child node: ``python -m <module> --ros-args --params-file … -p …``."""
+def machines(args: argparse.Namespace) -> list[fleet.Machine]:
+    """Return the machines to start: one without namespace, or the command line's fleet."""
+    if args.machine:
+        given = [fleet.parse_machine(text, k) for k, text in enumerate(args.machine, 1)]
+        return [fleet.Machine(m.namespace, m.model if m.model is not None else args.model,
+                              m.scenario if m.scenario is not None else args.scenario)
+                for m in given]
+    if args.machines is not None:
+        return [fleet.Machine(fleet.namespace(k), args.model, args.scenario)
+                for k in range(1, args.machines + 1)]
+    return [fleet.Machine("/", args.model, args.scenario)]
+
+
+def child_command(module: str, params_file: Path, overrides: dict[str, str],
+                  namespace: str = "/") -> list[str]:
+    """Command line of a child node: ``python -m <module> --ros-args --params-file … -p …``.
+
+    A ``namespace`` other than ``/`` puts the node into that fleet machine
+    (:func:`~rotor_sim_ros.nodes.fleet.remaps`).
+    """
     argv = [sys.executable, "-m", module, "--ros-args", "--params-file", str(params_file)]
+    if namespace != "/":
+        argv += fleet.remaps(namespace)
     for name, value in overrides.items():
         argv += ["-p", f"{name}:={value if value else repr('')}"]
     return argv
@@ -107,6 +146,24 @@ class Child:
         return self.proc.wait()
 
 
+class MachineDisplay:
+    """The status lines and messages of one fleet machine, as prefixed lines of a display."""
+
+    def __init__(self, display: Display, name: str):
+        self.display, self.prefix = display, f"[{name}]"
+
+    def status(self, line: str) -> None:
+        """Print a status line (a fleet's status lines scroll, one per machine and period)."""
+        self.display.message(f"{self.prefix} {line}")
+
+    def message(self, text: str) -> None:
+        """Print other output of the machine."""
+        self.display.message(f"{self.prefix} {text}")
+
+    def close(self) -> None:
+        """Nothing to end: every line was printed whole."""
+
+
 class _Signals:
     """SIGINT/SIGTERM, counted and never raised.
 
@@ -129,25 +186,29 @@ def run(args: argparse.Namespace, display: Display) -> int:
     if not params_file.is_file():
         display.message(f"bringup: parameter file {params_file} not found")
         return 1
-    overrides = {k: v for k, v in (("model", args.model), ("scenario", args.scenario),
-                                   ("method", args.method)) if v is not None}
+    common = {"method": args.method} if args.method is not None else {}
     # the FFT node and this status line see the run from sample 0
-    overrides["wait_for_subscribers"] = str(BRINGUP_SUBSCRIBERS)
+    common["wait_for_subscribers"] = str(BRINGUP_SUBSCRIBERS)
     os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
     children: list[Child] = []
     status = 0
     signals = _Signals()
     rclpy.init(signal_handler_options=SignalHandlerOptions.NO)
-    node = None
+    nodes: list[StatusNode] = []
     try:
-        for name, module in CHILDREN.items():
-            argv = child_command(module, params_file, overrides if name == "simulator" else {})
-            children.append(Child(name, argv, display))
+        executor = SingleThreadedExecutor()
+        for machine in machines(args):
+            ns = machine.namespace
+            prefix = "" if ns == "/" else f"{ns.strip('/')}/"
+            shown = display if ns == "/" else MachineDisplay(display, ns.strip("/"))
+            for name, module in CHILDREN.items():
+                overrides = {**machine.overrides(), **common} if name == "simulator" else {}
+                argv = child_command(module, params_file, overrides, ns)
+                children.append(Child(prefix + name, argv, display))
+            nodes.append(StatusNode(display=shown, namespace=ns))
+            executor.add_node(nodes[-1])
         started = ", ".join(f"{c.name} (pid {c.proc.pid})" for c in children)
         display.message(f"bringup: started {started} with {params_file}; Ctrl-C stops")
-        node = StatusNode(display=display)
-        executor = SingleThreadedExecutor()
-        executor.add_node(node)
         deadline = None if args.duration is None else time.monotonic() + args.duration
         while not signals.count and (deadline is None or time.monotonic() < deadline):
             executor.spin_once(timeout_sec=0.2)
@@ -158,7 +219,7 @@ def run(args: argparse.Namespace, display: Display) -> int:
                 status = 1
                 break
     finally:
-        if node is not None:
+        for node in nodes:
             node.destroy_node()
         rclpy.try_shutdown()
         codes = {}
