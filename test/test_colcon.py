@@ -160,7 +160,7 @@ def test_launch_arguments_default_to_the_parameter_file(monkeypatch):
             self.args, self.kwargs = args, kwargs
 
     fakes = {"launch": {"LaunchDescription": Recorder},
-             "launch.actions": {"DeclareLaunchArgument": Recorder},
+             "launch.actions": {"DeclareLaunchArgument": Recorder, "OpaqueFunction": Recorder},
              "launch.substitutions": {"LaunchConfiguration": Recorder,
                                       "PathJoinSubstitution": Recorder},
              "launch_ros.actions": {"Node": Recorder},
@@ -177,11 +177,27 @@ def test_launch_arguments_default_to_the_parameter_file(monkeypatch):
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     (entities,) = module.generate_launch_description().args
-    declared = {e.args[0]: e.kwargs["default_value"] for e in entities if not e.kwargs.get(
-        "executable")}
+    declared = {e.args[0]: e.kwargs["default_value"] for e in entities if e.args}
     with open(REPO / "config" / "simulator.yaml") as f:
         params = yaml.safe_load(f)["simulator"]["ros__parameters"]
-    assert declared == {name: str(params[name]) for name in (
-        "model", "scenario", "method", "start_paused", "wait_for_subscribers")}
-    nodes = {e.kwargs["executable"] for e in entities if e.kwargs.get("executable")}
-    assert nodes == {"simulator", "fft"}
+    assert declared == {**{name: str(params[name]) for name in (
+        "model", "scenario", "method", "start_paused", "wait_for_subscribers")},
+        "machines": "0", "models": "", "scenarios": ""}
+    (build,) = [e.kwargs["function"] for e in entities if not e.args]
+
+    def nodes(**values):
+        context = types.SimpleNamespace(launch_configurations={
+            "machines": "0", "models": "", "scenarios": "", **values})
+        return [(e.kwargs["executable"], e.kwargs.get("namespace"), e.kwargs.get("remappings"),
+                 e.kwargs["parameters"][-1]) for e in build(context)]
+
+    assert [n[:3] for n in nodes()] == [("simulator", None, None), ("fft", None, None)]
+    fleet = nodes(machines="2", models="jeffcott, jeffcott_linear", scenarios="jeffcott_step")
+    assert [n[:3] for n in fleet] == [
+        ("simulator", "/machine_1", [("/clock", "/machine_1/clock")]), ("fft", "/machine_1", None),
+        ("simulator", "/machine_2", [("/clock", "/machine_2/clock")]), ("fft", "/machine_2", None)]
+    sims = [n[3] for n in fleet if n[0] == "simulator"]
+    assert [(p["model"].args, p["scenario"].args) for p in sims] == [
+        (("jeffcott",), ("jeffcott_step",)), (("jeffcott_linear",), ("jeffcott_step",))]
+    with pytest.raises(ValueError, match="models:=a,b,c: give one value, or one per machine"):
+        nodes(machines="2", models="a,b,c")

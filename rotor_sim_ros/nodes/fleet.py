@@ -45,9 +45,31 @@ def namespace(k: int) -> str:
     return f"/{PREFIX}{k}"
 
 
+def clock_topic(ns: str) -> str:
+    """Return the topic of machine ``ns``'s ``/clock`` (``<ns>/clock``)."""
+    return f"{ns}/clock"
+
+
 def remaps(ns: str) -> list[str]:
     """Return the ``--ros-args`` remappings that put a node into the machine ``ns``."""
-    return ["-r", f"__ns:={ns}", "-r", f"/clock:={ns}/clock"]
+    return ["-r", f"__ns:={ns}", "-r", f"/clock:={clock_topic(ns)}"]
+
+
+def per_machine(text: str, n: int, what: str) -> list[str | None]:
+    """Split a comma-separated launch argument into one value per machine.
+
+    ``''``: ``None`` for every machine (the default applies); one value: every machine; else
+    exactly ``n`` values.  Raises ``ValueError`` naming ``what``.
+    """
+    values = [v.strip() for v in text.split(",")] if text.strip() else []
+    if not values:
+        return [None] * n
+    if len(values) == 1:
+        return values * n
+    if len(values) != n:
+        raise ValueError(f"{what}:={text}: give one value, or one per machine ({n}), "
+                         "separated by commas")
+    return values
 
 
 def parse_machine(text: str, k: int) -> Machine:
