@@ -50,7 +50,8 @@ def cmd_sweep(args: argparse.Namespace) -> int:
         print(f"sweep {spec.name}: {len(runs)} runs{dropped}", file=sys.stderr)
         return EXIT_OK
     bags = args.bags or ("client" if args.scheduler else "shared")
-    where = args.scheduler or f"a local cluster of {args.workers or 'one worker per core'}"
+    where = args.scheduler or (f"a local cluster of {args.workers} workers" if args.workers
+                               else "a local cluster of one worker per core")
     print(f"rotor-sim sweep: {spec.name}: {len(runs)} runs{dropped}, on {where}, bags to "
           f"{out}/runs ({bags})", file=sys.stderr)
     with Interrupt() as interrupt:
