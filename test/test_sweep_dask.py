@@ -24,7 +24,12 @@ pytest.importorskip("distributed")
 from rosutil import NodeProcess, wait_until  # noqa: E402
 
 from rotor_sim_ros.sweep.execute import run_sweep  # noqa: E402
-from rotor_sim_ros.sweep.index import PART_SUFFIX, read_index, result_from_bag  # noqa: E402
+from rotor_sim_ros.sweep.index import (  # noqa: E402
+    PART_SUFFIX,
+    read_index,
+    result_from_bag,
+    write_index,
+)
 from rotor_sim_ros.sweep.runs import RunInputs, build, plan  # noqa: E402
 from rotor_sim_ros.sweep.spec import load_sweep  # noqa: E402
 from rotor_sim_ros.tools import cli  # noqa: E402
@@ -145,8 +150,11 @@ def test_a_resumed_sweep_skips_the_runs_that_have_a_bag(local_sweep):
     runs, _ = plan(spec)
     rows = {r["run_id"]: r for r in read_index(out)}
     with_bag = sorted(rid for rid, r in rows.items() if r["bag"])
-    removed = with_bag[0]
+    removed, unlisted = with_bag[:2]
     (out / rows[removed]["bag"]).unlink()
+    # a bag whose row was lost, and a temporary file of a session killed outright
+    write_index(out, [r for rid, r in rows.items() if rid != unlisted], ["unbalance"], "t")
+    (out / "runs" / f".{removed}.killed{PART_SUFFIX}").write_bytes(b"partial")
     kept = {rid: (out / rows[rid]["bag"]).stat().st_mtime_ns for rid in with_bag[1:]}
     result = run_sweep(spec.name, runs, [f.name for f in spec.factors], out, run_task,
                        workers=2)
@@ -155,8 +163,13 @@ def test_a_resumed_sweep_skips_the_runs_that_have_a_bag(local_sweep):
     assert {rid: (out / rows[rid]["bag"]).stat().st_mtime_ns for rid in kept} == kept
     again = {r["run_id"]: r for r in check_index_matches_bags(out, spec_path)}
     for rid in kept:  # the skipped runs keep their rows, times included
-        assert again[rid]["wall_time"] == rows[rid]["wall_time"]
+        if rid != unlisted:
+            assert again[rid]["wall_time"] == rows[rid]["wall_time"]
     assert again[removed]["outcome"] == "completed"
+    # the unlisted run's row comes back from its bag: its result, not the worker's timings
+    assert again[unlisted]["run_time"] == pytest.approx(rows[unlisted]["run_time"], abs=1e-3)
+    assert again[unlisted]["sim_time"] == rows[unlisted]["sim_time"]
+    assert math.isnan(again[unlisted]["setup_time"]) and again[unlisted]["worker"] == ""
 
 
 def test_the_cli_refuses_bad_arguments_with_status_2(tmp_path, capsys):

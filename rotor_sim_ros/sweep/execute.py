@@ -18,6 +18,9 @@ and writes one row of ``DIR/index.parquet`` per finished run (:mod:`.index`).
   waits for the runs in flight; a second one abandons them.  Either way the index is written
   with every finished run, the session's temporary files are removed, and a bag that a worker
   completed without a row yet (a run abandoned while it finished) gets its row from the bag.
+  A sweep on the local cluster also removes the temporary files that an earlier session killed
+  outright (SIGKILL, power loss) left behind; with ``scheduler`` they are left alone, since a
+  worker of that cluster may still be writing one.  One sweep at a time writes into a ``DIR``.
 """
 
 from __future__ import annotations
@@ -190,6 +193,9 @@ def run_sweep(name: str, runs: list[PlannedRun], factor_names: list[str], out: P
     out = out.resolve()
     (out / RUNS_DIR).mkdir(parents=True, exist_ok=True)
     session = uuid.uuid4().hex[:12]
+    if scheduler is None:  # no worker of another cluster can be writing: earlier sessions' parts
+        for part in (out / RUNS_DIR).glob(part_name("*", "*")):
+            part.unlink(missing_ok=True)
     rows = {r["run_id"]: r for r in read_index(out)}
     pending = _resume(runs, out, rows)
     result = SweepResult(len(runs), len(runs) - len(pending))

@@ -124,7 +124,13 @@ def _scenario_model(data: dict, scenario_file: Path, src: str) -> Path:
         raise fail(src, "model", f"missing: scenario {scenario_file} names no model, so the "
                                  "sweep must give one")
     local = scenario_file.parent / name
-    return local.resolve() if local.is_file() else Path(resolve_model(name)).resolve()
+    if local.is_file():
+        return local.resolve()
+    try:
+        return Path(resolve_model(name)).resolve()
+    except FileNotFoundError as exc:
+        raise fail(src, "model", f"missing, and the model {name!r} of scenario "
+                                 f"{scenario_file} is not found: {exc}") from None
 
 
 def _scalar_values(src: str, path: str, raw: Any) -> tuple[Value, ...]:
