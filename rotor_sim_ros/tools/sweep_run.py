@@ -72,7 +72,7 @@ def run_task(task: dict[str, Any]) -> tuple[dict[str, Any], bytes | None]:
                             latched=[(PARAMETERS_TOPIC, String(data=parameters_json(task)))])
         data = None
         if shared:
-            os.replace(part, folder / f"{task['run_id']}.mcap")
+            os.replace(part, Path(task["out"]) / bag_name(task["run_id"]))
         else:
             data = part.read_bytes()
     except Exception as exc:  # noqa: BLE001 - any error of a run is its result, not the sweep's
