@@ -2,6 +2,7 @@
 
 import signal
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -40,7 +41,7 @@ def test_machines_of_the_command_line():
     args = bringup.parse_args(["--machines", "2", "--scenario", "jeffcott_step"])
     assert [m.namespace for m in bringup.machines(args)] == ["/machine_1", "/machine_2"]
     assert bringup.machines(bringup.parse_args([])) == [fleet.Machine("/")]
-    argv = bringup.child_command("m", bringup.Path("p.yaml"), {"scenario": ""}, "/machine_2")
+    argv = bringup.child_command("m", Path("p.yaml"), {"scenario": ""}, "/machine_2")
     assert argv[-6:] == ["-r", "__ns:=/machine_2", "-r", "/clock:=/machine_2/clock",
                          "-p", "scenario:=''"]
     assert fleet.per_machine("a, b", 2, "models") == ["a", "b"]
