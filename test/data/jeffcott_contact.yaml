@@ -1,0 +1,73 @@
+# jeffcott_contact: the jeffcott model whose pads count a film of 25 µm (half Cp) as contact (tests).
+format: rotor_sim_ros/model/1
+name: jeffcott_contact
+description: >-
+  Uniform steel shaft 0.8 m long, 40 mm diameter, 8 elements, with a central thin disk
+  (15 kg, radius 0.115 m: Ip = m r²/2, Id = m r²/4) at node 4, on two small four-pad
+  tilting-pad bearings (load between pads, preload 0.2, laminar) at the end nodes 0 and 8.
+  Running speed 3000 rpm (314.16 rad/s). The first bending critical speed of the shaft and
+  disk on pinned supports is approximately 362 rad/s (57.7 Hz, 3460 rpm; rotor FE model,
+  non-rotating); the Jeffcott formula sqrt(48 EI/L³ / (m + 17/35 m_shaft)) gives 363 rad/s.
+  The oil films are much softer than the shaft, so the critical speeds on these bearings
+  are lower than that. Pad mass and inertia are derived from an 8 mm thick steel pad.
+  Not a model of a real machine.
+rotor:
+  material: {E: 2.11e+11, G: 8.12e+10, rho: 7810.0}  # Pa, Pa, kg/m³
+  shear_coefficient: cowper
+  nodes_z: [0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8]
+  elements:
+    - {od: 0.04, id: 0.0}
+    - {od: 0.04, id: 0.0}
+    - {od: 0.04, id: 0.0}
+    - {od: 0.04, id: 0.0}
+    - {od: 0.04, id: 0.0}
+    - {od: 0.04, id: 0.0}
+    - {od: 0.04, id: 0.0}
+    - {od: 0.04, id: 0.0}
+  disks:
+    - {name: disk, node: 4, m: 15.0, Id: 0.04959375, Ip: 0.0991875}
+  damping: {kind: none}
+supports:
+  - name: left
+    node: 0
+    type: tilting_pad
+    bearing: &bearing
+      diameter: 0.04
+      length: 0.02
+      pad_clearance: 5.0e-5
+      bearing_clearance: 4.0e-5    # preload 0.2
+      viscosity: 0.02
+      density: 860.0
+      n_elements: 16
+      axial_exponent: 2.0          # L/D = 0.5 (Shelley–Ettles n = 2)
+      turbulence: false
+      cavitation: reynolds
+      pivot_force: printed
+      pivot_location: face         # tilt about a point of the pad face (eqs (7), (13))
+      pad_weight: true             # the pads' weight force and moment
+      pads:
+        pivot_angles_deg: [45, 135, 225, 315]
+        arc_deg: 80
+        offset: 0.5
+        mass: 0.042177             # kg: pad_mass_properties of the geometry below
+        inertia: 4.2386e-6         # kg·m² about the pivot (face), likewise
+        geometry: {thickness: 0.008, density: 7850.0}
+        pivot_stiffness: 2.0e+8
+        pivot_damping: 100.0
+        rot_stiffness: 50.0
+        rot_damping: 0.05
+  - name: right
+    node: 8
+    type: tilting_pad
+    bearing: *bearing
+operating:
+  speed_rpm: 3000.0
+  gravity: 9.80665
+unbalance:
+  - {node: 4, magnitude: 2.0e-4, phase_deg: 0.0}
+outputs:
+  record_nodes: [4]                # the disk
+integration:
+  dt: 1.0e-6                       # RK4: its light pads need it (test_simulation.py)
+  contact_threshold: {pads: 2.5e-5}   # a pad film at half its clearance counts as contact
+sensor_noise: 0.0
