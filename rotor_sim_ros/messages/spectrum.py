@@ -29,11 +29,12 @@ from dataclasses import dataclass, replace
 import numpy as np
 from std_msgs.msg import Float64MultiArray
 
-from ..monitoring import MonitorResult
+from ..monitoring import ConditionMonitor, MonitorResult
 from ..monitoring.spectrum import scale_peak
 from .waveform import (
     HEADER_LEN,
     LAYOUT_VERSION,
+    ChannelInfo,
     LayoutError,
     TopicDescription,
     pack_array,
@@ -292,3 +293,39 @@ def result_messages(r: MonitorResult, scaling: str, sequence: int,
                                                 o.semi_minor)),
             o.major_angle, o.precession), info_ids["orbits"], r.vectors.speed)
     return out
+
+
+PHASE_TEXT = "API phase lag, keyphasor pulse to positive peak, rad in [0, 2pi)"
+WHIRL_TEXT = "z = x + j*y in the fixed frame; f > 0 is forward"
+
+
+def result_descriptions(monitor: ConditionMonitor, probe_info: ChannelInfo
+                        ) -> dict[str, SpectrumInfo | TableInfo]:
+    """Return the descriptions of the FFT node's result topics for ``monitor`` on the probes.
+
+    ``spectrum`` and ``vectors`` always; ``full_spectrum`` and ``orbits`` when the probes have
+    X/Y pairs. The FFT node latches them and ``rotor-sim monitor`` writes them, so both carry
+    the same ``info_id``.
+    """
+    cfg, probes = monitor.config, monitor.probes
+    unit = probe_info.units[0]
+    source = (("source_info_id", probe_info.info_id),)
+    common = dict(lines=cfg.lines, scaling=cfg.scaling, window=cfg.window,
+                  averaging=cfg.averaging, averages=cfg.averages, overlap=cfg.overlap,
+                  block_samples=monitor.block, sample_interval=monitor.sample_interval,
+                  enbw_bins=monitor.window.enbw_bins,
+                  amplitude_correction=monitor.window.amplitude_correction)
+    infos: dict[str, SpectrumInfo | TableInfo] = {
+        "spectrum": SpectrumInfo("spectrum", probes.channels, probe_info.units, 0.0,
+                                 monitor.df, extra=source, **common),
+        "vectors": TableInfo("vectors", probes.channels, *vector_fields(cfg.orders, unit),
+                             cfg.scaling, cfg.orders, extra=source + (("phase", PHASE_TEXT),)),
+    }
+    if probes.pairs:
+        whirl = source + (("whirl", WHIRL_TEXT),)
+        infos["full_spectrum"] = SpectrumInfo(
+            "full_spectrum", probes.pair_names, (unit,) * len(probes.pairs),
+            -cfg.lines * monitor.df, monitor.df, extra=whirl, **common)
+        infos["orbits"] = TableInfo("orbits", probes.pair_names, *orbit_fields(cfg.orders, unit),
+                                    cfg.scaling, cfg.orders, extra=whirl)
+    return infos

@@ -55,6 +55,11 @@ MAX_BLOCK = 2**20
 MAX_ORDERS = 16
 #: Names of the keyphasor channels the monitor reads.
 ANGLE_CHANNEL, SPEED_CHANNEL = "shaft_angle", "shaft_speed"
+#: Allowed ``[lo, hi]`` of the numeric settings, shared by the FFT node's parameters and
+#: ``rotor-sim monitor`` (wider values are refused there before a :class:`MonitorConfig`).
+PARAMETER_RANGES: dict[str, tuple[float, float]] = {
+    "lines": (100, 6400), "fmax": (1.0, 1.0e6), "overlap": (0.0, 0.9), "averages": (1, 1000),
+    "alarm_limit": (0.0, 0.01), "danger_limit": (0.0, 0.01)}
 
 
 @dataclass(frozen=True)
@@ -317,6 +322,7 @@ __all__ = [
     "ANGLE_CHANNEL",
     "MAX_BLOCK",
     "MAX_ORDERS",
+    "PARAMETER_RANGES",
     "SPEED_CHANNEL",
     "ConditionMonitor",
     "MonitorConfig",

@@ -22,17 +22,13 @@ from rclpy.parameter import Parameter
 from std_msgs.msg import Float64MultiArray, String
 
 from ..messages.diagnostics import OK, STALE, WARN, status
+from ..messages.monitor_status import input_values, probe_statuses
 from ..messages.qos import LATCHED, reliable
-from ..messages.spectrum import (
-    SpectrumInfo,
-    TableInfo,
-    orbit_fields,
-    result_messages,
-    vector_fields,
-)
+from ..messages.spectrum import result_descriptions, result_messages
 from ..messages.waveform import ChannelInfo, LayoutError, unpack_waveform
 from ..monitoring import (
     ANGLE_CHANNEL,
+    PARAMETER_RANGES,
     SPEED_CHANNEL,
     ConditionMonitor,
     MonitorConfig,
@@ -40,7 +36,7 @@ from ..monitoring import (
     ProbeSetup,
 )
 from ..monitoring.alarms import DANGER_FACTOR, Level
-from ..monitoring.spectrum import AVERAGING, SCALINGS, WINDOWS, scale_peak
+from ..monitoring.spectrum import AVERAGING, SCALINGS, WINDOWS
 from .entry import (
     NODE_OPTIONS,
     ConfigurationError,
@@ -55,36 +51,37 @@ from .entry import (
 #: Parameters that make up :class:`MonitorConfig`; changing any but the limits restarts it.
 CONFIG_PARAMETERS = tuple(f.name for f in fields(MonitorConfig))
 _DEFAULTS = MonitorConfig()
+_RANGES = PARAMETER_RANGES
 LIMIT_PARAMETERS = frozenset({"alarm_limit", "danger_limit"})
 
 
 PARAMETERS = {
     "lines": (_DEFAULTS.lines, ParameterDescriptor(
         description="spectral lines from DC to fmax (block = lines·fs/fmax samples)",
-        integer_range=int_range(100, 6400))),
+        integer_range=int_range(*_RANGES["lines"]))),
     "fmax": (_DEFAULTS.fmax, ParameterDescriptor(
         description="upper frequency of the spectra, Hz (below the input's Nyquist frequency)",
-        floating_point_range=float_range(1.0, 1.0e6))),
+        floating_point_range=float_range(*_RANGES["fmax"]))),
     "window": (_DEFAULTS.window, ParameterDescriptor(
         description=f"FFT window: {' | '.join(WINDOWS)} (flattop = HFT90D)")),
     "overlap": (_DEFAULTS.overlap, ParameterDescriptor(
         description="fraction of a block shared with the next one",
-        floating_point_range=float_range(0.0, 0.9))),
+        floating_point_range=float_range(*_RANGES["overlap"]))),
     "averaging": (_DEFAULTS.averaging, ParameterDescriptor(
         description=f"spectrum averaging: {' | '.join(AVERAGING)}")),
     "averages": (_DEFAULTS.averages, ParameterDescriptor(
         description="spectra per linear average / exponential time constant in blocks",
-        integer_range=int_range(1, 1000))),
+        integer_range=int_range(*_RANGES["averages"]))),
     "scaling": (_DEFAULTS.scaling, ParameterDescriptor(
         description=f"amplitude scaling on the wire (metres): {' | '.join(SCALINGS)}")),
     "orders": (list(_DEFAULTS.orders), ParameterDescriptor(
         description="orders of running speed for the synchronous vectors and orbits")),
     "alarm_limit": (_DEFAULTS.alarm_limit, ParameterDescriptor(
         description="direct pk-pk alarm (WARN) limit, m; 0 = API 617 limit at running speed",
-        floating_point_range=float_range(0.0, 0.01))),
+        floating_point_range=float_range(*_RANGES["alarm_limit"]))),
     "danger_limit": (_DEFAULTS.danger_limit, ParameterDescriptor(
         description=f"direct pk-pk danger (ERROR) limit, m; 0 = {DANGER_FACTOR}× alarm limit",
-        floating_point_range=float_range(0.0, 0.01))),
+        floating_point_range=float_range(*_RANGES["danger_limit"]))),
     "diagnostic_period": (1.0, ParameterDescriptor(
         description="period of /diagnostics, s", read_only=True,
         floating_point_range=float_range(0.05, 60.0))),
@@ -212,30 +209,7 @@ class FftNode(Node):
             f"{self._config.scaling} scaling")
 
     def _publish_infos(self) -> None:
-        cfg, m, probes = self._config, self._monitor, self._probes
-        unit = self._probe_info.units[0]
-        source = (("source_info_id", self._probe_info.info_id),)
-        common = dict(lines=cfg.lines, scaling=cfg.scaling, window=cfg.window,
-                      averaging=cfg.averaging, averages=cfg.averages, overlap=cfg.overlap,
-                      block_samples=m.block, sample_interval=m.sample_interval,
-                      enbw_bins=m.window.enbw_bins,
-                      amplitude_correction=m.window.amplitude_correction)
-        infos = {
-            "spectrum": SpectrumInfo("spectrum", probes.channels, self._probe_info.units, 0.0,
-                                     m.df, extra=source, **common),
-            "vectors": TableInfo("vectors", probes.channels, *vector_fields(cfg.orders, unit),
-                                 cfg.scaling, cfg.orders, extra=source + (
-                                     ("phase", "API phase lag, keyphasor pulse to positive "
-                                               "peak, rad in [0, 2pi)"),)),
-        }
-        if probes.pairs:
-            whirl = source + (("whirl", "z = x + j*y in the fixed frame; f > 0 is forward"),)
-            infos["full_spectrum"] = SpectrumInfo(
-                "full_spectrum", probes.pair_names, (unit,) * len(probes.pairs),
-                -cfg.lines * m.df, m.df, extra=whirl, **common)
-            infos["orbits"] = TableInfo("orbits", probes.pair_names,
-                                        *orbit_fields(cfg.orders, unit), cfg.scaling,
-                                        cfg.orders, extra=whirl)
+        infos = result_descriptions(self._monitor, self._probe_info)
         self._info_ids = {kind: info.info_id for kind, info in infos.items()}
         for kind, info in infos.items():
             self._info_pub[kind].publish(info.to_msg())
@@ -310,14 +284,8 @@ class FftNode(Node):
                       self.get_fully_qualified_name())
 
     def _input_status(self) -> DiagnosticStatus:
-        values = {f"chunks_{k}": v for k, v in self._counts.items()}
-        values["last_rejection"] = self._last_rejection
         m = self._monitor
-        if m is not None:
-            values.update({c.value: n for c, n in m.discontinuities.items()})
-            values["chunks_unmatched"] = m.unmatched
-            values.update(blocks=m.blocks, block_samples=m.block, hop_samples=m.hop,
-                          df_hz=f"{m.df:g}", sample_rate_hz=f"{1.0 / m.sample_interval:g}")
+        values = input_values(m, self._counts, self._last_rejection)
         if self._warning:
             level, message = WARN, self._warning
         elif m is None:
@@ -329,25 +297,11 @@ class FftNode(Node):
         return self._status("input", level, message, values)
 
     def _probe_statuses(self) -> list[DiagnosticStatus]:
-        r = self._last
-        if r is None:
+        if self._last is None:
             return []
-        statuses = []
-        scaling = self._config.scaling
-        amplitude = scale_peak(r.vectors.amplitude, scaling)
-        lag = r.vectors.phase_lag_deg
-        for c, (name, a) in enumerate(zip(self._probes.channels, r.alarms, strict=True)):
-            values = {"direct_pk_pk_m": f"{a.value:.6g}", "alarm_limit_m": f"{a.alarm:.6g}",
-                      "danger_limit_m": f"{a.danger:.6g}", "limit_source": a.source,
-                      "speed_rpm": f"{a.speed_rpm:.1f}", "scaling": scaling}
-            for k, o in enumerate(self._config.orders):
-                values[f"{o:g}X_amplitude_m"] = f"{amplitude[c, k]:.6g}"
-                values[f"{o:g}X_phase_lag_deg"] = f"{lag[c, k]:.2f}"
-            values.update(subsync_rms_m=f"{r.subsync_rms[c]:.6g}",
-                          t_start_s=f"{r.block_t_start:.6f}", t_end_s=f"{r.t_end:.6f}")
-            statuses.append(self._status(f"probe {name}", bytes([int(a.level)]), a.message,
-                                         values))
-        return statuses
+        return probe_statuses(self.get_name(), self.get_fully_qualified_name(),
+                              self._probes.channels, self._last, self._config.scaling,
+                              self._config.orders)
 
 
 def main(args: list[str] | None = None) -> None:

@@ -25,6 +25,7 @@ import importlib
 import json
 import math
 import re
+import struct
 import sys
 from dataclasses import dataclass
 from functools import cache
@@ -39,6 +40,7 @@ from mcap.writer import CompressionType, Writer
 from rclpy.serialization import deserialize_message, serialize_message
 from std_msgs.msg import Float64MultiArray, String
 
+from ..messages.spectrum import KINDS
 from ..messages.waveform import H_DT, H_FIRST, H_NS, ChannelInfo, LayoutError, unpack_waveform
 from ..paths import ament_share
 
@@ -53,6 +55,9 @@ RUN_METADATA = "rotor_sim_ros"
 """Name of the MCAP metadata record describing the run (model summary, method, seed, ...)."""
 RESULT_METADATA = "rotor_sim_ros/result"
 """Name of the MCAP metadata record written at the end of a run (status, last sim time)."""
+
+RESULT_LABELS = frozenset(KINDS.values())
+"""Dimension labels of the FFT node's result messages, which are not waveforms."""
 
 QOS_HISTORY_KEEP_LAST = 1
 QOS_RELIABLE = 1
@@ -351,33 +356,38 @@ class Recording:
         return True
 
 
-def read_streams(path: str | Path, t0: float | None = None, t1: float | None = None) -> Recording:
-    """Read the waveform topics of a bag, each concatenated over its chunks.
+@dataclass
+class BagScan:
+    """Every message of a bag's ``Float64MultiArray`` and ``String`` topics, in file order."""
 
-    A waveform topic is a ``std_msgs/msg/Float64MultiArray`` topic; its description is the
-    first message on ``<topic>/info``, and every chunk must carry its ``info_id``.  Samples are
-    kept when their time is in ``[t0, t1]`` (s; ``None``: unbounded).  Other
-    ``std_msgs/msg/String`` topics are returned as text (their first message).
+    path: Path
+    arrays: dict[str, list[tuple[int, Float64MultiArray]]]
+    """Topic → ``(log_time ns, message)`` of each ``Float64MultiArray`` message."""
+    strings: dict[str, list[tuple[int, str]]]
+    """Topic → ``(log_time ns, text)`` of each ``String`` message."""
+    topics: dict[str, tuple[str, int]]
+    metadata: dict[str, dict[str, str]]
+    truncated: str | None
 
-    The file is read front to back, so a bag cut short (its writer killed, a full disk) is
-    recovered up to its last complete MCAP chunk; the streams are then trimmed to the
-    simulator chunks every stream holds, and :attr:`Recording.truncated` says so.
+    @property
+    def texts(self) -> dict[str, str]:
+        """The first text of every ``String`` topic (the latched descriptions)."""
+        return {topic: texts[0][1] for topic, texts in self.strings.items()}
 
-    Raises
-    ------
-    BagError
-        If the file is not a readable MCAP file.
-    LayoutError
-        If a chunk does not follow the waveform layout or contradicts its description.
 
+def scan_bag(path: str | Path) -> BagScan:
+    """Read a bag front to back: its array and text messages, topics and metadata records.
+
+    A file cut short keeps everything before its unfinished last record
+    (:attr:`BagScan.truncated` says so). Raises :class:`BagError` for a file that is not MCAP.
     """
     path = Path(path)
     try:
         handle = open(path, "rb")  # noqa: SIM115 (closed below)
     except OSError as exc:
         raise BagError(f"cannot open {path}: {exc}") from exc
-    raw: dict[str, list[tuple[int, Float64MultiArray]]] = {}
-    texts: dict[str, str] = {}
+    arrays: dict[str, list[tuple[int, Float64MultiArray]]] = {}
+    strings: dict[str, list[tuple[int, str]]] = {}
     topics: dict[str, tuple[str, int]] = {}
     metadata: dict[str, dict[str, str]] = {}
     schemas: dict[int, str] = {}
@@ -397,22 +407,57 @@ def read_streams(path: str | Path, t0: float | None = None, t1: float | None = N
                 topics[topic] = (kind, count + 1)
                 if name == "std_msgs/msg/Float64MultiArray":
                     msg = deserialize_message(record.data, Float64MultiArray)
-                    raw.setdefault(topic, []).append((record.log_time, msg))
-                elif name == "std_msgs/msg/String" and topic not in texts:
-                    texts[topic] = deserialize_message(record.data, String).data
+                    arrays.setdefault(topic, []).append((record.log_time, msg))
+                elif name == "std_msgs/msg/String":
+                    text = deserialize_message(record.data, String).data
+                    strings.setdefault(topic, []).append((record.log_time, text))
     except InvalidMagic as exc:
         raise BagError(f"{path}: not a readable MCAP bag (not MCAP at all: {exc})") from exc
-    except (McapError, KeyError, ValueError, EOFError) as exc:  # cut short or corrupt
+    except (McapError, KeyError, ValueError, EOFError, struct.error) as exc:  # cut short
         if not schemas:
             raise BagError(f"{path}: not a readable MCAP bag: {exc}") from exc
         truncated = f"{path} is truncated ({type(exc).__name__} at its end)"
     finally:
         handle.close()
+    return BagScan(path, arrays, strings, topics, metadata, truncated)
+
+
+def read_streams(path: str | Path, t0: float | None = None, t1: float | None = None) -> Recording:
+    """Read the waveform topics of a bag, each concatenated over its chunks.
+
+    A waveform topic is a ``std_msgs/msg/Float64MultiArray`` topic other than the FFT node's
+    results (spectra, vectors, orbits: :func:`scan_bag` reads those); its description is the
+    first message on ``<topic>/info``, and every chunk must carry its ``info_id``.  Samples are
+    kept when their time is in ``[t0, t1]`` (s; ``None``: unbounded).  Other
+    ``std_msgs/msg/String`` topics are returned as text (their first message).
+
+    The file is read front to back, so a bag cut short (its writer killed, a full disk) is
+    recovered up to its last complete MCAP chunk; the streams are then trimmed to the
+    simulator chunks every stream holds, and :attr:`Recording.truncated` says so.
+
+    Raises
+    ------
+    BagError
+        If the file is not a readable MCAP file.
+    LayoutError
+        If a chunk does not follow the waveform layout or contradicts its description.
+
+    """
+    scan = scan_bag(path)
+    raw = {topic: chunks for topic, chunks in scan.arrays.items()
+           if not _is_result(chunks[0][1])}
+    texts, truncated = scan.texts, scan.truncated
     if truncated is not None:
         raw, truncated = _complete_chunks(raw, truncated)
     streams = {topic: _concatenate(topic, chunks, texts.get(f"{topic}/info"), t0, t1)
                for topic, chunks in raw.items()}
-    return Recording(path, streams, texts, topics, metadata, truncated)
+    return Recording(scan.path, streams, texts, scan.topics, scan.metadata, truncated)
+
+
+def _is_result(msg: Float64MultiArray) -> bool:
+    """Whether a message is one of the FFT node's results (``rotor-sim monitor`` bags)."""
+    labels = tuple(d.label for d in msg.layout.dim)
+    return labels in RESULT_LABELS
 
 
 def _complete_chunks(raw: dict[str, list[tuple[int, Float64MultiArray]]], note: str

@@ -7,7 +7,9 @@ Subcommands (``rotor-sim <command> --help`` for each; ``docs/offline.md``):
 * ``record`` writes the live simulator's topics from a running graph to such a bag;
 * ``plot`` draws orbits, time histories, a spectrum and a waterfall from such a bag;
 * ``modes`` prints the damped natural frequencies, log decrements and whirl directions;
-* ``coefficients`` prints the 8 frequency-reduced coefficients of each tilting-pad bearing.
+* ``coefficients`` prints the 8 frequency-reduced coefficients of each tilting-pad bearing;
+* ``monitor`` runs a bag through the FFT node's monitoring code and writes its results to a bag;
+* ``export`` writes a bag's streams and vectors as CSV, Parquet or ``.npz`` tables.
 
 This module holds the parser, its argument types and :func:`main`; each subcommand runs in its
 own module of :mod:`rotor_sim_ros.tools` (:data:`COMMANDS`), which :func:`main` imports only
@@ -43,7 +45,8 @@ from .common import (
 METHOD_NAMES = run_config.METHOD_NAMES
 """The integration methods (``--help`` and ``plot`` do not load the physics core)."""
 COMMANDS = {"simulate": "simulate", "record": "record", "plot": "plot_command",
-            "modes": "linear", "coefficients": "linear"}
+            "modes": "linear", "coefficients": "linear", "monitor": "monitor",
+            "export": "export"}
 """The module of :mod:`rotor_sim_ros.tools` whose ``cmd_<command>`` runs each subcommand; only
 the chosen one is imported, so that ``--help`` and ``plot`` do not load the physics core or
 rclpy's node machinery."""
@@ -244,7 +247,61 @@ def build_parser() -> argparse.ArgumentParser:
             p.add_argument("--whirl-ratio", type=_positive, default=1.0, metavar="R",
                            help="whirl frequency / shaft speed of the pad condensation "
                            "(default 1: synchronous)")
+    _add_monitor(sub)
+    _add_export(sub)
     return parser
+
+
+def _add_monitor(sub: argparse._SubParsersAction) -> None:
+    """Add the ``monitor`` subcommand: the FFT node's parameters as options."""
+    p = sub.add_parser(
+        "monitor", help="run a bag through the FFT node's monitoring code into a bag",
+        description="Feed the probes and keyphasor chunks of FILE.mcap, in file order, to the "
+        "code the live FFT node runs and write what it would publish (spectrum, full_spectrum, "
+        "vectors, orbits with their latched /info, and /diagnostics with the API 617 alarm "
+        "levels) to OUT.mcap. The options are the FFT node's parameters, with their ranges "
+        "and defaults (docs/fft.md).")
+    p.add_argument("bag", metavar="FILE.mcap", help="the bag to read (simulate or record)")
+    p.add_argument("--out", "-o", required=True, metavar="OUT.mcap", help="bag file to write")
+    p.add_argument("--force", "-f", action="store_true", help="overwrite OUT.mcap if it exists")
+    p.add_argument("--lines", type=_integer, metavar="N",
+                   help="spectral lines from DC to fmax, 100-6400 (default 800)")
+    p.add_argument("--fmax", type=_number, metavar="HZ",
+                   help="upper frequency, Hz, 1-1e6 (default 1000)")
+    p.add_argument("--window", metavar="W", help="hann, flattop or rectangular (default hann)")
+    p.add_argument("--overlap", type=_number, metavar="F",
+                   help="fraction of a block shared with the next, 0-0.9 (default 0.5)")
+    p.add_argument("--averaging", metavar="A",
+                   help="none, linear, exponential or peak_hold (default none)")
+    p.add_argument("--averages", type=_integer, metavar="N",
+                   help="spectra per average, 1-1000 (default 8)")
+    p.add_argument("--scaling", metavar="S",
+                   help="peak, peak_to_peak or rms (default peak_to_peak)")
+    p.add_argument("--orders", type=_positive, nargs="+", metavar="X",
+                   help="orders of running speed for vectors and orbits (default 0.5 1 2)")
+    p.add_argument("--alarm-limit", type=_number, metavar="M",
+                   help="direct pk-pk alarm limit, m, 0-0.01; 0 = API 617 (default)")
+    p.add_argument("--danger-limit", type=_number, metavar="M",
+                   help="direct pk-pk danger limit, m, 0-0.01; 0 = 1.5 x alarm (default)")
+
+
+def _add_export(sub: argparse._SubParsersAction) -> None:
+    """Add the ``export`` subcommand."""
+    p = sub.add_parser(
+        "export", help="write a bag's streams and vectors as CSV, Parquet or .npz tables",
+        description="Write one table per waveform topic (probes, keyphasor, journal, "
+        "bearing_forces, pads, dampers, nodes; a row per sample) and the vectors and orbits "
+        "(a row per block and probe; the bag's own, or computed with the FFT node's defaults) "
+        "to DIR/<topic>.<format>. Columns carry their SI unit: time_s, left_x_m, "
+        "shaft_speed_rad_per_s, 1X_phase_lag_rad.")
+    p.add_argument("bag", metavar="FILE.mcap", help="the bag to read")
+    p.add_argument("--format", choices=("csv", "parquet", "npz"), required=True,
+                   help="table format")
+    p.add_argument("--out", "-o", required=True, metavar="DIR",
+                   help="directory for the tables (created if missing)")
+    p.add_argument("--force", "-f", action="store_true", help="overwrite existing tables")
+    p.add_argument("--t0", type=_non_negative, metavar="T", help="start time, s")
+    p.add_argument("--t1", type=_positive, metavar="T", help="end time, s")
 
 
 def main(argv: Sequence[str] | None = None) -> int:
