@@ -64,6 +64,7 @@ from rotor_sim_ros.messages.waveform import (  # noqa: E402
     unpack_waveform,
 )
 from rotor_sim_ros.nodes.status_node import (  # noqa: E402
+    Display,
     amplitude_window,
     format_status,
     overall_pk_pk,
@@ -165,13 +166,67 @@ def test_status_line_helpers():
     np.testing.assert_allclose(overall_pk_pk(x), [1e-5, 0.0], atol=1e-9)
     sim = {"sim_time": "1.25", "real_time_factor": "0.98", "target_real_time_factor": "1",
            "state": "running", "level": "OK", "message": ""}
-    line = format_status(sim, {"left_x": 2.5e-5}, (0.1, 5), {"left_x": 2.0e-5})
-    assert line == ("t 1.250 s | RTF 0.98 (target 1) | running | overall µm pk-pk (last 5 rev): "
-                    "left_x 25.0 | 1X µm pk-pk: left_x 20.0")
+    lines = format_status(sim, {"left_x": 2.5e-5}, (0.1, 5), {"left_x": 2.0e-5})
+    assert lines == ["t 1.250 s  RTF 0.98 (target 1)  running",
+                     "µm pk-pk (last 5 rev)  left_x",
+                     "overall                  25.0",
+                     "1X                       20.0"]
     failed = dict(sim, state="failed", level="ERROR", message="film closed at t = 0.39 s")
-    assert "failed (film closed at t = 0.39 s)" in format_status(failed, None, (0.1, 0), None)
-    assert format_status(None, None, (0.1, 0), None) == (
-        "waiting for the simulator's /diagnostics | waiting for probes")
+    assert "failed (film closed at t = 0.39 s)" in format_status(failed, None, (0.1, 0), None)[0]
+    assert format_status(None, None, (0.1, 0), None) == [
+        "waiting for the simulator's /diagnostics  waiting for probes"]
+
+
+@pytest.mark.parametrize("width", [80, 60])
+def test_status_block_fits_the_width_with_every_probes_overall_and_1x(width):
+    """8 probes (the damper model's shaft and housing pairs): wrapped, none cut off."""
+    names = [f"{s}_{a}" for s in ("left", "right", "left_housing", "right_housing")
+             for a in "xy"]
+    pk_pk = {n: (i + 1) * 1.11e-5 for i, n in enumerate(names)}
+    one_x = {n: (i + 1) * 1.0e-6 for i, n in enumerate(names)}
+    sim = {"sim_time": "12.5", "real_time_factor": "1.00", "target_real_time_factor": "1",
+           "state": "running", "level": "OK", "message": ""}
+    lines = format_status(sim, pk_pk, (0.1, 14), one_x, width)
+    assert all(len(line) <= width for line in lines), lines
+    found = {}
+    for header, overall, first in zip(lines[1::3], lines[2::3], lines[3::3], strict=True):
+        assert overall.startswith("overall") and first.startswith("1X")
+        for name, a, b in zip(header.split()[5:], overall.split()[1:], first.split()[1:],
+                              strict=True):
+            found[name] = (float(a), float(b))
+    assert found == {n: (round(pk_pk[n] * 1e6, 1), round(one_x[n] * 1e6, 1)) for n in names}
+
+
+class _Terminal:
+    def __init__(self):
+        self.text = ""
+
+    def isatty(self):
+        return True
+
+    def write(self, text):
+        self.text += text
+
+    def flush(self):
+        pass
+
+
+def test_display_redraws_the_block_in_place():
+    term = _Terminal()
+    display = Display(term)
+    display.status(["a", "b", "c"])
+    assert term.text == "a\nb\nc"
+    term.text = ""
+    display.message("log line")  # above the block: back 2 lines, clear, text, block again
+    assert term.text == "\x1b[2F\x1b[Jlog line\na\nb\nc"
+    term.text = ""
+    display.status(["d"])
+    assert term.text == "\x1b[2F\x1b[Jd"
+    term.text = ""
+    display.status(["e"])
+    assert term.text == "\r\x1b[Je"
+    display.close()
+    assert term.text.endswith("\n")
 
 
 # -- helpers of the DDS tests ---------------------------------------------------------------------
@@ -500,10 +555,14 @@ def test_bringup_shows_status_lines_and_stops_cleanly_on_sigint():
         argv = [sys.executable, "-m", "rotor_sim_ros.tools.bringup", "--model", "jeffcott",
                 "--scenario", "jeffcott_step"]
         with NodeProcess(argv, domain.env) as bringup:
-            wait_until("a status line with probe amplitudes and the sim time", lambda: any(
-                line.startswith("t ") and "overall µm pk-pk" in line
-                for line in bringup.output().splitlines()), timeout=FIRST_CHUNK_TIMEOUT,
-                process=bringup)
+            def status_block():
+                lines = bringup.output().splitlines()
+                return any(line.startswith("t ") and following.startswith("µm pk-pk (last ")
+                           and "left_x" in following
+                           for line, following in zip(lines, lines[1:], strict=False))
+
+            wait_until("a status block with the sim time and probe amplitudes", status_block,
+                       timeout=FIRST_CHUNK_TIMEOUT, process=bringup)
             assert len(processes_in_domain(domain)) >= 3  # bringup, simulator, fft
             wait_until("the children's log lines", lambda: "[simulator]" in bringup.output()
                        and "[fft]" in bringup.output(), process=bringup)

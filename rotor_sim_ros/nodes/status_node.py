@@ -1,11 +1,13 @@
-"""Status node: a one-line terminal summary of the running simulation, once per second.
+"""Status node: a terminal summary of the running simulation, once per second.
 
 Subscribes to ``probes`` (+ ``probes/info``), ``/diagnostics`` and, if the FFT node runs,
-``vectors`` (+ ``vectors/info``). Each line shows the simulator's sim time, achieved and target
-real-time factor and state, then the overall (direct) amplitude of every probe in µm
-peak-to-peak over the last whole revolutions spanning at least ``window`` s, and the FFT's
-1X amplitude in µm peak-to-peak. µm are display units only; the topics carry metres. On a
-terminal the line is rewritten in place; otherwise one line is printed per period.
+``vectors`` (+ ``vectors/info``). Each block shows the simulator's sim time, achieved and
+target real-time factor and state on its first line, then a table with a column per probe: the
+overall (direct) amplitude in µm peak-to-peak over the last whole revolutions spanning at
+least ``window`` s, and the FFT's 1X amplitude in µm peak-to-peak. The table wraps its columns
+to the terminal's width (80 when it is unknown), so every probe's overall and 1X stay visible.
+µm are display units only; the topics carry metres. On a terminal the block is redrawn in
+place; otherwise it is printed once per period.
 """
 
 from __future__ import annotations
@@ -68,13 +70,51 @@ def overall_pk_pk(samples: np.ndarray) -> np.ndarray:
     return direct_pkpk(samples)
 
 
-def _um(values: dict[str, float]) -> str:
-    return "  ".join(f"{name} {v * 1e6:.1f}" for name, v in values.items())
+WIDTH = 80
+"""Columns of the status block when the terminal's width is unknown (not a terminal)."""
+_VALUE = 7  # characters of one amplitude column, "12345.6"
+
+
+def _cell(value: float | None, width: int) -> str:
+    text = "n/a" if value is None or not math.isfinite(value) else f"{value * 1e6:.1f}"
+    return text.rjust(width)
+
+
+def probe_table(pk_pk: dict[str, float], one_x: dict[str, float] | None,
+                over: str, width: int = WIDTH) -> list[str]:
+    """Lay out the overall and 1X amplitude (m pk-pk) of every probe in ``width`` columns.
+
+    A header row of probe names, then the ``overall`` and ``1X`` rows in µm pk-pk (display
+    units), one column per probe; probes that do not fit the width continue in another such
+    block below. ``over`` names the span of the overall amplitude (``5 rev``); a probe without
+    an FFT 1X reads ``n/a``.
+    """
+    label = f"µm pk-pk ({over})"
+    rows = ("overall", "1X")
+    lw = max(len(label), *(len(r) for r in rows))
+    names = list(pk_pk)
+    lines: list[str] = []
+    start = 0
+    while start < len(names):
+        group, used = [], lw
+        for name in names[start:]:
+            w = 1 + max(_VALUE, len(name))
+            if group and used + w > width:
+                break
+            group.append((name, w))
+            used += w
+        lines.append(label.ljust(lw) + "".join(n.rjust(w) for n, w in group))
+        lines.append("overall".ljust(lw) + "".join(_cell(pk_pk[n], w) for n, w in group))
+        lines.append("1X".ljust(lw) + "".join(
+            _cell(None if one_x is None else one_x.get(n), w) for n, w in group))
+        start += len(group)
+    return lines
 
 
 def format_status(simulator: dict[str, str] | None, pk_pk: dict[str, float] | None,
-                  window: tuple[float, int], one_x: dict[str, float] | None) -> str:
-    """Compose one status line.
+                  window: tuple[float, int], one_x: dict[str, float] | None,
+                  width: int = WIDTH) -> list[str]:
+    """Compose the status block: a line on the run, then the probes' amplitude table.
 
     Parameters
     ----------
@@ -87,11 +127,13 @@ def format_status(simulator: dict[str, str] | None, pk_pk: dict[str, float] | No
         The span (s) and whole revolutions the amplitudes were computed over.
     one_x : dict or None
         Probe name → 1X amplitude, m pk-pk, from the FFT node (``None``: not available).
+    width : int
+        Terminal columns; the table wraps its probe columns to fit (:func:`probe_table`).
 
     Returns
     -------
-    str
-        The line, amplitudes in µm pk-pk (display units).
+    list of str
+        The lines, amplitudes in µm pk-pk (display units).
 
     """
     parts = []
@@ -109,55 +151,67 @@ def format_status(simulator: dict[str, str] | None, pk_pk: dict[str, float] | No
         parts.append(state)
     if pk_pk is None:
         parts.append("waiting for probes")
-    else:
-        span, revolutions = window
-        over = f"{revolutions} rev" if revolutions else f"{span:.2f} s"
-        parts.append(f"overall µm pk-pk (last {over}): {_um(pk_pk)}")
-    if one_x:
-        parts.append(f"1X µm pk-pk: {_um(one_x)}")
-    return " | ".join(parts)
+        return ["  ".join(parts)]
+    span, revolutions = window
+    over = f"last {revolutions} rev" if revolutions else f"last {span:.2f} s"
+    return ["  ".join(parts)] + probe_table(pk_pk, one_x, over, width)
 
 
 class Display:
-    """Writes status lines: rewritten in place on a terminal, one per line otherwise.
+    """Writes the status block: redrawn in place on a terminal, printed otherwise.
 
-    :meth:`message` prints other text (e.g. child process output) above the status line.
+    :meth:`message` prints other text (e.g. child process output) above the block.
     Thread-safe.
     """
 
     def __init__(self, stream: TextIO | None = None):
         self.stream = stream or sys.stdout
         self.tty = self.stream.isatty()
-        self._line = ""
+        self._lines: list[str] = []
         self._lock = threading.Lock()
 
-    def status(self, line: str) -> None:
-        """Show a new status line."""
+    @property
+    def width(self) -> int:
+        """Columns to lay the block out in: the terminal's, else :data:`WIDTH`."""
+        return shutil.get_terminal_size().columns if self.tty else WIDTH
+
+    def _home(self) -> str:
+        """Escape sequence back to the start of the drawn block, clearing it."""
+        up = len(self._lines) - 1
+        return ("\r" if up <= 0 else f"\x1b[{up}F") + "\x1b[J" if self._lines else ""
+
+    def _draw(self) -> str:
+        width = self.width
+        return "\n".join(line if len(line) < width else line[:max(width - 2, 1)] + "…"
+                         for line in self._lines)
+
+    def status(self, lines: list[str]) -> None:
+        """Show a new status block."""
         with self._lock:
             if self.tty:
-                width = shutil.get_terminal_size().columns
-                self._line = line if len(line) < width else line[:max(width - 2, 1)] + "…"
-                self.stream.write("\r" + self._line + "\x1b[K")
+                home = self._home()
+                self._lines = list(lines)
+                self.stream.write(home + self._draw())
             else:
-                self.stream.write(line + "\n")
+                self.stream.write("\n".join(lines) + "\n")
             self.stream.flush()
 
     def message(self, text: str) -> None:
-        """Print a line of other output without garbling the status line."""
+        """Print a line of other output without garbling the status block."""
         with self._lock:
-            if self.tty and self._line:
-                self.stream.write("\r\x1b[K" + text + "\n" + self._line)
+            if self.tty and self._lines:
+                self.stream.write(self._home() + text + "\n" + self._draw())
             else:
                 self.stream.write(text + "\n")
             self.stream.flush()
 
     def close(self) -> None:
-        """End the status line on a terminal."""
+        """End the status block on a terminal."""
         with self._lock:
-            if self.tty and self._line:
+            if self.tty and self._lines:
                 self.stream.write("\n")
                 self.stream.flush()
-            self._line = ""
+            self._lines = []
 
 
 class StatusNode(Node):
@@ -271,7 +325,8 @@ class StatusNode(Node):
 
     def _show(self) -> None:
         pk_pk, window = self.pk_pk()
-        self.display.status(format_status(self._simulator, pk_pk, window, self._one_x))
+        self.display.status(format_status(self._simulator, pk_pk, window, self._one_x,
+                                          self.display.width))
 
     def destroy_node(self) -> None:
         """End the status line, then destroy the node."""
