@@ -16,10 +16,19 @@ from rotor_sim_ros.tools import cli  # noqa: E402
 from rotor_sim_ros.tools.bag import read_streams  # noqa: E402
 from rotor_sim_ros.tools.plots import build_figures  # noqa: E402
 
-UNIT = re.compile(r"(µm|mrad|\bN\b|\bs\b|Hz)")
+UNIT = re.compile(r"(µm|mrad|\bN\b|\bs\b|Hz|deg|rpm|cpm)")
 SFD_FILES = {"orbit_bearings.png", "orbit_nodes.png", "orbit_housings.png", "probes.png",
              "spectrum_left_x.png", "waterfall_left_x.png", "bearing_forces.png",
-             "pads_left.png", "pads_right.png"}
+             "pads_left.png", "pads_right.png", "trend.png", "centreline.png",
+             "full_spectrum_left_x_left_y.png", "full_spectrum_right_x_right_y.png",
+             "orbit_left_x_left_y.png", "orbit_right_x_right_y.png"}
+RUNUP = """format: rotor_sim_ros/scenario/1
+name: jeffcott_ramp
+model: jeffcott
+duration: 1.2
+events:
+  - {time: 0.05, name: ramp, set_speed: {speed_rpm: 4200.0, rate: 120.0}}
+"""
 
 
 @pytest.fixture(scope="module")
@@ -106,3 +115,62 @@ def test_no_clearance_without_model_information(sfd_bag):
     ax = _axes_with_data(figures["orbit_bearings.png"])[0]
     assert "clearance unknown" in ax.get_title()
     assert not any("clearance" in line.get_label() for line in ax.lines)
+
+
+@pytest.fixture(scope="module")
+def runup_bag(tmp_path_factory):
+    d = tmp_path_factory.mktemp("runup")
+    (d / "ramp.yaml").write_text(RUNUP)
+    out = d / "ramp.mcap"
+    assert cli.main(["simulate", "--scenario", str(d / "ramp.yaml"), "--out", str(out),
+                     "--no-progress"]) == 0
+    return out
+
+
+def test_runup_gives_bode_polar_and_cascade_from_the_tracked_vectors(runup_bag):
+    from rotor_sim_ros.monitoring.diagnostic_data import order_track
+
+    rec = read_streams(runup_bag)
+    figures = build_figures(rec)
+    assert {"bode.png", "polar.png", "cascade_left_x.png"} <= set(figures)
+    probes, kp = rec.stream("probes"), rec.stream("keyphasor")
+    track = order_track(probes.data, kp.channel("shaft_angle"), kp.channel("shaft_speed"),
+                        probes.times, (0.5, 1.0, 2.0), 8)
+    amp_axes = figures["bode.png"].axes[0]  # left_x amplitude
+    one_x = next(line for line in amp_axes.lines if line.get_label() == "1X")
+    rpm, um = one_x.get_data()
+    np.testing.assert_allclose(rpm, track.speed_rpm)
+    np.testing.assert_allclose(um, 2e6 * track.amplitude[:, 0, 1])
+    assert "speed, rpm" in figures["bode.png"].axes[-1].get_xlabel()
+    # the cascade's 1X line passes through every block's own speed, not the mean speed
+    ax = figures["cascade_left_x.png"].axes[0]
+    lines = [ln for ln in ax.lines if ln.get_linestyle() == ":"]
+    f, block_rpm = lines[1].get_data()  # orders 0.5, 1, 2, 3
+    np.testing.assert_allclose(f, block_rpm / 60.0, rtol=1e-12)
+    assert np.ptp(block_rpm) > 800.0
+    wf = figures["waterfall_left_x.png"].axes[0]
+    f_wf, t_wf = next(ln for ln in wf.lines if ln.get_linestyle() == ":").get_data()
+    assert np.ptp(f_wf) > 5.0  # 0.5X moves with the speed (the mean would be a vertical line)
+
+
+def test_spectrum_units_and_log_amplitude(sfd_bag):
+    rec = read_streams(sfd_bag)
+    for unit, word, scale in (("cpm", "cpm", 60.0), ("orders", "orders", 1.0 / (8000 / 60))):
+        ax = _axes_with_data(build_figures(rec, freq_units=unit)["spectrum_left_x.png"])[0]
+        assert word in ax.get_xlabel()
+        hz = _axes_with_data(build_figures(rec)["spectrum_left_x.png"])[0]
+        np.testing.assert_allclose(ax.lines[0].get_xdata(), hz.lines[0].get_xdata() * scale,
+                                   rtol=2e-3)
+    log = build_figures(rec, log=True)
+    assert _axes_with_data(log["spectrum_left_x.png"])[0].get_yscale() == "log"
+    assert _axes_with_data(log["trend.png"])[0].get_yscale() == "log"
+
+
+def test_probe_titles_leave_out_the_dc_drift():
+    from rotor_sim_ros.tools.plots import probe_title
+
+    phi = np.linspace(0, 2 * np.pi * 50, 20001)
+    x = 5e-6 * np.cos(phi) + np.linspace(0.0, 3e-5, phi.size)  # 30 µm of drift
+    title = probe_title("left_x", x, phi)
+    assert title.startswith("probe left_x: 10.") and "drift 29." in title
+    assert f"{np.ptp(x) * 1e6:.2f}" in probe_title("left_x", x, None)  # no keyphasor: max − min

@@ -224,6 +224,7 @@ def build_parser() -> argparse.ArgumentParser:
     plot.add_argument("--t1", type=_positive, metavar="T", help="end time, s")
     plot.add_argument("--dpi", type=_bounded_count(10, 1200), default=110,
                       help="resolution, dots per inch, 10-1200 (default 110)")
+    _add_spectrum_units(plot)
 
     for name, what in (("modes", "damped natural frequencies (Hz, rpm), log decrements and "
                         "whirl directions of the linearised system"),
@@ -250,6 +251,15 @@ def build_parser() -> argparse.ArgumentParser:
     _add_monitor(sub)
     _add_export(sub)
     return parser
+
+
+def _add_spectrum_units(plot: argparse.ArgumentParser) -> None:
+    """Add the spectra's axis options of ``plot``."""
+    plot.add_argument("--freq-units", choices=("hz", "cpm", "orders"), default="hz",
+                      help="frequency axis of the spectra: Hz, cycles per minute or orders of "
+                      "running speed (default hz; waterfall and cascade: hz or cpm)")
+    plot.add_argument("--amplitude", choices=("linear", "log"), default="linear",
+                      help="amplitude axis of the spectra, Bode and trend (default linear)")
 
 
 def _add_monitor(sub: argparse._SubParsersAction) -> None:

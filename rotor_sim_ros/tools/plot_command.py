@@ -31,8 +31,9 @@ def cmd_plot(args: argparse.Namespace) -> int:
     if len(empty) == len(rec.streams):
         raise UsageError(f"{path}: no samples in the selected time range")
     try:
-        figures = build_figures(rec, probe=args.probe)
-    except (MissingDataError, PlotError) as exc:
+        figures = build_figures(rec, probe=args.probe, freq_units=args.freq_units,
+                                log=args.amplitude == "log")
+    except (MissingDataError, PlotError, ValueError) as exc:
         raise UsageError(str(exc)) from None
     try:
         written = save_figures(figures, args.out, dpi=args.dpi)

@@ -39,8 +39,15 @@ from typing import TYPE_CHECKING
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.colors import LogNorm
 from matplotlib.figure import Figure
 
+from ..monitoring.diagnostic_data import (
+    cascade,
+    frequency_axis,
+    keyphasor_indices,
+    per_revolution_pk_pk,
+)
 from ..monitoring.spectrum import make_window, power_spectrum
 
 if TYPE_CHECKING:
@@ -158,19 +165,37 @@ def housing_orbits(rec: Recording, summary: dict) -> Figure:
     return fig
 
 
+def probe_title(name: str, values: np.ndarray, angle: np.ndarray | None) -> str:
+    """Title of a probe's history: its vibration pk-pk without the drift of the DC gap.
+
+    With the keyphasor angle, the largest pk-pk within one revolution
+    (:func:`~rotor_sim_ros.monitoring.diagnostic_data.per_revolution_pk_pk`) and, apart, the
+    change of the per-revolution mean (the drift); without it, ``max − min`` of the window.
+    """
+    revs = per_revolution_pk_pk(values, angle) if angle is not None else np.zeros((1, 0))
+    if revs.shape[1] == 0:
+        ptp = float(np.ptp(values)) * UM if values.size else 0.0
+        return f"probe {name}: {ptp:.2f} {SCALING_LABEL} over the window"
+    pulses = keyphasor_indices(angle)
+    means = [values[a:b].mean() for a, b in zip(pulses[:-1], pulses[1:], strict=True)]
+    drift = (max(means) - min(means)) * UM
+    return (f"probe {name}: {revs.max() * UM:.2f} {SCALING_LABEL} (largest within one "
+            f"revolution); DC gap drift {drift:.2f} µm over the window")
+
+
 def probe_histories(rec: Recording) -> Figure:
-    """Time history of every probe, titled with its peak-to-peak value."""
+    """Time history of every probe, titled with its vibration pk-pk (:func:`probe_title`)."""
     probes = rec.stream("probes")
     n = len(probes.channels)
     fig = new_figure(10.0, 2.2 * n + 1.0)
     axes = fig.subplots(n, 1, sharex=True, squeeze=False)[:, 0]
     t = probes.times
+    angle = _angle(rec, probes)
     for ax, name, values in zip(axes, probes.channels, probes.data, strict=True):
-        ptp = float(np.ptp(values)) * UM if values.size else 0.0
         ax.plot(t, values * UM, lw=0.7, label=name)
         ax.set_xlabel("time, s")
         ax.set_ylabel("displacement, µm")
-        ax.set_title(f"probe {name}: {ptp:.2f} {SCALING_LABEL} over the window", fontsize="small")
+        ax.set_title(probe_title(name, values, angle), fontsize="small")
         ax.grid(True, lw=0.3)
         ax.legend(loc="upper right", fontsize="x-small")
     fig.suptitle("Proximity probes (shaft relative to the probe mount)")
@@ -219,6 +244,16 @@ def pad_histories(rec: Recording, support: str) -> Figure:
     return fig
 
 
+def _angle(rec: Recording, probes: StreamData) -> np.ndarray | None:
+    """Return the keyphasor angle at the probes' samples, or ``None``."""
+    if not rec.has("keyphasor"):
+        return None
+    kp = rec.stream("keyphasor")
+    if "shaft_angle" not in kp.channels or not np.array_equal(kp.index, probes.index):
+        return None
+    return kp.channel("shaft_angle")
+
+
 def _running_speed_hz(rec: Recording) -> float | None:
     if not rec.has("keyphasor"):
         return None
@@ -243,14 +278,24 @@ def mark_orders(ax: Axes, speed_hz: float | None, fmax: float, color: str = "0.3
 
 def spectrum_axes(ax: Axes, f: np.ndarray, amp: np.ndarray, label: str, ylabel: str,
                   fmax: float, speed_hz: float | None,
-                  orders: Sequence[float] = ORDERS) -> None:
-    """Draw an amplitude spectrum up to ``fmax`` (Hz) with the running-speed orders marked."""
+                  orders: Sequence[float] = ORDERS, freq_units: str = "hz",
+                  log: bool = False) -> None:
+    """Draw an amplitude spectrum up to ``fmax`` (Hz) with the running-speed orders marked.
+
+    ``freq_units`` (``hz``, ``cpm``, ``orders``: :func:`~rotor_sim_ros.monitoring.
+    diagnostic_data.frequency_axis`) sets the frequency axis, ``log`` a logarithmic amplitude.
+    """
     sel = f <= fmax
-    ax.plot(f[sel], amp[sel], lw=0.8, label=label)
-    mark_orders(ax, speed_hz, fmax, orders=orders)
-    ax.set_xlabel("frequency, Hz")
+    fx, xlabel = frequency_axis(f, speed_hz, freq_units)
+    scale = float(fx[1] / f[1]) if f.size > 1 and f[1] > 0 else 1.0
+    ax.plot(fx[sel], amp[sel], lw=0.8, label=label)
+    mark_orders(ax, None if speed_hz is None else speed_hz * scale, fmax * scale,
+                orders=orders)
+    ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
-    ax.set_xlim(0.0, fmax)
+    ax.set_xlim(0.0, fmax * scale)
+    if log:
+        ax.set_yscale("log")
     ax.grid(True, lw=0.3)
 
 
@@ -261,7 +306,8 @@ def _fmax(speed_hz: float | None, dt: float) -> float:
     return min(nyquist, max(10.0 * speed_hz, 100.0))
 
 
-def probe_spectrum(rec: Recording, probe: str) -> Figure:
+def probe_spectrum(rec: Recording, probe: str, freq_units: str = "hz",
+                   log: bool = False) -> Figure:
     """Amplitude spectrum of one probe over the whole record (Hann window, µm pk-pk)."""
     probes = rec.stream("probes")
     x = probes.channel(probe)
@@ -273,7 +319,7 @@ def probe_spectrum(rec: Recording, probe: str) -> Figure:
     fig = new_figure(10.0, 4.5)
     ax = fig.add_subplot()
     spectrum_axes(ax, spec.frequencies, spec.amplitude("peak_to_peak") * UM, probe,
-                  f"amplitude, {SCALING_LABEL}", fmax, speed)
+                  f"amplitude, {SCALING_LABEL}", fmax, speed, freq_units=freq_units, log=log)
     ax.legend(loc="upper right", fontsize="x-small")
     run = f", running speed {speed * 60:.0f} rpm" if speed else ""
     ax.set_title(f"Spectrum of probe {probe}: {SCALING_LABEL}, Hann window, "
@@ -282,11 +328,13 @@ def probe_spectrum(rec: Recording, probe: str) -> Figure:
     return fig
 
 
-def probe_waterfall(rec: Recording, probe: str) -> Figure:
+def probe_waterfall(rec: Recording, probe: str, freq_units: str = "hz",
+                    log: bool = False) -> Figure:
     """Spectra of successive blocks of one probe vs time (Hann, 50 % overlap, µm pk-pk).
 
     The block aims at a line spacing of an eighth of the running speed, and is kept to at
-    most a quarter of the record so that at least seven blocks are drawn.
+    most a quarter of the record so that at least seven blocks are drawn. The order lines
+    follow each block's own speed (:func:`~rotor_sim_ros.monitoring.diagnostic_data.cascade`).
     """
     probes = rec.stream("probes")
     x = probes.channel(probe)
@@ -296,24 +344,36 @@ def probe_waterfall(rec: Recording, probe: str) -> Figure:
     n = max(min(wanted, x.size // 4), 32)
     if x.size < 2 * n:
         raise PlotError(f"probe {probe!r}: {x.size} samples, too few for a waterfall")
-    hop = n // 2
-    starts = np.arange(0, x.size - n + 1, hop)
-    blocks = np.stack([x[s:s + n] - x[s:s + n].mean() for s in starts])
-    spec = power_spectrum(blocks, make_window("hann", n), probes.dt)
+    kp = rec.stream("keyphasor") if rec.has("keyphasor") else None
+    omega = (kp.channel("shaft_speed") if kp is not None and kp.data.shape[1] == x.size
+             else np.full(x.size, (speed or 0.0) * 2.0 * math.pi))
+    cas = cascade(x, omega, t, probes.dt, n)
+    spec = cas.spectrum
     fmax = _fmax(speed, probes.dt)
     f = spec.frequencies
     sel = f <= fmax
     amp = spec.amplitude("peak_to_peak")[:, sel] * UM
-    centres = t[starts + n // 2]
+    unit = "cpm" if freq_units == "cpm" else "hz"
+    fx, xlabel = frequency_axis(f[sel], None, unit)
+    factor = 60.0 if unit == "cpm" else 1.0
     fig = new_figure(10.0, 6.0)
     ax = fig.add_subplot()
-    mesh = ax.pcolormesh(f[sel], centres, amp, shading="nearest", cmap="viridis")
+    norm = LogNorm(vmin=max(float(amp.max()) * 1e-4, 1e-12), vmax=max(float(amp.max()), 1e-11)
+                   ) if log else None
+    mesh = ax.pcolormesh(fx, cas.time, np.maximum(amp, 1e-12) if log else amp,
+                         shading="nearest", cmap="viridis", norm=norm)
     cbar = fig.colorbar(mesh, ax=ax)
     cbar.set_label(f"amplitude, {SCALING_LABEL}")
-    mark_orders(ax, speed, fmax, color="w")
-    ax.set_xlabel("frequency, Hz")
+    if np.any(cas.speed > 0):
+        for order in ORDERS:
+            line = order * cas.speed / (2.0 * math.pi) * factor
+            if np.min(line) < fx[-1]:
+                ax.plot(line, cas.time, ":", color="w", lw=0.9)
+                ax.text(line[-1], cas.time[-1], f" {order:g}X", color="w",
+                        fontsize="x-small", va="bottom")
+    ax.set_xlabel(xlabel)
     ax.set_ylabel("time (block centre), s")
-    ax.set_xlim(0.0, f[sel][-1])
+    ax.set_xlim(0.0, fx[-1])
     ax.set_title(f"Waterfall of probe {probe}: {SCALING_LABEL}, Hann window, block {n} samples "
                  f"({n * probes.dt * 1e3:.1f} ms, Δf = {spec.df:.1f} Hz), 50 % overlap",
                  fontsize="small")
@@ -321,13 +381,17 @@ def probe_waterfall(rec: Recording, probe: str) -> Figure:
 
 
 def build_figures(rec: Recording, probe: str | None = None,
-                  summary: dict | None = None) -> dict[str, Figure]:
+                  summary: dict | None = None, freq_units: str = "hz",
+                  log: bool = False) -> dict[str, Figure]:
     """All figures the recording supports, keyed by file name.
 
-    ``probe`` selects the probe of the spectrum and waterfall (default: the first);
-    ``summary`` overrides the model summary found with the recording.
+    ``probe`` selects the probe of the spectrum, waterfall and cascade (default: the first);
+    ``summary`` overrides the model summary found with the recording; ``freq_units`` (``hz``,
+    ``cpm``, ``orders``) and ``log`` set the spectra's frequency and amplitude axes. The
+    diagnostic set is :func:`~rotor_sim_ros.tools.diagnostic_plots.diagnostic_figures`.
     """
     from .bag import MissingDataError, model_summary_of
+    from .diagnostic_plots import diagnostic_figures
 
     summary = model_summary_of(rec) if summary is None else summary
     figures: dict[str, Figure] = {}
@@ -343,8 +407,9 @@ def build_figures(rec: Recording, probe: str | None = None,
         name = probe if probe is not None else probes.channels[0]
         if name not in probes.channels:
             raise MissingDataError(f"no probe {name!r} (probes: {', '.join(probes.channels)})")
-        figures[f"spectrum_{name}.png"] = probe_spectrum(rec, name)
-        figures[f"waterfall_{name}.png"] = probe_waterfall(rec, name)
+        figures[f"spectrum_{name}.png"] = probe_spectrum(rec, name, freq_units, log)
+        figures[f"waterfall_{name}.png"] = probe_waterfall(rec, name, freq_units, log)
+        figures.update(diagnostic_figures(rec, summary, name, freq_units, log))
     elif probe is not None:
         raise MissingDataError(f"no probe {probe!r}: the bag has no probes topic")
     if rec.has("bearing_forces"):
