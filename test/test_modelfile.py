@@ -51,7 +51,7 @@ def raw(path: Path) -> dict:
 def test_expected_files_are_shipped():
     assert MODELS == ["compressor8_tpb", "compressor8_tpb_sfd", "jeffcott", "jeffcott_linear"]
     assert SCENARIOS == ["api_baseline", "case1_16x", "case2_32x_sfd", "case2_32x_tpb",
-                         "impeller_loss_4x", "jeffcott_step"]
+                         "impeller_loss_4x", "jeffcott_step", "runup_coastdown"]
 
 
 @pytest.mark.parametrize("name", MODELS)

@@ -19,6 +19,14 @@ and exact film derivatives for the cavitated set) gives ``λ = −ζ ω_n ± j �
 oscillatory mode is reported with its damped natural frequency ``ω_d``, log decrement
 ``δ = −2π Re λ / Im λ`` and whirl direction (forward when the orbit of its largest shaft node
 turns with the rotor).
+
+Each mode is also told apart by where its kinetic energy sits (:func:`energy_shares`): a
+**rotor** mode (the shaft holds most of it), a **pad** mode (a pad's tilt or pivot motion) or a
+**housing** mode (a damper housing). Pad and housing modes with no shaft motion have no whirl
+direction (``"none"``). Equal eigenvalues of two distinct pads (e.g. the unloaded pads of two
+bearings, each ringing on its own tilt stiffness) are reported once per pad, not split into a
+forward and a backward member as a rotor's isotropic pair is. :func:`campbell` repeats the
+analysis over a speed sweep.
 """
 
 from __future__ import annotations
@@ -29,7 +37,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .dynamics import PD_CPIV, PD_CROT, PD_I, PD_KPIV, PD_KROT, PD_M
-from .equilibrium import static_equilibrium
+from .equilibrium import EquilibriumError, static_equilibrium
 from .jacobian import assemble_jacobian, make_jacobian_work
 from .speed import SpeedSegment
 from .system import RotorSystem
@@ -162,7 +170,10 @@ class Modes:
     """Damped modes of the linearised system at ``speed`` (rad/s), lowest first.
 
     ``frequency``: damped natural frequency ω_d (rad/s); ``log_decrement``; ``damping_ratio``;
-    ``whirl``: ``"forward"``/``"backward"``; ``shapes``: complex physical shaft DOFs (columns).
+    ``whirl``: ``"forward"``/``"backward"``, ``"none"`` for a pad or housing mode without
+    shaft motion; ``shapes``: complex physical shaft DOFs (columns); ``kind``: ``"rotor"``,
+    ``"pad"`` or ``"housing"`` (:func:`energy_shares`); ``location``: ``""`` for a rotor mode,
+    else the pad (``left/pad1``) or damper (``left/damper``) holding most of its energy.
     """
 
     speed: float
@@ -172,6 +183,8 @@ class Modes:
     damping_ratio: np.ndarray
     whirl: tuple[str, ...]
     shapes: np.ndarray
+    kind: tuple[str, ...] = ()
+    location: tuple[str, ...] = ()
 
     @property
     def frequency_hz(self) -> np.ndarray:
@@ -183,7 +196,8 @@ class Modes:
         return {"speed": self.speed, "frequency": self.frequency.tolist(),
                 "frequency_hz": self.frequency_hz.tolist(),
                 "log_decrement": self.log_decrement.tolist(),
-                "damping_ratio": self.damping_ratio.tolist(), "whirl": list(self.whirl)}
+                "damping_ratio": self.damping_ratio.tolist(), "whirl": list(self.whirl),
+                "kind": list(self.kind), "location": list(self.location)}
 
 
 def system_jacobian(system: RotorSystem, state: np.ndarray, speed: float) -> np.ndarray:
@@ -212,32 +226,84 @@ def _whirl_energy(shape: np.ndarray) -> tuple[float, float]:
     return float(np.sum(np.abs(x + 1j * y) ** 2)), float(np.sum(np.abs(x - 1j * y) ** 2))
 
 
-def _split_degenerate_pairs(lam: np.ndarray, shapes: np.ndarray, rel: float = 1e-6) -> None:
-    """Split degenerate eigenvalue pairs into forward and backward whirl.
+SHAFT_MOTION = 1e-6
+"""Shaft share of the kinetic energy below which a pad or housing mode has no whirl."""
 
-    Rotate each pair of (numerically) equal eigenvalues — an isotropic mode without
-    gyroscopic split — into its forward and backward circular members, in place.
+
+def energy_shares(system: RotorSystem, u: np.ndarray) -> tuple[np.ndarray, list[str]]:
+    """Kinetic-energy weights of the parts of mode displacements ``u`` (``n_u`` × modes).
+
+    Returns ``shares[p, j]``, the share of part ``p`` in mode ``j`` (0: the
+    shaft, ``T q`` with the shaft mass matrix; then each pad, ``I |δ|² + m |γ|²``; then each
+    damper housing, ``m (|x|² + |y|²)``), normalised per mode, and the parts' names
+    (``shaft``, ``<support>/pad<k>``, ``<support>/damper``).
+    """
+    return _shares(_part_weights(system), u)
+
+
+def _part_weights(system: RotorSystem) -> list[tuple[str, np.ndarray]]:
+    """Each part's kinetic-energy matrix on ``u`` (as ``(name, W)``, ``E = u^H W u``)."""
+    S, model, nq = system.arrays, system.model, system.n_q
+    T = system.basis.T
+    shaft = np.zeros((system.n_u, system.n_u))
+    shaft[:nq, :nq] = T.T @ system.M @ T
+    parts = [("shaft", shaft)]
+    bearings = model.tilting_pad_supports
+    first: dict[int, int] = {}
+    for k in range(system.n_pads):
+        b = int(S.pad_bearing[k])
+        first.setdefault(b, k)
+        w = np.zeros((system.n_u, system.n_u))
+        i = system.pad_index(k)
+        w[i, i], w[i + 1, i + 1] = S.pad_dyn[k, PD_I], S.pad_dyn[k, PD_M]
+        parts.append((f"{bearings[b].name}/pad{k - first[b] + 1}", w))
+    for d, sup in enumerate(model.damper_supports):
+        w = np.zeros((system.n_u, system.n_u))
+        i = system.housing_index(d)
+        w[i, i] = w[i + 1, i + 1] = S.damper_dyn[d, 0]
+        parts.append((f"{sup.name}/damper", w))
+    return parts
+
+
+def _shares(parts: list[tuple[str, np.ndarray]], u: np.ndarray) -> tuple[np.ndarray, list[str]]:
+    e = np.array([np.real(np.einsum("ij,ik,kj->j", u.conj(), w, u)) for _, w in parts])
+    return e / np.maximum(e.sum(axis=0), 1e-300), [name for name, _ in parts]
+
+
+def _rotate_degenerate_pairs(lam: np.ndarray, u: np.ndarray, shaft_rows: np.ndarray,
+                             parts: list[tuple[str, np.ndarray]], rel: float = 1e-6) -> None:
+    """Pick a meaningful basis for each pair of (numerically) equal eigenvalues, in place.
+
+    A pair whose energy is mostly in the shaft (an isotropic rotor mode without gyroscopic
+    split) is rotated into its forward and backward circular members; any other pair (two
+    distinct pads or housings that happen to share a frequency) into the members that each
+    put the most energy into one part. ``shaft_rows`` maps ``u`` to the physical shaft DOFs.
     """
     j = 0
     while j + 1 < len(lam):
-        if abs(lam[j + 1] - lam[j]) <= rel * abs(lam[j]):
-            V = shapes[:, j:j + 2]
-            x, y = V[0::4], V[1::4]
+        if abs(lam[j + 1] - lam[j]) > rel * abs(lam[j]):
+            j += 1
+            continue
+        V = u[:, j:j + 2]
+        mats = [V.conj().T @ w @ V for _, w in parts]
+        total = sum(mats)
+        if np.trace(mats[0]).real >= 0.5 * np.trace(total).real:
+            shaft = shaft_rows @ V
+            x, y = shaft[0::4], shaft[1::4]
             Pf, Pb = x + 1j * y, x - 1j * y
-            F = Pf.conj().T @ Pf
-            B = Pb.conj().T @ Pb
+            F, B = Pf.conj().T @ Pf, Pb.conj().T @ Pb
             # maximise the forward fraction c*Fc / c*(F + B)c over the pair's span
             w, c = np.linalg.eig(np.linalg.solve(F + B, F))
-            order = np.argsort(-w.real)
-            shapes[:, j:j + 2] = V @ c[:, order]
-            j += 2
         else:
-            j += 1
+            p = 1 + int(np.argmax([np.trace(m).real for m in mats[1:]]))
+            w, c = np.linalg.eig(np.linalg.solve(total, mats[p]))
+        u[:, j:j + 2] = V @ c[:, np.argsort(-w.real)]
+        j += 2
 
 
 def modal_analysis(system: RotorSystem, speed: float | None = None, n_modes: int = 12,
                    min_frequency: float = 1.0, max_damping_ratio: float = 0.9) -> Modes:
-    """Damped natural frequencies, log decrements and whirl directions at ``speed``.
+    """Damped natural frequencies, log decrements, whirl and kind of the modes at ``speed``.
 
     Linearises about the static equilibrium (the zero state for a model without supports)
     and keeps the ``n_modes`` lowest oscillatory modes above ``min_frequency`` (rad/s) with a
@@ -254,14 +320,102 @@ def modal_analysis(system: RotorSystem, speed: float | None = None, n_modes: int
     keep = (lam.imag > min_frequency) & (-lam.real / np.abs(lam) <= max_damping_ratio)
     lam, vec = lam[keep], vec[:, keep]
     order = np.argsort(lam.imag)[:n_modes]
-    lam, vec = lam[order], vec[:, order]
-    shapes = system.basis.T @ vec[:system.n_q]
-    _split_degenerate_pairs(lam, shapes)
-    whirl = []
+    lam, u = lam[order], vec[:system.n_u, order]
+    shaft_rows = np.zeros((system.basis.T.shape[0], system.n_u))
+    shaft_rows[:, :system.n_q] = system.basis.T
+    parts = _part_weights(system)
+    _rotate_degenerate_pairs(lam, u, shaft_rows, parts)
+    shapes = shaft_rows @ u
+    shares, names = _shares(parts, u)
+    whirl, kind, location = [], [], []
+    housings = np.array([n.endswith("/damper") for n in names])
     for j in range(shapes.shape[1]):
         fwd, bwd = _whirl_energy(shapes[:, j])
-        whirl.append("forward" if fwd >= bwd else "backward")
+        shaft = shares[0, j]
+        if shaft >= 0.5:
+            kind.append("rotor")
+            location.append("")
+        else:
+            p = 1 + int(np.argmax(shares[1:, j]))
+            kind.append("housing" if housings[p] else "pad")
+            location.append(names[p])
+        if kind[-1] != "rotor" and shaft < SHAFT_MOTION:
+            whirl.append("none")
+        else:
+            whirl.append("forward" if fwd >= bwd else "backward")
     wd = lam.imag
     logdec = -2 * np.pi * lam.real / wd
     zeta = -lam.real / np.abs(lam)
-    return Modes(om, lam, wd, logdec, zeta, tuple(whirl), shapes)
+    return Modes(om, lam, wd, logdec, zeta, tuple(whirl), shapes, tuple(kind), tuple(location))
+
+
+@dataclass(frozen=True)
+class Campbell:
+    """Modes over a speed sweep: arrays ``(speeds, n_modes)``, NaN / ``""`` where absent.
+
+    ``speed`` (rad/s); ``frequency`` (rad/s, damped); ``natural_frequency`` (rad/s, the
+    undamped ``|λ|``); ``log_decrement``; ``kind`` and ``whirl`` as in :class:`Modes`;
+    ``failed``: ``(speed, reason)`` where no equilibrium was found (a film too thin at that
+    speed), left out of the arrays as NaN.
+    """
+
+    speed: np.ndarray
+    frequency: np.ndarray
+    natural_frequency: np.ndarray
+    log_decrement: np.ndarray
+    kind: np.ndarray
+    whirl: np.ndarray
+    failed: tuple[tuple[float, str], ...] = ()
+
+    def critical_speeds(self, order: float = 1.0, whirl: str = "forward",
+                        undamped: bool = True) -> np.ndarray:
+        """Speeds (rad/s) where a rotor mode's frequency crosses ``order`` × the speed.
+
+        The intersections of the Campbell diagram's ``order`` line with the rotor modes of
+        ``whirl`` (``"forward"``, ``"backward"`` or ``"any"``), by linear interpolation between
+        the two sweep speeds that bracket a sign change of ``ω(Ω) − order·Ω``, the mode
+        followed between them as the one of the same kind and whirl nearest in frequency
+        (within 10 %). ``undamped`` uses the undamped natural frequency ``|λ|``, else the
+        damped ``ω_d``. The speeds come sorted, each crossing once.
+        """
+        freq = self.natural_frequency if undamped else self.frequency
+        ok = self.kind == "rotor"
+        if whirl != "any":
+            ok &= self.whirl == whirl
+        found = []
+        for i in range(self.speed.size - 1):
+            w0, w1 = self.speed[i], self.speed[i + 1]
+            for j in np.flatnonzero(ok[i]):
+                f0 = freq[i, j]
+                nxt = np.flatnonzero(ok[i + 1])
+                if not nxt.size:
+                    continue
+                k = nxt[np.argmin(np.abs(freq[i + 1, nxt] - f0))]
+                f1 = freq[i + 1, k]
+                if abs(f1 - f0) > 0.1 * f0:
+                    continue
+                g0, g1 = f0 - order * w0, f1 - order * w1
+                if g0 * g1 < 0 or g0 == 0:
+                    found.append(w0 + (w1 - w0) * g0 / (g0 - g1))
+        return np.unique(np.round(found, 9))
+
+
+def campbell(system: RotorSystem, speeds: np.ndarray, n_modes: int = 12) -> Campbell:
+    """Run :func:`modal_analysis` at each of ``speeds`` (rad/s) for a Campbell diagram."""
+    speeds = np.asarray(speeds, dtype=np.float64)
+    shape = (speeds.size, n_modes)
+    freq, natural, logdec = (np.full(shape, np.nan) for _ in range(3))
+    kind, whirl = np.full(shape, "", dtype=object), np.full(shape, "", dtype=object)
+    failed = []
+    for i, w in enumerate(speeds):
+        try:
+            m = modal_analysis(system, w, n_modes)
+        except EquilibriumError as exc:
+            failed.append((float(w), str(exc)))
+            continue
+        n = len(m.frequency)
+        freq[i, :n], logdec[i, :n] = m.frequency, m.log_decrement
+        natural[i, :n] = np.abs(m.eigenvalues)
+        kind[i, :n], whirl[i, :n] = m.kind, m.whirl
+    return Campbell(speeds, freq, natural, logdec, kind.astype(str), whirl.astype(str),
+                    tuple(failed))

@@ -82,7 +82,7 @@ class Run:
         self.n_steps = max(1, round(chunk_duration / sim.dt))
         self.chunk_sim_time = self.n_steps * sim.dt
         self.model_controls = Controls(*per_node(sim.unbalance, self.nodes),
-                                       float(sim.model.speed))
+                                       sim.initial_speed)
         self.initial = self.controls = self.model_controls
         self.speed_rate = 0.0
         self.pacer = Pacer(real_time_factor, self.chunk_sim_time)

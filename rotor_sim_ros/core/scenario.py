@@ -20,13 +20,15 @@ class Event:
 
     ``set_unbalance`` replaces the whole unbalance table (``None``: unchanged); ``set_speed``
     is ``(target rad/s, rate rad/s²)``: ramp from the current speed to the target at that rate
-    (``None``: unchanged).
+    (``None``: unchanged); ``coast_down`` is ``(target rad/s, windage k 1/rad)``: a trip,
+    the speed falling with ``Ω̇ = −k Ω²`` to the target (``None``: no trip).
     """
 
     time: float
     name: str
     set_unbalance: tuple[Unbalance, ...] | None = None
     set_speed: tuple[float, float] | None = None
+    coast_down: tuple[float, float] | None = None
 
 
 @dataclass(frozen=True)
@@ -35,7 +37,9 @@ class Scenario:
 
     ``model`` is the resolved absolute path of the model file (``None``: any model);
     ``duration`` (s) is the default run length of offline tools; ``unbalance`` replaces the
-    model's unbalance at ``t = 0`` (``None``: keep the model's).
+    model's unbalance at ``t = 0`` (``None``: keep the model's); ``start_speed`` (rad/s)
+    replaces the model's speed at ``t = 0``, e.g. slow roll before a run-up (``None``: the
+    model's).
     """
 
     name: str
@@ -44,6 +48,7 @@ class Scenario:
     duration: float
     unbalance: tuple[Unbalance, ...] | None
     events: tuple[Event, ...]
+    start_speed: float | None = None
 
 
 def check_scenario(scenario: Scenario, model: Model, source: str = "<scenario>") -> None:
@@ -61,8 +66,9 @@ def check_scenario(scenario: Scenario, model: Model, source: str = "<scenario>")
     Raises
     ------
     ModelFileError
-        If an unbalance node is outside the model or a ``set_speed`` target takes a turbulent
-        film beyond ``turbulence.RE_MAX``.
+        If an unbalance node is outside the model, a ``start`` or ``set_speed`` target takes a
+        turbulent film beyond ``turbulence.RE_MAX``, or a ``coast_down`` does not slow down
+        (its target at or above the speed the events before it leave).
 
     """
     n_nodes = model.rotor.n_nodes
@@ -75,9 +81,22 @@ def check_scenario(scenario: Scenario, model: Model, source: str = "<scenario>")
                 raise bad(source, f"{path}[{i}].node", u.node,
                           f"must be a node index in 0..{n_nodes - 1} of model {model.name!r} "
                           f"(0-based, {n_nodes} nodes)")
+    speed = model.speed
+    if scenario.start_speed is not None:
+        check_speed(model, scenario.start_speed, source, "start")
+        speed = scenario.start_speed
     for k, ev in enumerate(scenario.events):
         if ev.set_speed is not None:
             check_speed(model, ev.set_speed[0], source, f"events[{k}].set_speed")
+            speed = ev.set_speed[0]
+        if ev.coast_down is not None:
+            target = ev.coast_down[0]
+            if not target < speed:
+                raise bad(source, f"events[{k}].coast_down.speed", target,
+                          f"must be below the speed before the trip, {speed:g} rad/s (the "
+                          "last target before it, or the start speed): a coast-down slows "
+                          "the rotor")
+            speed = target
 
 
 def check_speed(model: Model, speed: float, source: str, path: str) -> None:

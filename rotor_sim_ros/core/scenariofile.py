@@ -21,9 +21,12 @@ from .scenario import Event, Scenario, check_scenario
 from .schema import NON_NEGATIVE, POSITIVE, Section, bad, fail, fmt, read_yaml, unique
 
 SCENARIO_FORMAT = "rotor_sim_ros/scenario/1"
-_SCENARIO_KEYS = ("format", "name", "description", "model", "duration", "unbalance", "events")
-_EVENT_KEYS = ("time", "name", "set_unbalance", "set_speed")
+_SCENARIO_KEYS = ("format", "name", "description", "model", "duration", "start", "unbalance",
+                  "events")
+_EVENT_KEYS = ("time", "name", "set_unbalance", "set_speed", "coast_down")
 _SET_SPEED_KEYS = ("speed", "speed_rpm", "rate")
+_START_KEYS = ("speed", "speed_rpm")
+_COAST_DOWN_KEYS = ("speed", "speed_rpm", "windage")
 
 ModelResolver = Callable[[str], str | Path]
 """Maps a scenario's ``model`` name to a model file; raises ``FileNotFoundError`` if none."""
@@ -48,16 +51,22 @@ def _event(path: str, raw: Any, src: str) -> Event:
     e = Section(src, path, raw, _EVENT_KEYS)
     time = e.number("time", "s", NON_NEGATIVE)
     name = e.token("name")
-    if not e.has("set_unbalance") and not e.has("set_speed"):
+    if not any(e.has(k) for k in ("set_unbalance", "set_speed", "coast_down")):
         raise fail(src, path, "an event needs set_unbalance (list of {node, magnitude, "
-                              "phase_deg}) and/or set_speed ({speed, rate})")
+                              "phase_deg}), set_speed ({speed, rate}) or coast_down ({speed, "
+                              "windage})")
+    if e.has("set_speed") and e.has("coast_down"):
+        raise fail(src, path, "an event has set_speed or coast_down, not both")
     unbalance = read_unbalances(e, "set_unbalance", None)
-    set_speed = None
+    set_speed = coast_down = None
     if e.has("set_speed"):
         s = e.section("set_speed", _SET_SPEED_KEYS)
         target = read_speed(s)
         set_speed = (target, s.number("rate", "rad/s²", POSITIVE))
-    return Event(time, name, unbalance, set_speed)
+    if e.has("coast_down"):
+        s = e.section("coast_down", _COAST_DOWN_KEYS)
+        coast_down = (read_speed(s), s.number("windage", "k of Ω̇ = −k·Ω², 1/rad", POSITIVE))
+    return Event(time, name, unbalance, set_speed, coast_down)
 
 
 def scenario_from_dict(d: Any, source: str = "<dict>", base_dir: str | Path | None = None, *,
@@ -97,6 +106,7 @@ def scenario_from_dict(d: Any, source: str = "<dict>", base_dir: str | Path | No
     model_path = _resolve_model_field(top, Path(base_dir) if base_dir is not None else None,
                                       resolve_model)
     duration = top.number("duration", "s", POSITIVE)
+    start_speed = read_speed(top.section("start", _START_KEYS)) if top.has("start") else None
     unbalance = read_unbalances(top, "unbalance", None)
     events, names = [], []
     for path, raw in top.items("events", [], what="events {time, name, set_unbalance, "
@@ -109,7 +119,8 @@ def scenario_from_dict(d: Any, source: str = "<dict>", base_dir: str | Path | No
         names.append((f"{path}.name", ev.name))
         events.append(ev)
     unique(source, names, "event name")
-    scenario = Scenario(name, description, model_path, duration, unbalance, tuple(events))
+    scenario = Scenario(name, description, model_path, duration, unbalance, tuple(events),
+                        start_speed)
     if model_path is not None:
         check_scenario(scenario, load_model(model_path), source)
     return scenario

@@ -141,7 +141,9 @@ class Simulation:
         self.system = RotorSystem(model, basis=basis or default_basis, max_frequency=max_frequency,
                                   unbalance_nodes=tuple(dict.fromkeys(nodes)),
                                   record_nodes=model.record_nodes)
-        self.equilibrium = static_equilibrium(self.system)
+        self.initial_speed = float(scenario.start_speed if scenario is not None and
+                                   scenario.start_speed is not None else model.speed)
+        self.equilibrium = static_equilibrium(self.system, speed=self.initial_speed)
         self._events_all = tuple(sorted(events, key=lambda e: e.time))
         self.channels = self._channels()
         self._obs = self._observation()
@@ -229,7 +231,8 @@ class Simulation:
         Back to the initial state: static equilibrium at ``t = 0``, initial speed and
         unbalance, all scenario events pending.
         """
-        self._speed = [SpeedSegment(0.0, 0.0, self.model.speed, 0.0, 0.0, self.model.speed)]
+        w0 = self.initial_speed
+        self._speed = [SpeedSegment(0.0, 0.0, w0, 0.0, 0.0, w0)]
         self._ctrl = self._speed[-1].array()
         self._unb = self.system.unbalance_table(self.initial_unbalance)
         self.unbalance = tuple(self.initial_unbalance)
@@ -283,12 +286,28 @@ class Simulation:
         self._speed.append(seg)
         self._ctrl[:] = seg.array()
 
+    def coast_down(self, target: float, windage: float) -> None:
+        """Coast down from now to ``target`` (rad/s) with ``Ω̇ = −windage·Ω²`` (a trip).
+
+        A rotor already at or below ``target`` (a live speed change before the trip) keeps
+        its speed.
+        """
+        t = self.t
+        phi, om, _ = self._speed[-1].state(t)
+        phi, om = float(phi), float(om)
+        seg = (SpeedSegment.coast_down(t, phi, om, windage, target) if target < om
+               else SpeedSegment(t, phi, om, 0.0, t, om))
+        self._speed.append(seg)
+        self._ctrl[:] = seg.array()
+
     def apply_event(self, event) -> None:
         """Apply a scenario event now."""
         if event.set_unbalance is not None:
             self.set_unbalance(event.set_unbalance)
         if event.set_speed is not None:
             self.set_speed(*event.set_speed)
+        if event.coast_down is not None:
+            self.coast_down(*event.coast_down)
 
     def trigger_next_event(self):
         """Apply the next pending scenario event immediately; returns it (or ``None``)."""
@@ -326,15 +345,7 @@ class Simulation:
             sel = which == i
             if not np.any(sel):
                 continue
-            dphi = angles[sel] - seg.phi0
-            tr = seg.t_end - seg.t0
-            phi_r = seg.omega0 * tr + 0.5 * seg.accel * tr * tr
-            if seg.accel != 0.0:
-                tau = (-seg.omega0 + np.sqrt(np.maximum(
-                    seg.omega0**2 + 2.0 * seg.accel * np.minimum(dphi, phi_r), 0.0))) / seg.accel
-            else:
-                tau = np.minimum(dphi, phi_r) / seg.omega0 if seg.omega0 > 0 else 0.0 * dphi
-            tau = np.where(dphi > phi_r, tr + (dphi - phi_r) / seg.omega_end, tau)
+            tau = seg.time_of_angle(angles[sel] - seg.phi0)
             out[sel] = seg.t0 + tau
         return out
 

@@ -244,6 +244,7 @@ def build_parser() -> argparse.ArgumentParser:
         if name == "modes":
             p.add_argument("--n-modes", type=_count, default=12, metavar="N",
                            help="number of modes, lowest first (default 12)")
+            _add_campbell(p)
         else:
             p.add_argument("--whirl-ratio", type=_positive, default=1.0, metavar="R",
                            help="whirl frequency / shaft speed of the pad condensation "
@@ -251,6 +252,17 @@ def build_parser() -> argparse.ArgumentParser:
     _add_monitor(sub)
     _add_export(sub)
     return parser
+
+
+def _add_campbell(modes: argparse.ArgumentParser) -> None:
+    """Add the Campbell diagram options of ``modes``."""
+    modes.add_argument("--campbell", metavar="FILE.png",
+                       help="also write the Campbell diagram (modes over a speed sweep, rotor "
+                       "and pad modes apart, 1X/2X lines) and print the critical speeds")
+    modes.add_argument("--max-rpm", type=_positive, metavar="N",
+                       help="top of the Campbell sweep, rpm (default 1.2 x the model's speed)")
+    modes.add_argument("--points", type=_bounded_count(2, 200), default=16, metavar="N",
+                       help="speeds of the Campbell sweep, 2-200 (default 16)")
 
 
 def _add_spectrum_units(plot: argparse.ArgumentParser) -> None:

@@ -56,6 +56,8 @@ ORBIT_REVOLUTIONS = 4
 """Revolutions drawn in an orbit plot (the last ones of the record)."""
 FIT_REVOLUTIONS = 8
 """Revolutions the 1X vectors of a filtered orbit are fitted over (at most; at least 5)."""
+MAX_SPECTRA = 60
+"""Most spectra a cascade draws (picked evenly over the record)."""
 HEIGHT_SPACINGS = 5.0
 """Height of the largest line of a cascade, in spacings between its spectra."""
 SPEED_CHANGE = 0.05
@@ -191,9 +193,12 @@ def cascade_plot(inputs: Inputs, probe: str, freq_units: str = "hz", log: bool =
     cas = cascade(inputs.probes.data[c], inputs.speed, inputs.times, dt, block)
     unit = "cpm" if freq_units == "cpm" else "hz"
     f, xlabel = frequency_axis(cas.spectrum.frequencies, None, unit)
-    amp = _spectrum_amplitude(cas.spectrum.amplitude("peak_to_peak"))
-    rpm = cas.speed * RPM
-    fmax_hz = min(0.5 / dt, max(5.0 * float(np.max(np.abs(cas.speed))) / (2 * math.pi), 50.0))
+    keep = np.unique(np.linspace(0, cas.time.size - 1, min(cas.time.size, MAX_SPECTRA)
+                                 ).round().astype(int))
+    amp = _spectrum_amplitude(cas.spectrum.amplitude("peak_to_peak"))[keep]
+    speed = cas.speed[keep]
+    rpm = speed * RPM
+    fmax_hz = min(0.5 / dt, max(5.0 * float(np.max(np.abs(speed))) / (2 * math.pi), 50.0))
     sel = cas.spectrum.frequencies <= fmax_hz
     fig = new_figure(10.0, 7.0)
     ax = fig.add_subplot()
@@ -209,10 +214,11 @@ def cascade_plot(inputs: Inputs, probe: str, freq_units: str = "hz", log: bool =
         ax.fill_between(f[sel], rpm[i], rpm[i] + values * scale, color="w", zorder=2 * z)
         ax.plot(f[sel], rpm[i] + values * scale, lw=0.6, color="tab:blue", zorder=2 * z + 1)
     factor = 60.0 if unit == "cpm" else 1.0
+    top = int(np.argmax(speed))
     for order in (0.5, 1.0, 2.0, 3.0):
-        ax.plot(order * cas.speed / (2 * math.pi) * factor, rpm, ":", lw=0.9, color="0.3",
+        ax.plot(order * speed / (2 * math.pi) * factor, rpm, ":", lw=0.9, color="0.3",
                 zorder=4 * len(rpm))
-        ax.text(order * cas.speed[-1] / (2 * math.pi) * factor, rpm[-1], f" {order:g}X",
+        ax.text(order * speed[top] / (2 * math.pi) * factor, rpm[top], f" {order:g}X",
                 fontsize="x-small", color="0.3", va="bottom", zorder=4 * len(rpm))
     ax.set_xlim(0.0, fmax_hz * factor)
     ax.set_xlabel(xlabel)
@@ -220,8 +226,9 @@ def cascade_plot(inputs: Inputs, probe: str, freq_units: str = "hz", log: bool =
     height = ("log amplitude over 4 decades below the largest line" if log else
               f"a height of {HEIGHT_SPACINGS * spacing:.0f} rpm is {peak:.2f} "
               f"{SCALING_LABEL}")
-    ax.set_title(f"Cascade of probe {probe}: Hann blocks of {block} samples "
-                 f"(Δf = {cas.spectrum.df:.2f} Hz); {height}", fontsize="small")
+    ax.set_title(f"Cascade of probe {probe}: {len(keep)} of {cas.time.size} Hann blocks of "
+                 f"{block} samples (Δf = {cas.spectrum.df:.2f} Hz); {height}",
+                 fontsize="small")
     ax.plot([], [], ":", color="0.3", label="orders at each block's speed")
     ax.plot([], [], color="tab:blue", label="block spectrum")
     ax.legend(loc="lower right", fontsize="x-small").set_zorder(5 * len(rpm))
@@ -399,14 +406,20 @@ def campbell_plot(data: Campbell, model_name: str) -> Figure:
                     data.frequency[sel] * RPM, marker, ms=4, color=color, ls="none",
                     label=label)
     top = float(np.nanmax(data.frequency)) * RPM if data.frequency.size else 1.0
-    for order in (1.0, 2.0):
-        ax.plot(rpm, order * rpm, "--", color="k", lw=0.9, label=f"{order:g}X")
+    for order, style in ((1.0, "--"), (2.0, ":")):
+        ax.plot(rpm, order * rpm, style, color="k", lw=0.9, label=f"{order:g}X")
+    crit = data.critical_speeds() * RPM
+    if crit.size:
+        ax.plot(crit, crit, "o", ms=9, mfc="none", mec="tab:orange", mew=1.5,
+                label="critical speed (forward rotor mode, |λ| = 1X): "
+                + ", ".join(f"{c:.0f}" for c in crit) + " rpm")
     ax.set_ylim(0.0, 1.05 * top)
     ax.set_xlim(0.0, float(rpm[-1]) * 1.02)
     ax.set_xlabel("speed, rpm")
     ax.set_ylabel("damped natural frequency, cpm")
-    ax.set_title(f"Campbell diagram of {model_name}: modal_analysis at {len(rpm)} speeds, "
-                 "linearised about the static equilibrium", fontsize="small")
+    ax.set_title(f"Campbell diagram of {model_name}: damped natural frequencies from "
+                 f"modal_analysis at {len(rpm)} speeds (static equilibrium at each)",
+                 fontsize="small")
     ax.grid(True, lw=0.3)
     ax.legend(loc="upper left", fontsize="x-small")
     return fig

@@ -5,11 +5,16 @@ from __future__ import annotations
 import argparse
 import json
 import math
+from pathlib import Path
 
-from ..core.linearize import bearing_coefficients, modal_analysis
+import numpy as np
+
+from ..core.linearize import bearing_coefficients, campbell, modal_analysis
 from ..core.system import RotorSystem
 from .common import EXIT_OK, UsageError
 from .inputs import load_inputs
+
+RPM = 60.0 / (2.0 * math.pi)
 
 
 def _speed_arg(args: argparse.Namespace) -> float | None:
@@ -37,15 +42,42 @@ def cmd_modes(args: argparse.Namespace) -> int:
     print(f"model {model.name}: damped modes at {speed:.2f} rad/s "
           f"({speed * 60 / (2 * math.pi):.0f} rpm), linearised about the static equilibrium")
     print(f"{'mode':>4}  {'f (Hz)':>10}  {'f (rpm)':>10}  {'order':>6}  {'log dec':>8}  "
-          f"{'zeta':>7}  whirl")
-    for i, (f, ld, z, w) in enumerate(zip(modes.frequency_hz, modes.log_decrement,
-                                          modes.damping_ratio, modes.whirl, strict=True)):
+          f"{'zeta':>7}  {'whirl':<8}  kind")
+    for i, (f, ld, z, w, kind, where) in enumerate(zip(
+            modes.frequency_hz, modes.log_decrement, modes.damping_ratio, modes.whirl,
+            modes.kind, modes.location, strict=True)):
         order = f * 2 * math.pi / speed if speed > 0 else float("nan")
         print(f"{i + 1:>4}  {f:>10.3f}  {f * 60:>10.1f}  {order:>6.3f}  {ld:>8.4f}  "
-              f"{z:>7.4f}  {w}")
+              f"{z:>7.4f}  {w:<8}  {kind}{f' ({where})' if where else ''}")
     if not len(modes.frequency):
         print("(no oscillatory modes found)")
+    if args.campbell is not None:
+        _campbell(args, model, system)
     return EXIT_OK
+
+
+def _campbell(args: argparse.Namespace, model, system: RotorSystem) -> None:
+    """Write the Campbell diagram of ``--campbell`` and print the critical speeds."""
+    from .diagnostic_plots import campbell_plot
+
+    out = Path(args.campbell)
+    if out.suffix != ".png":
+        raise UsageError(f"--campbell {out}: the file name must end in .png")
+    if not out.parent.is_dir():
+        raise UsageError(f"--campbell {out}: directory {out.parent} does not exist")
+    top = (args.max_rpm * 2 * math.pi / 60) if args.max_rpm is not None else 1.2 * model.speed
+    speeds = np.linspace(top / args.points, top, args.points)
+    data = campbell(system, speeds, args.n_modes)
+    for w, reason in data.failed:
+        print(f"note: no equilibrium at {w * RPM:.0f} rpm ({reason}); left out")
+    try:
+        campbell_plot(data, model.name).savefig(out, dpi=110)
+    except OSError as exc:
+        raise UsageError(f"--campbell {out}: cannot write the figure: {exc}") from None
+    crit = data.critical_speeds()
+    found = ", ".join(f"{w * RPM:.0f} rpm" for w in crit) or "none in the sweep"
+    print(f"{out}: Campbell diagram, {args.points} speeds up to {top * RPM:.0f} rpm; "
+          f"critical speeds (forward rotor modes, undamped natural frequency = 1X): {found}")
 
 
 def cmd_coefficients(args: argparse.Namespace) -> int:
