@@ -13,6 +13,7 @@ import numpy as np
 from .rotor import Rotor
 from .squeeze_film import SqueezeFilmDamper
 from .tilting_pad import TiltingPadBearing
+from .transducer import KeyphasorTransducer, ProximityTransducer
 
 
 @dataclass(frozen=True)
@@ -86,6 +87,8 @@ class Probe:
     angle: float
     mount: str = "casing"
     support: str | None = None
+    transducer: ProximityTransducer | None = None
+    """Its gap-voltage output as a rack sees it (``None``: displacement only)."""
 
 
 @dataclass(frozen=True)
@@ -119,6 +122,8 @@ class Model:
     record_nodes: tuple[int, ...] = ()
     disk_names: tuple[tuple[str, int], ...] = ()
     contact_threshold_m: float = 0.0
+    keyphasor: KeyphasorTransducer | None = None
+    """The keyphasor probe's notch pulse as a rack sees it (``None``: angle and speed only)."""
     source: str = field(default="", compare=False)
 
     @property

@@ -54,6 +54,7 @@ from .schema import (
 )
 from .shaft import Disk, ShaftElement
 from .supportfile import read_supports
+from .transducer import read_keyphasor, read_transducer
 
 MODEL_FORMAT = "rotor_sim_ros/model/1"
 PROBE_MOUNTS = ("casing", "housing")
@@ -61,14 +62,14 @@ DAMPING_KINDS = ("none", "rayleigh", "modal")
 MAX_DT = 1.0e-3
 
 _MODEL_KEYS = ("format", "name", "description", "rotor", "supports", "operating", "unbalance",
-               "probes", "outputs", "integration", "sensor_noise")
+               "probes", "outputs", "integration", "sensor_noise", "keyphasor")
 _ROTOR_KEYS = ("material", "shear_coefficient", "nodes_z", "elements", "disks", "damping")
 _MATERIAL_KEYS = ("E", "G", "rho")
 _ELEMENT_KEYS = ("od", "id", "E", "G", "rho")
 _DISK_KEYS = ("name", "node", "m", "Id", "Ip")
 _OPERATING_KEYS = ("speed", "speed_rpm", "gravity")
 _UNBALANCE_KEYS = ("node", "magnitude", "phase_deg", "phase")
-_PROBE_KEYS = ("name", "node", "angle_deg", "angle", "mount")
+_PROBE_KEYS = ("name", "node", "angle_deg", "angle", "mount", "transducer")
 _OUTPUT_KEYS = ("record_nodes",)
 _INTEGRATION_KEYS = ("dt", "contact_threshold")
 _RPM = 2.0 * math.pi / 60.0
@@ -232,7 +233,7 @@ def _probes(top: Section, n_nodes: int, supports: tuple[Support, ...]) -> tuple[
                           f"{', '.join(with_damper) or 'none in this model'}")
             support = s.name
         names.append((p.sub("name"), name))
-        probes.append(Probe(name, node, angle, mount, support))
+        probes.append(Probe(name, node, angle, mount, support, read_transducer(p)))
     unique(src, names, "probe name")
     return tuple(probes)
 
@@ -282,7 +283,8 @@ def _build_model(d: Any, source: str, origin: str) -> Model:
     return Model(name=name, description=description, rotor=rotor, supports=supports,
                  speed=speed, unbalance=unbalance or (), probes=probes, gravity=gravity, dt=dt,
                  probe_noise=noise, contact_threshold=threshold, record_nodes=record_nodes,
-                 disk_names=disk_names, contact_threshold_m=threshold_m, source=origin)
+                 disk_names=disk_names, contact_threshold_m=threshold_m,
+                 keyphasor=read_keyphasor(top), source=origin)
 
 
 def model_from_dict(d: Any, source: str = "<dict>") -> Model:

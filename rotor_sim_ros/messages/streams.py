@@ -29,7 +29,11 @@ from std_msgs.msg import Float64MultiArray, String
 
 from ..core.output import OutputStage
 from ..core.simulation import Chunk
+from ..sensors import Rack
 from .waveform import ChannelInfo, pack_waveform
+
+RACK_GROUP = "rack"
+"""The group of the transducers' voltages, computed from the ``probes`` and ``keyphasor``."""
 
 GROUP_TOPICS = {
     "probes": "probes",
@@ -39,6 +43,7 @@ GROUP_TOPICS = {
     "pads": "pads",
     "dampers": "dampers",
     "nodes": "nodes",
+    "rack": "probe_signals",
 }
 """Output group → topic name (relative, remappable)."""
 
@@ -100,7 +105,18 @@ class OutputStreams:
                                tuple(c.unit for c in channels), stage.dt_out,
                                tuple(sorted(extra)))
             self.streams.append(Stream(topic, group, info))
+        self.rack = Rack(model, stage.dt_out, sim.seed) if stage.sample_rate is not None else None
+        if self.rack is not None and self.rack.channels:
+            info = ChannelInfo("waveform", self.rack.channels, ("V",) * len(self.rack.channels),
+                               stage.dt_out, tuple(sorted(common)))
+            self.streams.append(Stream(GROUP_TOPICS[RACK_GROUP], RACK_GROUP, info))
         self.sequence = 0
+
+    def _data(self, chunk: Chunk, group: str):
+        if group != RACK_GROUP:
+            return chunk.data[group]
+        return self.rack.process(chunk.first_index, chunk.data["probes"],
+                                 chunk.data["keyphasor"][0])
 
     def info_messages(self) -> list[tuple[str, String]]:
         """``(info_topic, message)`` of every stream, to publish latched."""
@@ -111,7 +127,7 @@ class OutputStreams:
         if chunk.n == 0:
             return []
         out = [(s.topic, pack_waveform(self.sequence, chunk.first_index, chunk.dt,
-                                       chunk.data[s.group], s.info.info_id))
+                                       self._data(chunk, s.group), s.info.info_id))
                for s in self.streams]
         self.sequence += 1
         return out
