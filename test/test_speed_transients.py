@@ -6,7 +6,13 @@ import numpy as np
 import pytest
 
 from rotor_sim_ros.core.equilibrium import static_equilibrium
-from rotor_sim_ros.core.linearize import Campbell, campbell, energy_shares, modal_analysis
+from rotor_sim_ros.core.linearize import (
+    Campbell,
+    campbell,
+    energy_shares,
+    modal_analysis,
+    refine_critical_speed,
+)
 from rotor_sim_ros.core.modelfile import load_model
 from rotor_sim_ros.core.output import OutputStage
 from rotor_sim_ros.core.scenario import check_scenario
@@ -173,9 +179,11 @@ def test_runup_bode_peak_is_at_the_critical_speed_of_modal_analysis():
     kp = np.concatenate([p.data["keyphasor"] for p in parts], axis=1)
     t = np.arange(x.shape[1]) / 6400.0
     track = order_track(x, kp[0], kp[1], t, (1.0,), 8)
-    crossing = campbell(sim.system, np.arange(2800.0, 3501.0, 100.0) * RPM, 10)
-    crit = crossing.critical_speeds()
-    assert crit.size == 1, crit / RPM
+    sweep = campbell(sim.system, np.arange(2400.0, 4001.0, 400.0) * RPM, 10)
+    estimate = sweep.critical_speeds()
+    assert estimate.size == 1, estimate / RPM
+    crit = refine_critical_speed(sim.system, estimate[0], n_modes=10)
+    assert crit / RPM == pytest.approx(3130.0, rel=5e-3)
     for c in range(x.shape[0]):
         peak, _ = bode_peak(track, c, 1.0)
-        assert peak == pytest.approx(crit[0], rel=0.02), (peak / RPM, crit[0] / RPM)
+        assert peak == pytest.approx(crit, rel=0.02), (peak / RPM, crit / RPM)

@@ -419,3 +419,30 @@ def campbell(system: RotorSystem, speeds: np.ndarray, n_modes: int = 12) -> Camp
         kind[i, :n], whirl[i, :n] = m.kind, m.whirl
     return Campbell(speeds, freq, natural, logdec, kind.astype(str), whirl.astype(str),
                     tuple(failed))
+
+
+def refine_critical_speed(system: RotorSystem, estimate: float, order: float = 1.0,
+                          n_modes: int = 12, rel_tol: float = 1e-3,
+                          max_iterations: int = 30) -> float:
+    """Solve ``|λ(Ω)| = order·Ω`` for a forward rotor mode near ``estimate`` (rad/s).
+
+    Fixed-point iteration ``Ω ← |λ(Ω)| / order`` from a coarse sweep's crossing
+    (:meth:`Campbell.critical_speeds`), following the branch: at each speed the forward rotor
+    mode whose ``|λ|`` is nearest the previous one (at the start: nearest ``order·estimate``).
+    It converges while the mode's frequency changes more slowly with the speed than the
+    ``order`` line. Raises ``ValueError`` if it does not settle to ``rel_tol``.
+    """
+    w, ref = float(estimate), order * float(estimate)
+    for _ in range(max_iterations):
+        m = modal_analysis(system, w, n_modes)
+        lam = np.abs(m.eigenvalues)
+        ok = [j for j in range(len(lam)) if m.kind[j] == "rotor" and m.whirl[j] == "forward"]
+        if not ok:
+            raise ValueError(f"no forward rotor mode at {w:g} rad/s")
+        ref = float(lam[min(ok, key=lambda j: abs(lam[j] - ref))])
+        new = ref / order
+        if abs(new - w) <= rel_tol * w:
+            return new
+        w = new
+    raise ValueError(f"the {order:g}X crossing near {estimate:g} rad/s did not settle in "
+                     f"{max_iterations} iterations")

@@ -27,6 +27,7 @@ up, the shaft turning from ``+x`` towards ``+y`` (counter-clockwise, seen from `
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -390,8 +391,11 @@ def orbit_plot(inputs: Inputs, pair: tuple[int, int]) -> Figure:
     return fig
 
 
-def campbell_plot(data: Campbell, model_name: str) -> Figure:
-    """Damped natural frequencies vs speed: rotor modes (forward, backward), pad modes apart."""
+def campbell_plot(data: Campbell, model_name: str, critical: Sequence[float] = ()) -> Figure:
+    """Damped natural frequencies vs speed: rotor modes (forward, backward), pad modes apart.
+
+    ``critical``: the critical speeds to circle on the 1X line (rad/s).
+    """
     fig = new_figure(9.0, 6.5)
     ax = fig.add_subplot()
     rpm = data.speed * RPM
@@ -408,7 +412,7 @@ def campbell_plot(data: Campbell, model_name: str) -> Figure:
     top = float(np.nanmax(data.frequency)) * RPM if data.frequency.size else 1.0
     for order, style in ((1.0, "--"), (2.0, ":")):
         ax.plot(rpm, order * rpm, style, color="k", lw=0.9, label=f"{order:g}X")
-    crit = data.critical_speeds() * RPM
+    crit = np.asarray(critical, dtype=np.float64) * RPM
     if crit.size:
         ax.plot(crit, crit, "o", ms=9, mfc="none", mec="tab:orange", mew=1.5,
                 label="critical speed (forward rotor mode, |λ| = 1X): "
@@ -421,7 +425,7 @@ def campbell_plot(data: Campbell, model_name: str) -> Figure:
                  f"modal_analysis at {len(rpm)} speeds (static equilibrium at each)",
                  fontsize="small")
     ax.grid(True, lw=0.3)
-    ax.legend(loc="upper left", fontsize="x-small")
+    ax.legend(loc="lower right", fontsize="x-small")
     return fig
 
 

@@ -9,7 +9,12 @@ from pathlib import Path
 
 import numpy as np
 
-from ..core.linearize import bearing_coefficients, campbell, modal_analysis
+from ..core.linearize import (
+    bearing_coefficients,
+    campbell,
+    modal_analysis,
+    refine_critical_speed,
+)
 from ..core.system import RotorSystem
 from .common import EXIT_OK, UsageError
 from .inputs import load_inputs
@@ -70,14 +75,23 @@ def _campbell(args: argparse.Namespace, model, system: RotorSystem) -> None:
     data = campbell(system, speeds, args.n_modes)
     for w, reason in data.failed:
         print(f"note: no equilibrium at {w * RPM:.0f} rpm ({reason}); left out")
+    crit, notes = [], []
+    for w in data.critical_speeds():
+        try:
+            crit.append(refine_critical_speed(system, w, n_modes=args.n_modes))
+        except ValueError as exc:
+            crit.append(float(w))
+            notes.append(f"{w * RPM:.0f} rpm is the sweep's estimate ({exc})")
     try:
-        campbell_plot(data, model.name).savefig(out, dpi=110)
+        campbell_plot(data, model.name, crit).savefig(out, dpi=110)
     except OSError as exc:
         raise UsageError(f"--campbell {out}: cannot write the figure: {exc}") from None
-    crit = data.critical_speeds()
     found = ", ".join(f"{w * RPM:.0f} rpm" for w in crit) or "none in the sweep"
+    for note in notes:
+        print(f"note: {note}")
     print(f"{out}: Campbell diagram, {args.points} speeds up to {top * RPM:.0f} rpm; "
-          f"critical speeds (forward rotor modes, undamped natural frequency = 1X): {found}")
+          f"critical speeds (forward rotor modes, undamped natural frequency = 1X, refined "
+          f"to 0.1 %): {found}")
 
 
 def cmd_coefficients(args: argparse.Namespace) -> int:
