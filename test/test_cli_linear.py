@@ -80,3 +80,17 @@ def test_bad_arguments(capsys, args, words):
     err = capsys.readouterr().err
     for w in words:
         assert w in err, err
+
+
+def test_modes_lists_kinds_and_writes_a_campbell_diagram(tmp_path, capsys):
+    out = tmp_path / "campbell.png"
+    assert cli.main(["modes", "jeffcott", "--n-modes", "6", "--campbell", str(out),
+                     "--max-rpm", "6000", "--points", "6"]) == 0
+    text = capsys.readouterr().out
+    assert "kind" in text.splitlines()[1] and " rotor" in text
+    assert f"{out}: Campbell diagram, 6 speeds up to 6000 rpm" in text
+    assert out.stat().st_size > 20_000
+    assert cli.main(["modes", "jeffcott", "--campbell", str(tmp_path / "c.txt")]) == 2
+    assert "must end in .png" in capsys.readouterr().err
+    assert cli.main(["modes", "jeffcott", "--campbell", str(out), "--points", "1"]) == 2
+    assert "must be in [2, 200]" in capsys.readouterr().err
