@@ -9,6 +9,7 @@ of a reduced basis ``u_s = T q`` (:mod:`.reduction`); the kernel only sees the m
 with ``A_K = M⁻¹K``, ``A_C = M⁻¹C``, ``A_G = M⁻¹G``, ``a_g`` the acceleration of a unit-gravity
 load, ``B_j`` the inputs of the support-node forces ``f_j`` (film bearings and linear bearings)
 and ``B_u`` of the unbalance forces.  ``T_j`` gives the support-node displacements ``T_j q``.
+Faults (:mod:`.fault_kernels`) add their forces to ``q̈`` and offset bearing housings.
 
 Pads (eq (24)) with their body forces: ``I_pad δ̈ = M_p − c_rot δ̇ − k_rot δ + m_pad (d × b)``
 and ``m_pad γ̈ = F_p − c_piv γ̇ − k_piv γ + m_pad b·e_r``, where ``d`` is the pad's centre of
@@ -36,6 +37,7 @@ from typing import NamedTuple
 import numpy as np
 
 from ._jit import njit
+from .fault_kernels import N_FAULT_DOFS, N_FAULT_RESULTS, fault_forces, fault_offsets
 from .film import N_WORK_ROWS, scratch
 from .speed import speed_at
 from .squeeze_film import (
@@ -101,6 +103,15 @@ class SystemArrays(NamedTuple):
     dmp_node_off: np.ndarray
     dmp_trig: np.ndarray
     dmp_weights: np.ndarray
+    # faults (:mod:`.fault_kernels`)
+    flt_kind: np.ndarray
+    flt_par: np.ndarray
+    flt_sev: np.ndarray
+    flt_T: np.ndarray
+    flt_B: np.ndarray
+    flt_K: np.ndarray
+    flt_G: np.ndarray
+    flt_sup: np.ndarray
 
 
 class Workspace(NamedTuple):
@@ -121,6 +132,14 @@ class Workspace(NamedTuple):
     jv: np.ndarray
     fj: np.ndarray
     fu: np.ndarray
+    fq: np.ndarray          # fault accelerations of the structural coordinates
+    offs: np.ndarray        # (n_supports, 2) housing offsets
+    flt_res: np.ndarray     # (n_faults, N_FAULT_RESULTS)
+    flt_u: np.ndarray
+    flt_v: np.ndarray
+    flt_f: np.ndarray
+    flt_d: np.ndarray
+    flt_dv: np.ndarray
 
 
 @njit
@@ -152,17 +171,18 @@ def rhs(t, y, dy, S, W, ctrl, unb):
         W.jv[r] = b
         W.fj[r] = 0.0
     h0 = nq + 2 * n_pads
-    # journal relative to its housing
+    fault_offsets(t, S, W)
+    # journal relative to its housing (and the housing's offset from the bearing line)
     for b in range(S.brg_support.shape[0]):
         s = S.brg_support[b]
         d = S.brg_damper[b]
-        hx = 0.0
-        hy = 0.0
+        hx = W.offs[s, 0]
+        hy = W.offs[s, 1]
         hvx = 0.0
         hvy = 0.0
         if d >= 0:
-            hx = y[h0 + 2 * d]
-            hy = y[h0 + 2 * d + 1]
+            hx += y[h0 + 2 * d]
+            hy += y[h0 + 2 * d + 1]
             hvx = y[nu + h0 + 2 * d]
             hvy = y[nu + h0 + 2 * d + 1]
         W.journal[b, 0] = W.js[2 * s] - hx
@@ -201,8 +221,8 @@ def rhs(t, y, dy, S, W, ctrl, unb):
         W.fj[2 * s + 1] += W.pad_res[k, PAD_FY]
     for i in range(S.lin_support.shape[0]):
         s = S.lin_support[i]
-        x = W.js[2 * s]
-        yy = W.js[2 * s + 1]
+        x = W.js[2 * s] - W.offs[s, 0]
+        yy = W.js[2 * s + 1] - W.offs[s, 1]
         vx = W.jv[2 * s]
         vy = W.jv[2 * s + 1]
         kc = S.lin_kc[i]
@@ -215,10 +235,11 @@ def rhs(t, y, dy, S, W, ctrl, unb):
         sa = math.sin(ang)
         W.fu[2 * i] = unb[i, 0] * (om2 * ca + omd * sa)
         W.fu[2 * i + 1] = unb[i, 0] * (om2 * sa - omd * ca)
+    fault_forces(t, phi, om, y, nq, nu, S, W)
     # structural coordinates
     for r in range(nq):
         dy[r] = y[nu + r]
-        acc = S.gravity * S.ag[r]
+        acc = S.gravity * S.ag[r] + W.fq[r]
         for c in range(nq):
             acc -= S.AK[r, c] * y[c] + (S.AC[r, c] + om * S.AG[r, c]) * y[nu + c]
         for c in range(ns2):
@@ -292,4 +313,8 @@ def make_workspace(S: SystemArrays, n_unbalance: int) -> Workspace:
         dmp_pressure=np.zeros(max(int(S.dmp_node_off[-1]), 1)),
         pad_work=pad_work, pad_fixed=pad_fixed, dmp_work=dmp_work, dmp_fixed=dmp_fixed,
         js=np.zeros(S.Tj.shape[0]), jv=np.zeros(S.Tj.shape[0]), fj=np.zeros(S.Tj.shape[0]),
-        fu=np.zeros(2 * n_unbalance))
+        fu=np.zeros(2 * n_unbalance), fq=np.zeros(S.n_q), offs=np.zeros((S.Tj.shape[0] // 2, 2)),
+        flt_res=np.zeros((S.flt_kind.shape[0], N_FAULT_RESULTS)), flt_u=np.zeros(N_FAULT_DOFS),
+        flt_v=np.zeros(N_FAULT_DOFS), flt_f=np.zeros(N_FAULT_DOFS),
+        flt_d=np.zeros((N_FAULT_DOFS, N_FAULT_DOFS)),
+        flt_dv=np.zeros((N_FAULT_DOFS, N_FAULT_DOFS)))

@@ -24,6 +24,7 @@ import numpy as np
 import scipy.optimize
 
 from .dynamics import DD_K, DD_MASS, PD_COS, PD_KPIV, PD_KROT, PD_SIN, pad_weight_loads
+from .fault_kernels import static_fault_terms
 from .integrators import ROSW
 from .speed import SpeedSegment
 from .squeeze_film import D_CD
@@ -134,11 +135,13 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
     model = system.model
     om = model.speed if speed is None else speed
     g = model.gravity if gravity is None else gravity
-    K = system.K
+    K_f, F_f, offsets = static_fault_terms(model.rotor, [s.name for s in model.supports],
+                                           system.faults)
+    K = system.K + K_f
     n = K.shape[0]
     sdofs = np.array([4 * nd + c for nd in system.support_nodes for c in (0, 1)])
     odofs = np.setdiff1d(np.arange(n), sdofs)
-    F = g * system.Fg
+    F = g * system.Fg + F_f
     Koo = K[np.ix_(odofs, odofs)]
     try:
         KooiKos = np.linalg.solve(Koo, K[np.ix_(odofs, sdofs)])
@@ -174,7 +177,7 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
         journal = np.zeros((len(S.brg_support), 4))
         for b, s in enumerate(S.brg_support):
             d = S.brg_damper[b]
-            journal[b, :2] = us[2 * s:2 * s + 2] - (hs[d] if d >= 0 else 0.0)
+            journal[b, :2] = us[2 * s:2 * s + 2] - (hs[d] if d >= 0 else 0.0) - offsets[s]
         return journal
 
     def residual(z, cavitation=None):
@@ -205,8 +208,9 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
                         (fy - S.damper_dyn[d, DD_K] * hs[d, 1]) / weight]
         for i, s in enumerate(S.lin_support):
             kc = S.lin_kc[i]
-            f[2 * s] -= kc[0] * us[2 * s] + kc[1] * us[2 * s + 1]
-            f[2 * s + 1] -= kc[2] * us[2 * s] + kc[3] * us[2 * s + 1]
+            x, y = us[2 * s] - offsets[s, 0], us[2 * s + 1] - offsets[s, 1]
+            f[2 * s] -= kc[0] * x + kc[1] * y
+            f[2 * s + 1] -= kc[2] * x + kc[3] * y
         r_s = (Kc @ us - Fc - f) / weight
         return np.concatenate([r_s, r_pad, r_h])
 

@@ -69,7 +69,7 @@ def _check(y):
 
 
 @njit
-def _record(n, y, W, o_ptr, o_idx, o_val, rec_lin, rec_pad, rec_dmp):
+def _record(n, y, W, o_ptr, o_idx, o_val, rec_lin, rec_pad, rec_dmp, rec_flt):
     for r in range(rec_lin.shape[1]):
         acc = 0.0
         for j in range(o_ptr[r], o_ptr[r + 1]):
@@ -81,6 +81,9 @@ def _record(n, y, W, o_ptr, o_idx, o_val, rec_lin, rec_pad, rec_dmp):
     for d in range(rec_dmp.shape[1]):
         for c in range(rec_dmp.shape[2]):
             rec_dmp[n, d, c] = W.dmp_res[d, c]
+    for f in range(rec_flt.shape[1]):
+        for c in range(rec_flt.shape[2]):
+            rec_flt[n, f, c] = W.flt_res[f, c]
 
 
 @njit
@@ -115,7 +118,7 @@ def _rk4_stages(t, h, y, S, W, ctrl, unb, stage):
 
 @njit
 def rk4_advance(n_steps, i0, t_origin, dt, y, S, W, ctrl, unb, o_ptr, o_idx, o_val,
-                rec_lin, rec_pad, rec_dmp, stage):
+                rec_lin, rec_pad, rec_dmp, rec_flt, stage):
     """Classical 4th-order Runge–Kutta, ``n_steps`` steps from step index ``i0``.
 
     Returns ``(steps_done, code, t_fail, h_min_relative)``; ``y`` is advanced in place.
@@ -128,7 +131,7 @@ def rk4_advance(n_steps, i0, t_origin, dt, y, S, W, ctrl, unb, o_ptr, o_idx, o_v
         h = rhs(t, y, stage[0], S, W, ctrl, unb)
         if h <= 0.0:
             return n, CONTACT, t, h
-        _record(n, y, W, o_ptr, o_idx, o_val, rec_lin, rec_pad, rec_dmp)
+        _record(n, y, W, o_ptr, o_idx, o_val, rec_lin, rec_pad, rec_dmp, rec_flt)
         ok, t_stage, h = _rk4_stages(t, dt, y, S, W, ctrl, unb, stage)
         if not ok:
             return n, CONTACT, t_stage, h
@@ -145,12 +148,14 @@ class Records:
     """Per-step records of an :meth:`Integrator.advance` call.
 
     Per-step records of an :meth:`Integrator.advance` call: ``lin[n]`` = ``O y_n``,
-    ``pads[n, k]`` and ``dampers[n, d]`` the film result tables at ``y_n``.
+    ``pads[n, k]`` and ``dampers[n, d]`` the film result tables at ``y_n``, ``faults[n, f]``
+    the fault results (:mod:`.fault_kernels`).
     """
 
     lin: np.ndarray
     pads: np.ndarray
     dampers: np.ndarray
+    faults: np.ndarray
 
 
 class Integrator(ABC):
@@ -199,7 +204,7 @@ class Integrator(ABC):
         return self.t_origin + self.step_index * self.dt
 
     @abstractmethod
-    def _run(self, n_steps, rec_lin, rec_pad, rec_dmp):
+    def _run(self, n_steps, rec_lin, rec_pad, rec_dmp, rec_flt):
         """Run the compiled loop; returns ``(steps_done, code, t_fail, h_min_relative)``."""
 
     def advance(self, n_steps: int) -> Records:
@@ -214,7 +219,8 @@ class Integrator(ABC):
         rec_lin = np.zeros((n_steps, n_lin))
         rec_pad = np.zeros((n_steps,) + self.W.pad_res.shape)
         rec_dmp = np.zeros((n_steps,) + self.W.dmp_res.shape)
-        done, code, t_fail, h = self._run(n_steps, rec_lin, rec_pad, rec_dmp)
+        rec_flt = np.zeros((n_steps,) + self.W.flt_res.shape)
+        done, code, t_fail, h = self._run(n_steps, rec_lin, rec_pad, rec_dmp, rec_flt)
         self.step_index += done
         self.nfev += done * self.n_stages
         if code != OK:
@@ -222,7 +228,7 @@ class Integrator(ABC):
             self.failure = StepFailure(int(code), float(t_fail), float(h))
             self.message = {CONTACT: "film closed", NON_FINITE: "non-finite state",
                             DIVERGED: "state diverged"}[int(code)]
-        return Records(rec_lin[:done], rec_pad[:done], rec_dmp[:done])
+        return Records(rec_lin[:done], rec_pad[:done], rec_dmp[:done], rec_flt[:done])
 
     def step(self) -> None:
         """Take one step (``scipy.integrate.OdeSolver.step`` semantics)."""
@@ -236,10 +242,10 @@ class RK4(Integrator):
     order = 4
     n_stages = 4
 
-    def _run(self, n_steps, rec_lin, rec_pad, rec_dmp):
+    def _run(self, n_steps, rec_lin, rec_pad, rec_dmp, rec_flt):
         return rk4_advance(n_steps, self.step_index, self.t_origin, self.dt, self.y, self.S,
                            self.W, self.ctrl, self.unbalance, *self.obs,
-                           rec_lin, rec_pad, rec_dmp, self._stage)
+                           rec_lin, rec_pad, rec_dmp, rec_flt, self._stage)
 
 
 # ROS34PW2 (Rang & Angermann, BIT 45 (2005) 761-787): 4 stages, order 3 for any W, L-stable,
@@ -261,7 +267,7 @@ ROSW_BHAT = np.array([0.37810903145819369, -0.096042292212423178, 0.5, 0.2179332
 
 @njit
 def _rosw_step(t, h, y, y_out, S, W, ctrl, unb, J, alpha, gam, b, bhat, g, stage,
-               scale, record_n, o_ptr, o_idx, o_val, rec_lin, rec_pad, rec_dmp, jac):
+               scale, record_n, o_ptr, o_idx, o_val, rec_lin, rec_pad, rec_dmp, rec_flt, jac):
     """One ROS34PW2 step of size ``h`` from ``(t, y)`` into ``y_out``.
 
     Assembles the Jacobian first when ``jac`` is true; records the outputs at ``y`` (first
@@ -297,9 +303,9 @@ def _rosw_step(t, h, y, y_out, S, W, ctrl, unb, J, alpha, gam, b, bhat, g, stage
         h_film = min(h_film, hm)
         if i == 0:
             if record_n >= 0:
-                _record(record_n, y, W, o_ptr, o_idx, o_val, rec_lin, rec_pad, rec_dmp)
+                _record(record_n, y, W, o_ptr, o_idx, o_val, rec_lin, rec_pad, rec_dmp, rec_flt)
             if jac:
-                assemble_jacobian(t, S, W, J, ctrl, hg)
+                assemble_jacobian(t, y, S, W, J, ctrl, hg)
             for j in range(n_y):
                 r[j] = h * f[j]
         else:
@@ -359,7 +365,7 @@ def _rk4_substeps(t, dt, m, y, y_out, S, W, ctrl, unb, stage):
 
 @njit
 def rosw_advance(n_steps, i0, t_origin, dt, y, S, W, ctrl, unb, o_ptr, o_idx, o_val,
-                 rec_lin, rec_pad, rec_dmp, stage, J, jac_interval, alpha, gam, b, bhat, g,
+                 rec_lin, rec_pad, rec_dmp, rec_flt, stage, J, jac_interval, alpha, gam, b, bhat, g,
                  scale, max_split, ysub, stats):
     """ROS34PW2 Rosenbrock-W steps on the fixed output grid ``t_n = t_origin + n·dt``.
 
@@ -379,7 +385,7 @@ def rosw_advance(n_steps, i0, t_origin, dt, y, S, W, ctrl, unb, o_ptr, o_idx, o_
         jac = (i0 + n) % jac_interval == 0 or J.valid[0] == 0
         ok, err, tf, hm = _rosw_step(t, dt, y, ysub[0], S, W, ctrl, unb, J, alpha,
                                      gam, b, bhat, g, stage, scale, n, o_ptr, o_idx, o_val,
-                                     rec_lin, rec_pad, rec_dmp, jac)
+                                     rec_lin, rec_pad, rec_dmp, rec_flt, jac)
         J.valid[0] = 1
         if not ok and tf == t:
             return n, CONTACT, tf, hm
@@ -408,7 +414,7 @@ def rosw_advance(n_steps, i0, t_origin, dt, y, S, W, ctrl, unb, o_ptr, o_idx, o_
                 ts = t + sub * h
                 ok, e, tf, hm = _rosw_step(ts, h, ysub[1], ysub[0], S, W, ctrl, unb,
                                            J, alpha, gam, b, bhat, g, stage, scale, -1, o_ptr,
-                                           o_idx, o_val, rec_lin, rec_pad, rec_dmp, True)
+                                           o_idx, o_val, rec_lin, rec_pad, rec_dmp, rec_flt, True)
                 if not ok:
                     break
                 err = max(err, e)
@@ -488,9 +494,10 @@ class ROSW(Integrator):
             scale += [S.dmp_params[d, D_CD]] * 2
         return self.tolerance * np.array(scale, dtype=float)
 
-    def _run(self, n_steps, rec_lin, rec_pad, rec_dmp):
+    def _run(self, n_steps, rec_lin, rec_pad, rec_dmp, rec_flt):
         return rosw_advance(n_steps, self.step_index, self.t_origin, self.dt, self.y, self.S,
                             self.W, self.ctrl, self.unbalance, *self.obs,
-                            rec_lin, rec_pad, rec_dmp, self._stage, self.J, self.jac_interval,
+                            rec_lin, rec_pad, rec_dmp, rec_flt, self._stage, self.J,
+                            self.jac_interval,
                             ROSW_ALPHA, ROSW_GAMMA_IJ, ROSW_B, ROSW_BHAT, ROSW_GAMMA,
                             self._scale, self.max_split, self._ysub, self.stats)

@@ -41,6 +41,7 @@ from .dynamics import (
     SystemArrays,
     Workspace,
 )
+from .fault_kernels import fault_jacobian
 from .speed import speed_at
 from .squeeze_film import (
     DAMPER_FX,
@@ -118,10 +119,10 @@ def system_film_derivatives(om, S, W, J):
 
 
 @njit
-def assemble_jacobian(t, S, W, J, ctrl, hg):
+def assemble_jacobian(t, y, S, W, J, ctrl, hg):
     """Assemble the Jacobian and the stage matrix inverse.
 
-    Fill ``J.Jp``, ``J.Jv`` at the state of the last ``rhs`` call and ``J.Sinv`` for the
+    Fill ``J.Jp``, ``J.Jv`` at the state ``y`` of the last ``rhs`` call and ``J.Sinv`` for the
     stage equations with ``hg = h γ``.
     """
     nq = S.n_q
@@ -239,6 +240,9 @@ def assemble_jacobian(t, S, W, J, ctrl, hg):
                 ay = M[ih + 1, c]
                 M[ip, c] -= ratio * (pd[PD_DX] * ay - pd[PD_DY] * ax)
                 M[ip + 1, c] -= pd[PD_COS] * ax + pd[PD_SIN] * ay
+    if S.flt_kind.shape[0] > 0:
+        phi, _, _ = speed_at(t, ctrl)
+        fault_jacobian(t, phi, om, y, nq, nu, S, W, Jp, Jv)
     Sm = J.Sm
     for r in range(nu):
         for c in range(nu):

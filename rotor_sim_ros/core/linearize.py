@@ -38,6 +38,7 @@ import numpy as np
 
 from .dynamics import PD_CPIV, PD_CROT, PD_I, PD_KPIV, PD_KROT, PD_M
 from .equilibrium import EquilibriumError, static_equilibrium
+from .fault_kernels import static_fault_terms
 from .jacobian import assemble_jacobian, make_jacobian_work
 from .speed import SpeedSegment
 from .system import RotorSystem
@@ -140,11 +141,14 @@ def bearing_coefficients(system: RotorSystem, speed: float | None = None,
     om = model.speed if speed is None else float(speed)
     eq = static_equilibrium(system, speed=om)
     S = system.arrays
+    _, _, offsets = static_fault_terms(model.rotor, [s.name for s in model.supports],
+                                       system.faults)
     journal = np.zeros((len(S.brg_support), 4))
     for b, s in enumerate(S.brg_support):
         node = system.support_nodes[s]
         d = S.brg_damper[b]
-        journal[b, :2] = eq.shaft[4 * node:4 * node + 2] - (eq.housings[d] if d >= 0 else 0.0)
+        journal[b, :2] = eq.shaft[4 * node:4 * node + 2] - (eq.housings[d] if d >= 0 else 0.0) \
+            - offsets[s]
     pads = np.column_stack([eq.pads, np.zeros_like(eq.pads)])
     base = system.pad_kernel.evaluate(journal, pads, om)
     w = whirl_ratio * om
@@ -207,7 +211,7 @@ def system_jacobian(system: RotorSystem, state: np.ndarray, speed: float) -> np.
     ctrl = SpeedSegment(0.0, 0.0, speed, 0.0, 0.0, speed).array()
     system.evaluate(0.0, state, ctrl, np.zeros((len(system.unbalance_nodes), 2)), W)
     J = make_jacobian_work(S, W)
-    assemble_jacobian(0.0, S, W, J, ctrl, 0.0)
+    assemble_jacobian(0.0, state, S, W, J, ctrl, 0.0)
     nu = system.n_u
     full = np.zeros((2 * nu, 2 * nu))
     full[:nu, nu:] = np.eye(nu)

@@ -9,6 +9,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from .fault_schedule import Fault
+from .faultfile import check_faults
 from .model import Model, Unbalance
 from .residual_unbalance import ResidualUnbalance
 from .schema import bad
@@ -42,7 +44,8 @@ class Scenario:
     replaces the model's speed at ``t = 0``, e.g. slow roll before a run-up (``None``: the
     model's); ``residual_unbalance`` adds a seeded API 617 residual unbalance on every disk of
     the model it runs on and, with it, the model's own unbalance is not used
-    (:meth:`initial_unbalance`).
+    (:meth:`initial_unbalance`); ``faults`` are the machine's faults with their growth
+    (:mod:`.fault_schedule`).
     """
 
     name: str
@@ -53,6 +56,7 @@ class Scenario:
     events: tuple[Event, ...]
     start_speed: float | None = None
     residual_unbalance: ResidualUnbalance | None = None
+    faults: tuple[Fault, ...] = ()
 
     def initial_unbalance(self, model: Model) -> tuple[Unbalance, ...]:
         """Return the unbalance at ``t = 0`` on ``model``.
@@ -102,6 +106,7 @@ def check_scenario(scenario: Scenario, model: Model, source: str = "<scenario>")
     if scenario.start_speed is not None:
         check_speed(model, scenario.start_speed, source, "start")
         speed = scenario.start_speed
+    check_faults(scenario.faults, model, source)
     for k, ev in enumerate(scenario.events):
         if ev.set_speed is not None:
             check_speed(model, ev.set_speed[0], source, f"events[{k}].set_speed")

@@ -16,6 +16,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+from .faultfile import read_faults
 from .modelfile import load_model, read_speed, read_unbalances
 from .residual_unbalance import ResidualUnbalance
 from .scenario import Event, Scenario, check_scenario
@@ -23,7 +24,7 @@ from .schema import NON_NEGATIVE, POSITIVE, Range, Section, bad, fail, fmt, read
 
 SCENARIO_FORMAT = "rotor_sim_ros/scenario/1"
 _SCENARIO_KEYS = ("format", "name", "description", "model", "duration", "start", "unbalance",
-                  "residual_unbalance", "events")
+                  "residual_unbalance", "events", "faults")
 _RESIDUAL_KEYS = ("seed", "fraction")
 _EVENT_KEYS = ("time", "name", "set_unbalance", "set_speed", "coast_down")
 _SET_SPEED_KEYS = ("speed", "speed_rpm", "rate")
@@ -129,7 +130,7 @@ def scenario_from_dict(d: Any, source: str = "<dict>", base_dir: str | Path | No
         events.append(ev)
     unique(source, names, "event name")
     scenario = Scenario(name, description, model_path, duration, unbalance, tuple(events),
-                        start_speed, residual)
+                        start_speed, residual, read_faults(top))
     if model_path is not None:
         check_scenario(scenario, load_model(model_path), source)
     return scenario

@@ -58,13 +58,16 @@ class Chunk:
 
     Recorded outputs of consecutive integrator steps ``first_index … first_index + n − 1``
     (times ``index · dt``): ``data[group]`` is ``(channels, n)``; ``events`` lists
-    ``(time, name)`` of the events applied during the chunk.
+    ``(time, name)`` of the events applied during the chunk; ``faults`` is
+    ``(n_faults, N_FAULT_RESULTS, n)``, every fault's severity, gap and force
+    (:mod:`.fault_kernels`) at the integrator's samples (a resampled chunk has none).
     """
 
     first_index: int
     dt: float
     data: dict[str, np.ndarray]
     events: list[tuple[float, str]] = field(default_factory=list)
+    faults: np.ndarray | None = None
 
     @property
     def n(self) -> int:
@@ -90,8 +93,10 @@ class Chunk:
             if b.first_index != a.first_index + a.n:
                 raise ValueError(f"chunks not contiguous at index {b.first_index}")
         data = {g: np.concatenate([c.data[g] for c in chunks], axis=1) for g in chunks[0].data}
+        faults = None if any(c.faults is None for c in chunks) else \
+            np.concatenate([c.faults for c in chunks], axis=2)
         return Chunk(chunks[0].first_index, chunks[0].dt, data,
-                     [e for c in chunks for e in c.events])
+                     [e for c in chunks for e in c.events], faults)
 
 
 METHODS = {"rk4": (integrators.RK4, "full"), "rosw": (integrators.ROSW, "craig_bampton")}
@@ -138,9 +143,10 @@ class Simulation:
         nodes = [u.node for u in self.initial_unbalance]
         for ev in events:
             nodes += [u.node for u in (ev.set_unbalance or ())]
+        self.faults = tuple(scenario.faults) if scenario is not None else ()
         self.system = RotorSystem(model, basis=basis or default_basis, max_frequency=max_frequency,
                                   unbalance_nodes=tuple(dict.fromkeys(nodes)),
-                                  record_nodes=model.record_nodes)
+                                  record_nodes=model.record_nodes, faults=self.faults)
         self.initial_speed = float(scenario.start_speed if scenario is not None and
                                    scenario.start_speed is not None else model.speed)
         self.equilibrium = static_equilibrium(self.system, speed=self.initial_speed)
@@ -433,7 +439,9 @@ class Simulation:
         data["dampers"] = dm
         phi, om = self.speed_state((first + np.arange(n)) * self.dt)
         data["keyphasor"] = np.vstack([phi, om])
-        return Chunk(first, self.dt, data, events)
+        flt = np.concatenate([p.faults for p in parts], axis=0) if parts else \
+            np.zeros((0,) + self.integrator.W.flt_res.shape)
+        return Chunk(first, self.dt, data, events, np.ascontiguousarray(flt.transpose(1, 2, 0)))
 
     def _relative_films(self, pad_res: np.ndarray, dmp_res: np.ndarray) -> np.ndarray:
         """Minimum film of every pad, then every damper, over its clearance."""

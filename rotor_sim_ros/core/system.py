@@ -12,6 +12,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from .dynamics import N_DAMPER_DYN, N_PAD_DYN, SystemArrays, Workspace, make_workspace, rhs
+from .fault_kernels import fault_arrays, fault_loads
+from .fault_schedule import Fault
 from .model import Model
 from .reduction import Basis, craig_bampton, full_basis
 from .squeeze_film import DamperFilmKernel
@@ -41,12 +43,17 @@ class RotorSystem:
         Nodes that can carry unbalance (the model's plus any a scenario adds).
     record_nodes : sequence of int
         Extra shaft nodes whose ``x, y`` are recorded (disks, mid-span).
+    faults : sequence of Fault
+        The scenario's faults (:mod:`.fault_kernels`); a reduced basis represents their
+        forces exactly.
 
     """
 
     def __init__(self, model: Model, basis: str | Basis = "full", max_frequency: float = 2.0e4,
-                 unbalance_nodes: tuple[int, ...] = (), record_nodes: tuple[int, ...] = ()):
+                 unbalance_nodes: tuple[int, ...] = (), record_nodes: tuple[int, ...] = (),
+                 faults: tuple[Fault, ...] = ()):
         self.model = model
+        self.faults = tuple(faults)
         rotor = model.rotor
         self.M, self.K, self.C, self.G = rotor.matrices()
         n_dof = rotor.n_dof
@@ -61,7 +68,7 @@ class RotorSystem:
             self.basis = full_basis(n_dof)
         elif basis == "craig_bampton":
             loads = [self.Fg] + [self._unit_force(n, c) for n in self.unbalance_nodes
-                                 for c in (0, 1)]
+                                 for c in (0, 1)] + fault_loads(rotor, self.faults)
             boundary = [4 * n + c for n in self.support_nodes for c in (0, 1)]
             self.basis = craig_bampton(self.M, self.K, boundary, max_frequency, loads)
         else:
@@ -120,6 +127,7 @@ class RotorSystem:
         lin_kc = [[*supports[i].linear.K.ravel(), *supports[i].linear.C.ravel()] for i in lin]
         pk, dk = self.pad_kernel, self.damper_kernel
         c = lambda a: np.ascontiguousarray(a, dtype=float)  # noqa: E731
+        flt = fault_arrays(self.model.rotor, supports, T, Minv, self.faults)
         return SystemArrays(
             n_q=self.n_q, AK=c(Minv @ (T.T @ self.K @ T)), AC=c(Minv @ (T.T @ self.C @ T)),
             AG=c(Minv @ (T.T @ self.G @ T)), ag=c(Minv @ (T.T @ self.Fg)), Bj=c(Minv @ Tj.T),
@@ -133,7 +141,10 @@ class RotorSystem:
             lin_support=np.array(lin, dtype=np.int64), lin_kc=c(np.array(lin_kc).reshape(-1, 8)),
             pad_params=pk.params, pad_bearing=pk.pad_bearing, pad_node_off=pk.node_off,
             pad_trig=pk.trig, pad_weights=pk.weights, dmp_params=dk.params,
-            dmp_node_off=dk.node_off, dmp_trig=dk.trig, dmp_weights=dk.weights)
+            dmp_node_off=dk.node_off, dmp_trig=dk.trig, dmp_weights=dk.weights,
+            flt_kind=flt["flt_kind"], flt_par=c(flt["flt_par"]), flt_sev=c(flt["flt_sev"]),
+            flt_T=c(flt["flt_T"]), flt_B=c(flt["flt_B"]), flt_K=c(flt["flt_K"]),
+            flt_G=c(flt["flt_G"]), flt_sup=flt["flt_sup"])
 
     def workspace(self) -> Workspace:
         """Fresh scratch arrays for one integrator."""

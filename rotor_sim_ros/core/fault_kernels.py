@@ -1,0 +1,398 @@
+"""The faults in the compiled right-hand side: layout, assembly and forces.
+
+:func:`fault_arrays` turns a scenario's :class:`~.fault_schedule.Fault` list into the constant
+arrays of :class:`~.dynamics.SystemArrays` (``flt_*``), :func:`fault_forces` evaluates them in
+:func:`.dynamics.rhs` (the equations are in :mod:`.rub`, :mod:`.misalignment`, :mod:`.crack`
+and :mod:`.thermal_bow`) and :func:`fault_jacobian` adds their stiffness and damping to the
+fast method's Jacobian (friction and the rotating forces are left out: the Rosenbrock-W method
+keeps its order with any Jacobian).
+
+Per fault ``f``: ``flt_kind[f]``; ``flt_par[f]`` (columns ``FP_*`` of its kind); the growth
+table ``flt_sev[f]``; ``flt_T[f]`` the rows of up to 8 physical DOFs in the structural
+coordinates and ``flt_B[f] = M⁻¹ T_fᵀ`` their force inputs; ``flt_K[f]`` a crack's planar
+element stiffness; ``flt_G[f]`` a bow's two force vectors (as accelerations); ``flt_sup[f]`` a
+housing offset's support.  Results per fault in ``Workspace.flt_res`` (``FR_*``): severity,
+gap (m: rub clearance left, negative when in contact) and force (N: the rub's normal force,
+the coupling's static force, 0 otherwise).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ._jit import njit
+from .crack import Crack, cracked_inertia
+from .fault_schedule import MAX_GROWTH_POINTS, Fault, severity_at
+from .misalignment import CouplingMisalignment, HousingOffset
+from .rub import SLIP_VELOCITY, Rub
+from .thermal_bow import ThermalBow
+
+FK_RUB, FK_COUPLING, FK_HOUSING, FK_CRACK, FK_BOW = range(5)
+N_FAULT_PARAMS = 10
+# rub: clearance, stiffness, damping, friction, shaft radius, ring offset x, y
+FP_C, FP_K, FP_CD, FP_MU, FP_RS, FP_OX, FP_OY = range(7)
+# coupling: lateral and angular stiffness, offset x, y, angle x, y, 1X and 2X force amplitudes
+FP_KL, FP_KA, FP_DX, FP_DY, FP_AX, FP_AY, FP_F1, FP_F2, FP_PSI = range(9)
+# crack: stiffness loss α at full depth, crack angle
+FP_ALPHA, FP_THC = range(2)
+# bow: angle, time constant, drift, onset
+FP_THB, FP_TAU, FP_DRIFT, FP_T0 = range(4)
+FR_SEV, FR_GAP, FR_FORCE = range(3)
+N_FAULT_RESULTS = 3
+N_FAULT_DOFS = 8
+
+
+def _rows(T: np.ndarray, dofs: list[int]) -> np.ndarray:
+    out = np.zeros((N_FAULT_DOFS, T.shape[1]))
+    out[:len(dofs)] = T[dofs]
+    return out
+
+
+def fault_loads(rotor, faults: tuple[Fault, ...]) -> list[np.ndarray]:
+    """Physical force vectors a reduced basis must represent exactly for ``faults``."""
+    n = rotor.n_dof
+    loads = []
+    for f in faults:
+        for dof in fault_dofs(rotor, f.model):
+            v = np.zeros(n)
+            v[dof] = 1.0
+            loads.append(v)
+        if f.model.kind == "thermal_bow":
+            loads += list(bow_forces(rotor, f.model))
+    return loads
+
+
+def fault_dofs(rotor, m) -> list[int]:
+    """Physical DOFs a fault acts on (rub: x, y; coupling: x, y, θx, θy; crack: 8)."""
+    if isinstance(m, Rub):
+        return [4 * m.node, 4 * m.node + 1]
+    if isinstance(m, CouplingMisalignment):
+        return [4 * m.node + c for c in range(4)]
+    if isinstance(m, Crack):
+        return [4 * m.element + c for c in range(8)]
+    return []
+
+
+def bow_shape(rotor, bow: ThermalBow) -> tuple[np.ndarray, np.ndarray]:
+    """Return the bow's unit shapes ``W_x``, ``W_y`` (half-sine over the span, with its slopes)."""
+    z = np.asarray(rotor.nodes_z)
+    z1, z2 = z[bow.span[0]], z[bow.span[1]]
+    wx = np.zeros(rotor.n_dof)
+    wy = np.zeros(rotor.n_dof)
+    for i, zi in enumerate(z):
+        if z1 <= zi <= z2:
+            a = math.pi * (zi - z1) / (z2 - z1)
+            w = math.sin(a)
+            slope = math.pi / (z2 - z1) * math.cos(a)
+            wx[4 * i] = w
+            wx[4 * i + 3] = slope           # x–z plane: dx/dz = θy
+            wy[4 * i + 1] = w
+            wy[4 * i + 2] = -slope          # y–z plane: dy/dz = −θx
+    return wx, wy
+
+
+def bow_forces(rotor, bow: ThermalBow) -> tuple[np.ndarray, np.ndarray]:
+    """Return the elastic forces ``K W_x``, ``K W_y`` of a unit bow (N per m of bow)."""
+    _, K, _, _ = rotor.matrices()
+    wx, wy = bow_shape(rotor, bow)
+    return K @ wx, K @ wy
+
+
+def fault_arrays(rotor, supports, T: np.ndarray, Minv: np.ndarray,
+                 faults: tuple[Fault, ...]) -> dict[str, np.ndarray]:
+    """Constant fault arrays of :class:`~.dynamics.SystemArrays` (module docstring).
+
+    ``supports`` are the model's supports (for a housing offset's index), ``T`` the structural
+    basis (physical DOFs × coordinates) and ``Minv`` the inverse reduced mass matrix.
+    """
+    n_f = len(faults)
+    nq = T.shape[1]
+    kind = np.zeros(n_f, dtype=np.int64)
+    par = np.zeros((n_f, N_FAULT_PARAMS))
+    sev = np.zeros((n_f, MAX_GROWTH_POINTS, 2))
+    rows = np.zeros((n_f, N_FAULT_DOFS, nq))
+    B = np.zeros((n_f, nq, N_FAULT_DOFS))
+    kp = np.zeros((n_f, 4, 4))
+    G = np.zeros((n_f, 2, nq))
+    sup = np.full(n_f, -1, dtype=np.int64)
+    names = [s.name for s in supports]
+    for i, f in enumerate(faults):
+        m = f.model
+        sev[i] = f.growth.table()
+        rows[i] = _rows(T, fault_dofs(rotor, m))
+        B[i] = Minv @ rows[i].T
+        if isinstance(m, Rub):
+            kind[i] = FK_RUB
+            radius = m.shaft_radius or 0.5 * rotor.elements[min(m.node,
+                                                                len(rotor.elements) - 1)].od
+            par[i, :7] = [m.clearance, m.stiffness, m.damping, m.friction, radius,
+                          m.offset[0], m.offset[1]]
+        elif isinstance(m, CouplingMisalignment):
+            kind[i] = FK_COUPLING
+            psi = math.atan2(m.offset[1], m.offset[0]) if any(m.offset) else 0.0
+            par[i, :9] = [m.lateral_stiffness, m.angular_stiffness, m.offset[0], m.offset[1],
+                          m.angle[0], m.angle[1], m.fraction_1x * m.lateral_stiffness *
+                          m.combined, m.fraction_2x * m.lateral_stiffness * m.combined, psi]
+        elif isinstance(m, HousingOffset):
+            kind[i] = FK_HOUSING
+            sup[i] = names.index(m.support)
+            par[i, FP_DX], par[i, FP_DY] = m.offset
+        elif isinstance(m, Crack):
+            kind[i] = FK_CRACK
+            el = rotor.elements[m.element]
+            par[i, FP_ALPHA] = 1.0 - cracked_inertia(el.od, m.depth) / el.inertia
+            par[i, FP_THC] = m.angle
+            _, Ke, _ = el.matrices()
+            xz = [0, 3, 4, 7]   # x1, θy1, x2, θy2: the x–z plane
+            kp[i] = Ke[np.ix_(xz, xz)]
+        elif isinstance(m, ThermalBow):
+            kind[i] = FK_BOW
+            fx, fy = bow_forces(rotor, m)
+            G[i, 0] = m.amplitude * (Minv @ (T.T @ fx))
+            G[i, 1] = m.amplitude * (Minv @ (T.T @ fy))
+            par[i, :4] = [m.angle, m.time_constant, m.drift, f.growth.onset]
+        else:
+            raise ValueError(f"fault {f.name!r}: unknown model {type(m).__name__}")
+    return {"flt_kind": kind, "flt_par": par, "flt_sev": sev, "flt_T": rows, "flt_B": B,
+            "flt_K": kp, "flt_G": G, "flt_sup": sup}
+
+
+def static_fault_terms(rotor, support_names: list[str], faults: tuple[Fault, ...],
+                       t: float = 0.0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Return the faults' static part at time ``t``, for the static equilibrium.
+
+    ``(K_f, F_f, offsets)``: the couplings' stiffness and the force of their offset on the
+    physical DOFs, and each support's housing offset ``(n_supports, 2)``, m.  Rubs (assumed
+    clear of their ring), cracks and bows (rotating) have no static part.
+    """
+    n = rotor.n_dof
+    K = np.zeros((n, n))
+    F = np.zeros(n)
+    offsets = np.zeros((len(support_names), 2))
+    for f in faults:
+        m = f.model
+        s = float(f.growth.severity(t)[0])
+        if isinstance(m, CouplingMisalignment):
+            dofs = fault_dofs(rotor, m)
+            kk = (m.lateral_stiffness, m.lateral_stiffness, m.angular_stiffness,
+                  m.angular_stiffness)
+            target = (m.offset[0], m.offset[1], m.angle[0], m.angle[1])
+            for dof, k, x0 in zip(dofs, kk, target, strict=True):
+                K[dof, dof] += k
+                F[dof] += k * s * x0
+        elif isinstance(m, HousingOffset):
+            offsets[support_names.index(m.support)] += s * np.asarray(m.offset)
+    return K, F, offsets
+
+
+@njit
+def fault_offsets(t, S, W):
+    """Housing offsets ``W.offs[support] = s d`` at time ``t`` (and every fault's severity)."""
+    for s in range(W.offs.shape[0]):
+        W.offs[s, 0] = 0.0
+        W.offs[s, 1] = 0.0
+    for f in range(S.flt_kind.shape[0]):
+        s_f = severity_at(t, S.flt_sev[f])
+        W.flt_res[f, FR_SEV] = s_f
+        W.flt_res[f, FR_GAP] = 0.0
+        W.flt_res[f, FR_FORCE] = 0.0
+        if S.flt_kind[f] == FK_HOUSING:
+            W.offs[S.flt_sup[f], 0] += s_f * S.flt_par[f, FP_DX]
+            W.offs[S.flt_sup[f], 1] += s_f * S.flt_par[f, FP_DY]
+
+
+@njit
+def _fault_dofs(f, y, nq, nu, S, u, v):
+    for c in range(N_FAULT_DOFS):
+        a = 0.0
+        b = 0.0
+        for q in range(nq):
+            a += S.flt_T[f, c, q] * y[q]
+            b += S.flt_T[f, c, q] * y[nu + q]
+        u[c] = a
+        v[c] = b
+
+
+@njit
+def _crack_frame(f, phi, u, S):
+    """Crack normal angle β, breathing factor f(ψ) and planar DOFs along the normal."""
+    beta = phi + S.flt_par[f, FP_THC]
+    cb = math.cos(beta)
+    sb = math.sin(beta)
+    # bending direction: the element's mean lateral displacement
+    mx = 0.5 * (u[0] + u[4])
+    my = 0.5 * (u[1] + u[5])
+    mr = math.hypot(mx, my)
+    breathe = 0.5
+    if mr > 0.0:
+        breathe = 0.5 * (1.0 + (cb * mx + sb * my) / mr)
+    return cb, sb, breathe
+
+
+@njit
+def fault_forces(t, phi, om, y, nq, nu, S, W):
+    """Add every fault's force, as structural accelerations, to ``W.fq`` (zeroed first).
+
+    Severities are those of :func:`fault_offsets` at the same ``t``.
+    """
+    for r in range(nq):
+        W.fq[r] = 0.0
+    u = W.flt_u
+    v = W.flt_v
+    F = W.flt_f
+    for f in range(S.flt_kind.shape[0]):
+        kind = S.flt_kind[f]
+        s_f = W.flt_res[f, FR_SEV]
+        if kind == FK_HOUSING:
+            continue
+        for c in range(N_FAULT_DOFS):
+            F[c] = 0.0
+        p = S.flt_par[f]
+        if kind == FK_BOW:
+            if s_f == 0.0:
+                continue
+            tau = t - p[FP_T0]
+            grow = 1.0 - math.exp(-tau / p[FP_TAU]) if tau > 0.0 else 0.0
+            ang = phi + p[FP_THB] + p[FP_DRIFT] * max(tau, 0.0)
+            a = s_f * grow
+            ca = a * math.cos(ang)
+            sa = a * math.sin(ang)
+            for r in range(nq):
+                W.fq[r] += ca * S.flt_G[f, 0, r] + sa * S.flt_G[f, 1, r]
+            continue
+        _fault_dofs(f, y, nq, nu, S, u, v)
+        if kind == FK_RUB:
+            rx = u[0] - p[FP_OX]
+            ry = u[1] - p[FP_OY]
+            r = math.hypot(rx, ry)
+            W.flt_res[f, FR_GAP] = p[FP_C] - r
+            if s_f == 0.0 or r <= p[FP_C]:
+                continue
+            ex = rx / r
+            ey = ry / r
+            rdot = v[0] * ex + v[1] * ey
+            fn = s_f * (p[FP_K] * (r - p[FP_C]) + p[FP_CD] * rdot)
+            if fn <= 0.0:
+                continue
+            vt = -v[0] * ey + v[1] * ex + om * p[FP_RS]
+            ff = -p[FP_MU] * fn * math.tanh(vt / SLIP_VELOCITY)
+            F[0] = -fn * ex - ff * ey
+            F[1] = -fn * ey + ff * ex
+            W.flt_res[f, FR_FORCE] = fn
+        elif kind == FK_COUPLING:
+            fx = -p[FP_KL] * (u[0] - s_f * p[FP_DX])
+            fy = -p[FP_KL] * (u[1] - s_f * p[FP_DY])
+            F[2] = -p[FP_KA] * (u[2] - s_f * p[FP_AX])
+            F[3] = -p[FP_KA] * (u[3] - s_f * p[FP_AY])
+            a1 = phi + p[FP_PSI]
+            a2 = 2.0 * a1
+            F[0] = fx + s_f * (p[FP_F1] * math.cos(a1) + p[FP_F2] * math.cos(a2))
+            F[1] = fy + s_f * (p[FP_F1] * math.sin(a1) + p[FP_F2] * math.sin(a2))
+            W.flt_res[f, FR_FORCE] = math.hypot(fx, fy)
+        elif kind == FK_CRACK:
+            if s_f == 0.0:
+                continue
+            cb, sb, breathe = _crack_frame(f, phi, u, S)
+            loss = breathe * _crack_loss(s_f, p[FP_ALPHA])
+            # planar DOFs along the normal: w1, slope1, w2, slope2 (slope = θy cos β − θx sin β)
+            wp0 = u[0] * cb + u[1] * sb
+            wp1 = u[3] * cb - u[2] * sb
+            wp2 = u[4] * cb + u[5] * sb
+            wp3 = u[7] * cb - u[6] * sb
+            for a in range(4):
+                fa = -loss * (S.flt_K[f, a, 0] * wp0 + S.flt_K[f, a, 1] * wp1
+                              + S.flt_K[f, a, 2] * wp2 + S.flt_K[f, a, 3] * wp3)
+                k = 4 * (a // 2)
+                if a % 2 == 0:
+                    F[k] -= fa * cb       # the element's force is −(K − f α K_n) u: + f α K_n u
+                    F[k + 1] -= fa * sb
+                else:
+                    F[k + 3] -= fa * cb
+                    F[k + 2] += fa * sb
+            W.flt_res[f, FR_FORCE] = loss
+        for r in range(nq):
+            acc = 0.0
+            for c in range(N_FAULT_DOFS):
+                acc += S.flt_B[f, r, c] * F[c]
+            W.fq[r] += acc
+
+
+@njit
+def _crack_loss(s_f, alpha_full):
+    """Stiffness loss at severity ``s_f``: the fraction ``s_f`` of the full depth's ``α``."""
+    return s_f * alpha_full
+
+
+@njit
+def fault_jacobian(t, phi, om, y, nq, nu, S, W, Jp, Jv):
+    """Add the faults' stiffness and damping (``∂(B F)/∂(u, u̇)``) to ``Jp``, ``Jv``."""
+    u = W.flt_u
+    v = W.flt_v
+    D = W.flt_d      # (8, 8) derivative of F w.r.t. the fault DOFs
+    Dv = W.flt_dv
+    for f in range(S.flt_kind.shape[0]):
+        kind = S.flt_kind[f]
+        if kind == FK_HOUSING or kind == FK_BOW:
+            continue
+        s_f = severity_at(t, S.flt_sev[f])
+        p = S.flt_par[f]
+        for a in range(N_FAULT_DOFS):
+            for b in range(N_FAULT_DOFS):
+                D[a, b] = 0.0
+                Dv[a, b] = 0.0
+        _fault_dofs(f, y, nq, nu, S, u, v)
+        if kind == FK_RUB:
+            rx = u[0] - p[FP_OX]
+            ry = u[1] - p[FP_OY]
+            r = math.hypot(rx, ry)
+            if s_f == 0.0 or r <= p[FP_C]:
+                continue
+            ex = rx / r
+            ey = ry / r
+            k = s_f * p[FP_K]
+            geo = s_f * p[FP_K] * (r - p[FP_C]) / r
+            e = (ex, ey)
+            for a in range(2):
+                for b in range(2):
+                    eab = e[a] * e[b]
+                    D[a, b] = -k * eab - geo * ((1.0 if a == b else 0.0) - eab)
+                    Dv[a, b] = -s_f * p[FP_CD] * eab
+        elif kind == FK_COUPLING:
+            for a in range(2):
+                D[a, a] = -p[FP_KL]
+                D[a + 2, a + 2] = -p[FP_KA]
+        else:  # crack
+            if s_f == 0.0:
+                continue
+            cb, sb, breathe = _crack_frame(f, phi, u, S)
+            loss = breathe * _crack_loss(s_f, p[FP_ALPHA])
+            # map of the planar DOFs: w_a = Σ_c P[a, c] u_c
+            for a in range(4):
+                for b in range(4):
+                    kab = loss * S.flt_K[f, a, b]
+                    ka = 4 * (a // 2)
+                    kb = 4 * (b // 2)
+                    # rows: the 8-DOF force of planar force a; columns: planar DOF b
+                    ra = (ka, ka + 1) if a % 2 == 0 else (ka + 3, ka + 2)
+                    rsa = (cb, sb) if a % 2 == 0 else (cb, -sb)
+                    cbb = (kb, kb + 1) if b % 2 == 0 else (kb + 3, kb + 2)
+                    csb = (cb, sb) if b % 2 == 0 else (cb, -sb)
+                    for i in range(2):
+                        for j in range(2):
+                            D[ra[i], cbb[j]] += kab * rsa[i] * csb[j]
+        for r in range(nq):
+            for c in range(nq):
+                aq = 0.0
+                av = 0.0
+                for a in range(N_FAULT_DOFS):
+                    ba = S.flt_B[f, r, a]
+                    if ba == 0.0:
+                        continue
+                    for b in range(N_FAULT_DOFS):
+                        tb = S.flt_T[f, b, c]
+                        aq += ba * D[a, b] * tb
+                        av += ba * Dv[a, b] * tb
+                Jp[r, c] += aq
+                Jv[r, c] += av
