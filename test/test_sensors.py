@@ -11,6 +11,7 @@ from rotor_sim_ros.core.modelfile import model_from_dict
 from rotor_sim_ros.core.schema import ModelFileError, read_yaml
 from rotor_sim_ros.core.transducer import (
     Adc,
+    Glitch,
     Harmonic,
     KeyphasorTransducer,
     Noise,
@@ -57,6 +58,15 @@ def test_runout_profiles_and_the_api_670_limit():
     assert drawn == again  # seeded
 
 
+def test_glitches_are_narrow_spots_once_per_turn():
+    g = Glitch(math.radians(350.0), math.radians(2.0), -3e-6)
+    phi = np.array([math.radians(350.0), math.radians(352.0), math.radians(350.0) + 2 * math.pi,
+                    math.radians(10.0), math.radians(170.0)])
+    values = profile((), phi, (g,))
+    np.testing.assert_allclose(values[:3], [-3e-6, -3e-6 * math.exp(-0.5), -3e-6])
+    assert abs(values[3]) < 1e-18 and abs(values[4]) < 1e-18  # 20° away: 10 widths
+
+
 def test_keyphasor_is_a_once_per_turn_notch_pulse():
     k = KeyphasorTransducer(notch_width=math.radians(10.0))
     phi = 2 * math.pi * 30.0 * np.arange(int(FS)) / FS + 0.3  # 30 rev/s for 1 s
@@ -101,7 +111,9 @@ def _model_dict():
         {"name": "left_x", "node": 0, "angle_deg": 45.0,
          "transducer": {"sensitivity_error": -0.01,
                         "runout": {"mechanical": [{"order": 1, "amplitude": 2.0e-6,
-                                                   "phase_deg": 30.0}]}}},
+                                                   "phase_deg": 30.0}],
+                                   "glitches": [{"angle_deg": 200.0, "width_deg": 1.5,
+                                                 "depth": 1.0e-6}]}}},
         {"name": "left_y", "node": 0, "angle_deg": 135.0,
          "transducer": {"runout": {"draw": 0.5}, "noise": {"white": 1.0e-4},
                         "adc": {"bits": 16, "range": [-24.0, 0.0]}}},
@@ -114,7 +126,8 @@ def test_model_file_fields_and_their_errors():
     m = model_from_dict(_model_dict(), "t.yaml")
     t = m.probes[0].transducer
     assert t.sensitivity == 7.87e3 and t.sensitivity_error == -0.01 and t.gap == 1.27e-3
-    assert t.runout == Runout((Harmonic(1, 2.0e-6, math.radians(30.0)),), (), 0.0)
+    assert t.runout == Runout((Harmonic(1, 2.0e-6, math.radians(30.0)),), (), 0.0,
+                              (Glitch(math.radians(200.0), math.radians(1.5), 1.0e-6),))
     assert m.probes[1].transducer.adc == Adc(16, -24.0, 0.0)
     assert m.probes[2].transducer is None
     assert m.keyphasor.notch_width == pytest.approx(math.radians(15.0))
@@ -126,6 +139,8 @@ def test_model_file_fields_and_their_errors():
         (("probes", 0, "transducer", "linear_range"), [2e-3, 1e-3], "low < high"),
         (("probes", 0, "transducer", "sensitivity_error"), 0.8, r"must be in \[-0.5, 0.5\]"),
         (("keyphasor", "notch_width_deg"), 200.0, r"must be in \(0, 180\)"),
+        (("probes", 0, "transducer", "runout", "glitches", 0, "width_deg"), 0.0,
+         r"glitches\[0\].width_deg = 0.0: must be in \(0, 90\]"),
         (("probes", 0, "transducer", "nosie"), {}, "unknown key 'nosie', did you mean 'noise'"),
     ]
     for path, value, message in cases:
@@ -160,7 +175,8 @@ def test_rack_on_a_simulated_run_is_the_transfer_of_the_probe_samples():
     volts = unpack_waveform(msgs["probe_signals"], rack.info).data
     x, phi = chunk.data["probes"], chunk.data["keyphasor"][0]
     t = model.probes[0].transducer
-    expected = -t.sensitivity * 0.99 * (t.gap - x[0] - 2e-6 * np.cos(phi - math.radians(30)))
+    runout = 2e-6 * np.cos(phi - math.radians(30)) + profile((), phi, t.runout.glitches)
+    expected = -t.sensitivity * 0.99 * (t.gap - x[0] - runout)
     np.testing.assert_allclose(volts[0], expected, rtol=1e-12)
     step = 24.0 / 2**16
     np.testing.assert_allclose(np.round((volts[1] + 24.0) / step) * step - 24.0, volts[1],

@@ -23,7 +23,8 @@ GAP = 1.27e-3
 _TRANSDUCER_KEYS = ("gap", "sensitivity", "sensitivity_error", "linear_range", "runout",
                     "noise", "adc")
 _KEYPHASOR_KEYS = ("gap", "sensitivity", "notch_depth", "notch_width_deg", "noise", "adc")
-_RUNOUT_KEYS = ("mechanical", "electrical", "draw")
+_RUNOUT_KEYS = ("mechanical", "electrical", "glitches", "draw")
+_GLITCH_KEYS = ("angle_deg", "angle", "width_deg", "depth")
 _HARMONIC_KEYS = ("order", "amplitude", "phase_deg", "phase")
 _NOISE_KEYS = ("white", "pink")
 _ADC_KEYS = ("bits", "range")
@@ -39,16 +40,31 @@ class Harmonic:
 
 
 @dataclass(frozen=True)
-class Runout:
-    """Target runout: mechanical and electrical profiles, or a drawn one.
+class Glitch:
+    """An electrical runout spot: ``depth·exp(−½ (Δφ/width)²)`` (m) at shaft angle ``angle``.
 
-    ``draw`` > 0: the profile is drawn (seeded) with a total pk-pk of ``draw`` × the API 670
-    limit at the model's speed (:func:`rotor_sim_ros.sensors.api670_runout_limit`).
+    ``Δφ`` is the shaft angle from ``angle`` wrapped to ``[−π, π)``; ``width`` is the standard
+    deviation (rad). A local change of the target's conductivity or permeability (a
+    magnetised spot, a plating flaw) that the probe reads as displacement.
+    """
+
+    angle: float
+    width: float
+    depth: float
+
+
+@dataclass(frozen=True)
+class Runout:
+    """Target runout: mechanical and electrical profiles, or a drawn one, and glitches.
+
+    ``draw`` > 0: the harmonic profile is drawn (seeded) with a total pk-pk of ``draw`` × the
+    API 670 limit at the model's speed (:func:`rotor_sim_ros.sensors.api670_runout_limit`).
     """
 
     mechanical: tuple[Harmonic, ...] = ()
     electrical: tuple[Harmonic, ...] = ()
     draw: float = 0.0
+    glitches: tuple[Glitch, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -120,6 +136,18 @@ def _harmonics(sec: Section, key: str) -> tuple[Harmonic, ...]:
     return tuple(out)
 
 
+def _glitches(sec: Section) -> tuple[Glitch, ...]:
+    out = []
+    for path, raw in sec.items("glitches", [], what="glitches {angle_deg, width_deg, depth}"):
+        g = Section(sec.src, path, raw, _GLITCH_KEYS)
+        width = g.number("width_deg", "deg of shaft angle (standard deviation)",
+                         Range(0.0, 90.0, lo_open=True))
+        out.append(Glitch(g.angle("angle", "shaft angle of the spot from the keyphasor mark, "
+                                           "deg or rad"),
+                          math.radians(width), g.number("depth", "m of apparent gap change")))
+    return tuple(out)
+
+
 def _noise(sec: Section) -> Noise:
     if not sec.has("noise"):
         return Noise()
@@ -167,7 +195,7 @@ def read_transducer(p: Section) -> ProximityTransducer | None:
         r = t.section("runout", _RUNOUT_KEYS)
         runout = Runout(_harmonics(r, "mechanical"), _harmonics(r, "electrical"),
                         r.number("draw", "fraction of the API 670 runout limit",
-                                 Range(0.0, 1.0), 0.0))
+                                 Range(0.0, 1.0), 0.0), _glitches(r))
         if runout.draw and (runout.mechanical or runout.electrical):
             raise bad(t.src, r.sub("draw"), runout.draw,
                       "give mechanical/electrical harmonics or draw, not both")

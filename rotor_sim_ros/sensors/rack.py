@@ -5,8 +5,9 @@ dynamics never see it), per probe with a ``transducer`` and for the model's ``ke
 (:mod:`rotor_sim_ros.core.transducer`), in this order:
 
 1. **runout**: the target's once-per-revolution profile ``Σ A_n cos(n φ − β_n)`` (mechanical
-   and electrical runout, m), given or drawn, is added to the reading; it is what the
-   slow-roll vector measures and a monitoring engineer subtracts;
+   and electrical runout, m), given or drawn, and its glitches (narrow electrical spots) are
+   added to the reading; it is what the slow-roll vector measures and a monitoring engineer
+   subtracts;
 2. **gap and transfer**: ``gap = gap0 − (reading + runout)``, clipped to the linear range
    (the output saturates outside it), ``V = −S (1 + ε) gap``;
 3. **noise**: white (density ``w`` V/√Hz, one-sided: sample RMS ``w √(fs/2)``) plus 1/f (power
@@ -28,7 +29,14 @@ from collections.abc import Sequence
 import numpy as np
 import scipy.signal
 
-from ..core.transducer import Adc, Harmonic, KeyphasorTransducer, Noise, ProximityTransducer
+from ..core.transducer import (
+    Adc,
+    Glitch,
+    Harmonic,
+    KeyphasorTransducer,
+    Noise,
+    ProximityTransducer,
+)
 from ..monitoring.alarms import api617_limit
 
 PINK_LOW = 0.1
@@ -50,11 +58,15 @@ def api670_runout_limit(speed_rpm: float) -> float:
     return max(0.25 * api617_limit(speed_rpm), API670_RUNOUT_FLOOR)
 
 
-def profile(harmonics: Sequence[Harmonic], angle: np.ndarray) -> np.ndarray:
-    """Evaluate the runout profile ``Σ A cos(n φ − β)`` at shaft angles ``angle`` (m)."""
+def profile(harmonics: Sequence[Harmonic], angle: np.ndarray,
+            glitches: Sequence[Glitch] = ()) -> np.ndarray:
+    """Evaluate the runout ``Σ A cos(n φ − β)`` plus the glitches at shaft angles ``angle`` (m)."""
     out = np.zeros_like(angle, dtype=np.float64)
     for h in harmonics:
         out += h.amplitude * np.cos(h.order * angle - h.phase)
+    for g in glitches:
+        d = np.mod(angle - g.angle + math.pi, 2.0 * math.pi) - math.pi
+        out += g.depth * np.exp(-0.5 * (d / g.width) ** 2)
     return out
 
 
@@ -150,7 +162,7 @@ class Rack:
         for _, p in self.probes:
             r = p.transducer.runout
             drawn = draw_runout(limit, r.draw, rng) if r.draw > 0 else ()
-            self.runouts.append(tuple(r.mechanical) + tuple(r.electrical) + drawn)
+            self.runouts.append((tuple(r.mechanical) + tuple(r.electrical) + drawn, r.glitches))
         self.noises = [NoiseSource(p.transducer.noise, self.dt, rng) for _, p in self.probes]
         if self.model.keyphasor is not None:
             self.noises.append(NoiseSource(self.model.keyphasor.noise, self.dt, rng))
@@ -161,8 +173,9 @@ class Rack:
             self.reset()
         n = angle.size
         out = np.empty((len(self.channels), n))
-        for c, ((i, p), harmonics) in enumerate(zip(self.probes, self.runouts, strict=True)):
-            v = gap_voltage(p.transducer, probes[i], profile(harmonics, angle))
+        for c, ((i, p), (harmonics, glitches)) in enumerate(zip(self.probes, self.runouts,
+                                                                 strict=True)):
+            v = gap_voltage(p.transducer, probes[i], profile(harmonics, angle, glitches))
             out[c] = quantise(v + self.noises[c](n), p.transducer.adc)
         if self.model.keyphasor is not None:
             k = self.model.keyphasor
