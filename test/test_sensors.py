@@ -191,3 +191,25 @@ def test_rack_on_a_simulated_run_is_the_transfer_of_the_probe_samples():
     again = dict(streams2.pack(stage2.process(sim2.advance(round(0.1 / sim2.dt)))))
     np.testing.assert_array_equal(np.asarray(again["probe_signals"].data),
                                   np.asarray(msgs["probe_signals"].data))
+
+
+def test_bag_plot_and_export_of_the_voltages(tmp_path):
+    import yaml
+
+    from rotor_sim_ros.tools import cli
+    from rotor_sim_ros.tools.bag import read_streams
+    from rotor_sim_ros.tools.plots import build_figures
+
+    model = tmp_path / "jrack.yaml"
+    model.write_text(yaml.safe_dump(_model_dict()))
+    bag = tmp_path / "r.mcap"
+    assert cli.main(["simulate", str(model), "--duration", "0.2", "--out", str(bag),
+                     "--no-progress"]) == 0
+    rec = read_streams(bag)
+    volts = rec.stream("probe_signals")
+    assert volts.units == ("V", "V", "V")
+    fig = build_figures(rec)["probe_signals.png"]
+    assert all(ax.get_ylabel() == "voltage, V" for ax in fig.axes)
+    assert cli.main(["export", str(bag), "--format", "npz", "--out", str(tmp_path / "t")]) == 0
+    with np.load(tmp_path / "t" / "probe_signals.npz") as d:
+        np.testing.assert_array_equal(d["keyphasor_voltage_V"], volts.channel("keyphasor_voltage"))

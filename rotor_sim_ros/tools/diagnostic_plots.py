@@ -14,6 +14,8 @@ file                           content
 ``trend.png``                  overall (direct pk-pk), 1X, 2X and ½X vs time per probe
 ``orbit_<X>_<Y>.png``          direct and 1X-filtered orbit of the last revolutions of a pair,
                                keyphasor dots and the rotation arrow, the probe axes drawn
+``probe_signals.png``          the transducers' voltages (gap voltage, keyphasor pulse) over the
+                               last revolutions, when the model configures transducers
 ``campbell.png``               (``rotor-sim modes --campbell``) damped natural frequencies vs
                                speed, rotor modes forward/backward, pad modes apart, 1X/2X lines
 =============================  ================================================================
@@ -391,6 +393,35 @@ def orbit_plot(inputs: Inputs, pair: tuple[int, int]) -> Figure:
     return fig
 
 
+def rack_signals(rec: Recording, revolutions: int = 6) -> Figure:
+    """Draw the transducers' voltages (``probe_signals``) over the last revolutions.
+
+    Gap voltages are negative (``−S · gap``); the keyphasor's notch pulse is the once-per-turn
+    dip. The span is the last ``revolutions`` turns when the keyphasor angle is known.
+    """
+    volts = rec.stream("probe_signals")
+    t = volts.times
+    start = 0
+    if rec.has("keyphasor") and volts.data.shape[1]:
+        pulses = keyphasor_indices(rec.stream("keyphasor").channel("shaft_angle"))
+        if len(pulses) > revolutions:
+            start = int(pulses[-revolutions - 1])
+    n = len(volts.channels)
+    fig = new_figure(10.0, 1.9 * n + 1.0)
+    axes = fig.subplots(n, 1, sharex=True, squeeze=False)[:, 0]
+    for ax, name, values in zip(axes, volts.channels, volts.data, strict=True):
+        ax.plot(t[start:], values[start:], lw=0.7, label=name)
+        ax.set_xlabel("time, s")
+        ax.set_ylabel("voltage, V")
+        mean = float(np.mean(values[start:])) if values.size else math.nan
+        ax.set_title(f"{name}: mean {mean:.3f} V, {np.ptp(values[start:]) * 1e3:.1f} mV pk-pk",
+                     fontsize="small")
+        ax.grid(True, lw=0.3)
+        ax.legend(loc="upper right", fontsize="x-small")
+    fig.suptitle("Transducer outputs as the rack digitises them (probe_signals)")
+    return fig
+
+
 def campbell_plot(data: Campbell, model_name: str, critical: Sequence[float] = ()) -> Figure:
     """Damped natural frequencies vs speed: rotor modes (forward, backward), pad modes apart.
 
@@ -436,10 +467,12 @@ def diagnostic_figures(rec: Recording, summary: dict, probe: str, freq_units: st
     Bode, polar and cascade only when the speed changes by more than :data:`SPEED_CHANGE`
     over the record (at constant speed they collapse to a point).
     """
-    if not (rec.has("probes") and rec.has("keyphasor")):
-        return {}
-    inputs = Inputs(rec)
     figures: dict[str, Figure] = {}
+    if rec.has("probe_signals"):
+        figures["probe_signals.png"] = rack_signals(rec)
+    if not (rec.has("probes") and rec.has("keyphasor")):
+        return figures
+    inputs = Inputs(rec)
     if inputs.track.time.size:
         if inputs.changes_speed:
             figures["bode.png"] = bode(inputs.track, inputs.names, log)
