@@ -12,8 +12,9 @@ table ``flt_sev[f]``; ``flt_T[f]`` the rows of up to 8 physical DOFs in the stru
 coordinates and ``flt_B[f] = M⁻¹ T_fᵀ`` their force inputs; ``flt_K[f]`` a crack's planar
 element stiffness; ``flt_G[f]`` a bow's two force vectors (as accelerations); ``flt_sup[f]`` a
 housing offset's support.  Results per fault in ``Workspace.flt_res`` (``FR_*``): severity,
-gap (m: rub clearance left, negative when in contact) and force (N: the rub's normal force,
-the coupling's static force, 0 otherwise).
+gap (m: rub clearance left, negative when in contact), force (N: the rub's normal force, the
+coupling's static force, a crack's stiffness loss f s α) and the ``x, y`` of the fault's node
+(m; a crack's first node; 0 for a bow or a housing offset).
 """
 
 from __future__ import annotations
@@ -39,8 +40,8 @@ FP_KL, FP_KA, FP_DX, FP_DY, FP_AX, FP_AY, FP_F1, FP_F2, FP_PSI = range(9)
 FP_ALPHA, FP_THC = range(2)
 # bow: angle, time constant, drift, onset
 FP_THB, FP_TAU, FP_DRIFT, FP_T0 = range(4)
-FR_SEV, FR_GAP, FR_FORCE = range(3)
-N_FAULT_RESULTS = 3
+FR_SEV, FR_GAP, FR_FORCE, FR_X, FR_Y = range(5)
+N_FAULT_RESULTS = 5
 N_FAULT_DOFS = 8
 
 
@@ -196,8 +197,8 @@ def fault_offsets(t, S, W):
     for f in range(S.flt_kind.shape[0]):
         s_f = severity_at(t, S.flt_sev[f])
         W.flt_res[f, FR_SEV] = s_f
-        W.flt_res[f, FR_GAP] = 0.0
-        W.flt_res[f, FR_FORCE] = 0.0
+        for c in range(1, N_FAULT_RESULTS):
+            W.flt_res[f, c] = 0.0
         if S.flt_kind[f] == FK_HOUSING:
             W.offs[S.flt_sup[f], 0] += s_f * S.flt_par[f, FP_DX]
             W.offs[S.flt_sup[f], 1] += s_f * S.flt_par[f, FP_DY]
@@ -263,6 +264,8 @@ def fault_forces(t, phi, om, y, nq, nu, S, W):
                 W.fq[r] += ca * S.flt_G[f, 0, r] + sa * S.flt_G[f, 1, r]
             continue
         _fault_dofs(f, y, nq, nu, S, u, v)
+        W.flt_res[f, FR_X] = u[0]
+        W.flt_res[f, FR_Y] = u[1]
         if kind == FK_RUB:
             rx = u[0] - p[FP_OX]
             ry = u[1] - p[FP_OY]
@@ -343,6 +346,8 @@ def fault_jacobian(t, phi, om, y, nq, nu, S, W, Jp, Jv):
                 D[a, b] = 0.0
                 Dv[a, b] = 0.0
         _fault_dofs(f, y, nq, nu, S, u, v)
+        W.flt_res[f, FR_X] = u[0]
+        W.flt_res[f, FR_Y] = u[1]
         if kind == FK_RUB:
             rx = u[0] - p[FP_OX]
             ry = u[1] - p[FP_OY]

@@ -20,6 +20,7 @@ from typing import Protocol
 from . import run_config
 from .controls import Controls, format_unbalance, per_node
 from .failures import FailureEvent, SimulationFailure
+from .ground_truth import chunk_truth
 from .model import Model
 from .output import OutputStage
 from .pacing import Pacer, fmt_measure
@@ -44,7 +45,8 @@ class ChunkResult:
     """One computed chunk: its messages, output samples, failure and compute time (s).
 
     ``out`` is the chunk at the output sampling, ``raw`` the same span at the integrator rate
-    (``None`` when no step was taken); ``phases`` splits the compute time into
+    (``None`` when no step was taken), ``truth`` its ground truth
+    (:func:`~.ground_truth.chunk_truth`, ``None`` without output samples); ``phases`` splits the compute time into
     ``integrate``, ``resample`` and ``pack`` (s); :meth:`Run.record` adds ``publish``.
     """
 
@@ -55,6 +57,7 @@ class ChunkResult:
     events: list[tuple[float, Event]]
     phases: dict[str, float]
     raw: Chunk | None = None
+    truth: dict | None = None
 
 
 @dataclass(frozen=True)
@@ -130,6 +133,8 @@ class Run:
         integrated = time.perf_counter()
         raw = chunk if chunk is not None and chunk.n else None
         out = self.stage.process(raw) if raw is not None and self.stage is not None else raw
+        truth = chunk_truth(raw, sim, out.first_index, out.n) if out is not None and out.n \
+            else None
         resampled = time.perf_counter()
         messages = self.packer.pack(out) if out is not None else []
         packed = time.perf_counter()
@@ -137,7 +142,7 @@ class Run:
         phases = {"integrate": integrated - start, "resample": resampled - integrated,
                   "pack": packed - resampled}
         self._computed = packed
-        return ChunkResult(messages, out, failure, packed - start, events, phases, raw)
+        return ChunkResult(messages, out, failure, packed - start, events, phases, raw, truth)
 
     def record(self, result: ChunkResult, now: float) -> None:
         """Account for a chunk published (or written) at wall time ``now`` (monotonic, s).

@@ -1,0 +1,83 @@
+"""Ground truth: what was wrong with the simulated machine, chunk by chunk.
+
+What a labeller needs and a monitoring algorithm must infer, taken from the simulator's own
+state, never from its output signals: the fault schedule (:func:`schedule_description`,
+latched) and per chunk (:func:`chunk_truth`) every fault's severity and the derived truths of
+its kind (for a rub: the fraction of samples in contact, the smallest clearance left, the
+largest normal force and the whirl direction of the rubbing node), and the films' minimum
+thickness and contact fraction.  Healthy runs report it too (no faults).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .fault_kernels import FR_FORCE, FR_GAP, FR_SEV, FR_X, FR_Y
+from .fault_schedule import Fault
+from .misalignment import CouplingMisalignment
+from .rub import Rub
+from .simulation import Chunk, Simulation
+
+WHIRL_TOLERANCE = 1e-3
+"""Whirl with ``|⟨x ẏ − y ẋ⟩|`` below this fraction of ``⟨r²⟩ Ω`` is reported as ``none``."""
+
+
+def schedule_description(faults: tuple[Fault, ...]) -> dict:
+    """Describe a run's faults for the latched topic: kind, location, size, growth of each."""
+    return {"faults": [f.describe() for f in faults]}
+
+
+def whirl_direction(x: np.ndarray, y: np.ndarray, dt: float, speed: float) -> str:
+    """``forward``, ``backward`` or ``none``: the orbit's sense relative to the rotation.
+
+    From the orbit's angular momentum ``⟨x' ẏ' − y' ẋ'⟩`` about its mean (``x' = x − ⟨x⟩``),
+    compared with the rotation's sign; ``none`` when it is below :data:`WHIRL_TOLERANCE` of
+    ``⟨r'²⟩ |Ω|`` (a line or no orbit).
+    """
+    if x.size < 3 or speed == 0.0:
+        return "none"
+    xc = x - x.mean()
+    yc = y - y.mean()
+    xd = np.gradient(xc, dt)
+    yd = np.gradient(yc, dt)
+    h = float(np.mean(xc * yd - yc * xd))
+    scale = float(np.mean(xc * xc + yc * yc)) * abs(speed)
+    if scale == 0.0 or abs(h) < WHIRL_TOLERANCE * scale:
+        return "none"
+    return "forward" if h * speed > 0 else "backward"
+
+
+def chunk_truth(raw: Chunk, sim: Simulation, first_index: int, n: int) -> dict:
+    """Return the ground truth of a chunk.
+
+    ``raw`` is the chunk at the integrator rate, published as the output samples
+    ``first_index … first_index + n − 1``.
+
+    Faults: ``name``, ``kind``, ``severity`` (at the chunk's end), ``active``; a rub adds
+    ``contact_fraction``, ``min_gap`` (m), ``max_normal_force`` (N) and ``whirl``; a coupling
+    its static ``force`` (N); a crack its ``stiffness_loss``.  Films: ``min_pad_film`` and
+    ``min_damper_film`` (m, ``None`` without such films).
+    """
+    speed = float(np.mean(raw.data["keyphasor"][1])) if raw.n else 0.0
+    faults = []
+    for i, f in enumerate(sim.faults):
+        r = raw.faults[i]
+        sev = r[FR_SEV]
+        entry = {"name": f.name, "kind": f.kind, "location": f.model.location(),
+                 "severity": float(sev[-1]), "active": bool(sev.max() > 0.0)}
+        if isinstance(f.model, Rub):
+            gap = r[FR_GAP]
+            entry.update(contact_fraction=float(np.mean(gap < 0.0)), min_gap=float(gap.min()),
+                         max_normal_force=float(r[FR_FORCE].max()),
+                         whirl=whirl_direction(r[FR_X], r[FR_Y], raw.dt, speed))
+        elif isinstance(f.model, CouplingMisalignment):
+            entry["force"] = float(r[FR_FORCE][-1])
+        elif f.kind == "crack":
+            entry["stiffness_loss"] = float(r[FR_FORCE].mean())
+        faults.append(entry)
+    pads = raw.data["pads"][4::5]
+    dmp = raw.data["dampers"][4::5]
+    films = {"min_pad_film": float(pads.min()) if pads.size else None,
+             "min_damper_film": float(dmp.min()) if dmp.size else None}
+    return {"first_index": int(first_index), "n": int(n), "t0": float(raw.t0),
+            "healthy": not any(e["active"] for e in faults), "faults": faults, "films": films}
