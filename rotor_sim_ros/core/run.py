@@ -46,8 +46,9 @@ class ChunkResult:
 
     ``out`` is the chunk at the output sampling, ``raw`` the same span at the integrator rate
     (``None`` when no step was taken), ``truth`` its ground truth
-    (:func:`~.ground_truth.chunk_truth`, ``None`` without output samples); ``phases`` splits the compute time into
-    ``integrate``, ``resample`` and ``pack`` (s); :meth:`Run.record` adds ``publish``.
+    (:func:`~.ground_truth.chunk_truth`, ``None`` without output samples); ``phases`` splits
+    the compute time into ``integrate``, ``resample`` and ``pack`` (s); :meth:`Run.record` adds
+    ``publish``.
     """
 
     messages: list[tuple[str, object]]
