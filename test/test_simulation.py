@@ -21,6 +21,7 @@ from rotor_sim_ros.core.resample import Resampler
 from rotor_sim_ros.core.scenario import Event, Scenario
 from rotor_sim_ros.core.simulation import Chunk, Simulation, unbalance_scaled
 from rotor_sim_ros.core.system import RotorSystem
+from rotor_sim_ros.core.tilting_pad import FILM_FLOOR
 from rotor_sim_ros.paths import resolve_model
 
 
@@ -76,11 +77,19 @@ def impeller_loss(model, factor=1000.0):
     return scenario([Event(0.01, "impeller_loss", unbalance_scaled(model.unbalance, factor))])
 
 
+def stop_on_contact(model):
+    """The model with contact stopping the run (``on_contact: stop``), as the paper's."""
+    return replace(model, supports=tuple(
+        replace(s, tilting_pad=replace(s.tilting_pad, contact=None) if s.tilting_pad else None,
+                damper=replace(s.damper, contact=None) if s.damper else None)
+        for s in model.supports))
+
+
 def test_a_film_jumping_shut_within_one_step_is_an_unstable_step_not_a_contact():
     """RK4 at 5 µs does not resolve the Jeffcott's 1000× impeller loss: a pad film falls from
     open (more than half its clearance) to closed within one step.  At 2 µs the same run
     reaches a resolved contact (the next test), so the 5 µs stop was numerical."""
-    model = load_model(resolve_model("jeffcott"))
+    model = stop_on_contact(load_model(resolve_model("jeffcott")))
     sim = Simulation(model, impeller_loss(model), method="rk4", dt=5e-6)
     with pytest.raises(SimulationFailure) as exc:
         sim.advance(int(round(0.1 / 5e-6)))
@@ -93,7 +102,7 @@ def test_a_film_jumping_shut_within_one_step_is_an_unstable_step_not_a_contact()
 
 @pytest.mark.parametrize(("method", "dt"), [("rk4", 2e-6), ("rosw", 1e-4)])
 def test_contact_is_raised_with_location_and_valid_partial_data(method, dt):
-    model = load_model(resolve_model("jeffcott"))
+    model = stop_on_contact(load_model(resolve_model("jeffcott")))
     sim = Simulation(model, impeller_loss(model), method=method, dt=dt)
     with pytest.raises(SimulationFailure) as exc:
         sim.advance(int(round(0.1 / dt)))
@@ -109,6 +118,23 @@ def test_contact_is_raised_with_location_and_valid_partial_data(method, dt):
         sim.advance(1)
     sim.reset()
     assert sim.advance(5).n == 5
+
+
+@pytest.mark.parametrize(("method", "dt"), [("rk4", 2e-6)])
+def test_contact_as_a_state_carries_the_run_on(method, dt):
+    # the same impeller loss with contact as a state (the shipped default): the pad that
+    # closed rides on its lining, the run goes on and the films stay finite
+    model = load_model(resolve_model("jeffcott"))
+    assert model.supports[0].tilting_pad.contact is not None
+    sim = Simulation(model, impeller_loss(model), method=method, dt=dt)
+    chunk = sim.advance(int(round(0.1 / dt)))
+    h = chunk.data["pads"][4::5]
+    cp = model.supports[0].tilting_pad.pad_clearance
+    touch = FILM_FLOOR * cp                     # the surfaces touch there (threshold 0)
+    assert h.min() < touch                      # in contact for a while …
+    assert 0 < np.mean(h < touch) < 0.5         # … not for the whole run
+    assert np.all(h > -cp)
+    assert all(np.all(np.isfinite(v)) for v in chunk.data.values())
 
 
 @pytest.mark.slow

@@ -159,4 +159,5 @@ outputs:
 integration:
   dt: 8.0e-6                       # Table 4
   contact_threshold: 0.0
+  on_contact: continue          # a closed film goes into solid contact (integration.contact) and the run goes on
 sensor_noise: 0.0

@@ -71,4 +71,5 @@ outputs:
 integration:
   dt: 1.0e-6                       # RK4: its light pads need it (test_simulation.py)
   contact_threshold: 0.0
+  on_contact: continue          # a closed film goes into solid contact (integration.contact) and the run goes on
 sensor_noise: 0.0

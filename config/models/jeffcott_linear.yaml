@@ -45,4 +45,5 @@ outputs:
 integration:
   dt: 1.0e-5
   contact_threshold: 0.0
+  on_contact: continue          # a closed film goes into solid contact (integration.contact) and the run goes on
 sensor_noise: 0.0

@@ -43,6 +43,7 @@ from .speed import speed_at
 from .squeeze_film import (
     D_CD,
     D_CONTACT,
+    D_SOLID,
     DAMPER_FX,
     DAMPER_FY,
     DAMPER_HMIN,
@@ -53,6 +54,7 @@ from .tilting_pad import (
     N_PAD_RESULTS,
     P_CONTACT,
     P_CP,
+    P_SOLID,
     PAD_FP,
     PAD_FT,
     PAD_FX,
@@ -143,12 +145,25 @@ class Workspace(NamedTuple):
 
 
 @njit
+def contact_margin(h_min, threshold, clearance, solid):
+    """Return a film's margin to a failure, in clearances: ``≤ 0`` stops the integrator.
+
+    Where contact stops the run, the film's distance to its contact threshold; where contact
+    is a state (``solid``), the surfaces may overlap, and only an overlap deeper than a whole
+    clearance — no contact does that — is a failure (a numerical blow-up).
+    """
+    if solid > 0.0:
+        return (h_min + clearance) / clearance
+    return (h_min - threshold) / clearance
+
+
+@njit
 def rhs(t, y, dy, S, W, ctrl, unb):
     """Evaluate ``dy = f(t, y)`` of eq (23).
 
-    Evaluate ``dy = f(t, y)`` of eq (23); returns the smallest contact margin over all pads
-    and dampers, ``(h_min − h_contact)/C`` with each film's clearance ``C`` and contact
-    threshold ``h_contact`` (m): ``≤ 0`` when a film has closed to its threshold.
+    Evaluate ``dy = f(t, y)`` of eq (23); returns the smallest margin over all pads and
+    dampers (:func:`contact_margin`): ``≤ 0`` when a film has closed to its contact threshold
+    and contact stops the run, or has overlapped by a clearance where contact is a state.
 
     ``ctrl`` is the speed segment (:func:`.speed.speed_at`); ``unb[k] = (U, φ_k)`` of each
     unbalance.
@@ -204,14 +219,16 @@ def rhs(t, y, dy, S, W, ctrl, unb):
         pad_films(W.journal, W.pads, om, S.pad_params, S.pad_bearing, S.pad_node_off, S.pad_trig,
                   S.pad_weights, W.pad_res, W.pad_pressure, W.pad_work, W.pad_fixed)
         for k in range(n_pads):
-            rel = (W.pad_res[k, PAD_HMIN] - S.pad_params[k, P_CONTACT]) / S.pad_params[k, P_CP]
+            rel = contact_margin(W.pad_res[k, PAD_HMIN], S.pad_params[k, P_CONTACT],
+                                 S.pad_params[k, P_CP], S.pad_params[k, P_SOLID])
             if rel < hmin:
                 hmin = rel
     if n_dmp > 0:
         damper_films(W.housing, S.dmp_params, S.dmp_node_off, S.dmp_trig, S.dmp_weights,
                      W.dmp_res, W.dmp_pressure, W.dmp_work, W.dmp_fixed)
         for d in range(n_dmp):
-            rel = (W.dmp_res[d, DAMPER_HMIN] - S.dmp_params[d, D_CONTACT]) / S.dmp_params[d, D_CD]
+            rel = contact_margin(W.dmp_res[d, DAMPER_HMIN], S.dmp_params[d, D_CONTACT],
+                                 S.dmp_params[d, D_CD], S.dmp_params[d, D_SOLID])
             if rel < hmin:
                 hmin = rel
     # support forces: pad films on the journal, linear bearings

@@ -51,6 +51,7 @@ from .schema import (
 )
 from .shaft import Disk, ShaftElement
 from .supportfile import read_supports
+from .tilting_pad import SolidContact
 from .transducer import read_keyphasor, read_transducer
 
 MODEL_FORMAT = "rotor_sim_ros/model/1"
@@ -68,7 +69,9 @@ _OPERATING_KEYS = ("speed", "speed_rpm", "gravity")
 _UNBALANCE_KEYS = ("node", "magnitude", "phase_deg", "phase")
 _PROBE_KEYS = ("name", "node", "angle_deg", "angle", "mount", "transducer")
 _OUTPUT_KEYS = ("record_nodes",)
-_INTEGRATION_KEYS = ("dt", "contact_threshold")
+_INTEGRATION_KEYS = ("dt", "contact_threshold", "on_contact", "contact")
+_CONTACT_KEYS = ("stiffness", "damping", "friction")
+ON_CONTACT = ("continue", "stop")
 _RPM = 2.0 * math.pi / 60.0
 
 
@@ -244,7 +247,11 @@ def _record_nodes(top: Section, n_nodes: int) -> tuple[int, ...]:
 
 
 def _contact_thresholds(integ: Section, supports: tuple[Support, ...]) -> tuple[Support, ...]:
-    """Apply ``integration.contact_threshold`` (m) to every film: pads and dampers.
+    """Apply ``integration.contact_threshold`` (m) and ``on_contact`` to every film.
+
+    With ``on_contact: continue`` (default) a film that closes to its threshold goes into
+    solid contact (``integration.contact``, :class:`~.tilting_pad.SolidContact`) and the run
+    goes on; with ``stop`` it stops the run (the paper's).
 
     A number sets the same thickness for both film kinds; a mapping ``{pads, dampers}`` sets
     each (absent: 0).  Each must stay below the smallest clearance of its film kind.
@@ -266,9 +273,22 @@ def _contact_thresholds(integ: Section, supports: tuple[Support, ...]) -> tuple[
 
     h_pad = read("pads", [(s.name, s.tilting_pad.pad_clearance) for s in tpb], "pad")
     h_dmp = read("dampers", [(s.name, s.damper.clearance) for s in dmp], "damper")
-    return tuple(replace(s, tilting_pad=replace(s.tilting_pad, contact_threshold=h_pad)
+    solid = None
+    if integ.choice("on_contact", ON_CONTACT, "continue") == "continue":
+        c = integ.section("contact", _CONTACT_KEYS, {})
+        d = SolidContact()
+        solid = SolidContact(
+            stiffness=c.number("stiffness", "Pa/m, contact pressure per unit overlap",
+                               POSITIVE, d.stiffness),
+            damping=c.number("damping", "Pa·s/m", NON_NEGATIVE, d.damping),
+            friction=c.number("friction", "Coulomb coefficient on the pads", NON_NEGATIVE,
+                              d.friction))
+    elif integ.has("contact"):
+        raise fail(integ.src, integ.sub("contact"), "only used with on_contact: continue")
+    return tuple(replace(s, tilting_pad=replace(s.tilting_pad, contact_threshold=h_pad,
+                                                contact=solid)
                          if s.tilting_pad is not None else None,
-                         damper=replace(s.damper, contact_threshold=h_dmp)
+                         damper=replace(s.damper, contact_threshold=h_dmp, contact=solid)
                          if s.damper is not None else None) for s in supports)
 
 

@@ -41,9 +41,9 @@ from .failures import (
 )
 from .model import Model, Unbalance
 from .speed import SpeedSegment
-from .squeeze_film import D_CD, D_CONTACT, DAMPER_FX, DAMPER_FY, DAMPER_HMIN
+from .squeeze_film import D_CD, D_CONTACT, D_SOLID, DAMPER_FX, DAMPER_FY, DAMPER_HMIN
 from .system import Channel, RotorSystem
-from .tilting_pad import P_CONTACT, P_CP, PAD_FP, PAD_FX, PAD_FY, PAD_HMIN, PAD_MP
+from .tilting_pad import P_CONTACT, P_CP, P_SOLID, PAD_FP, PAD_FX, PAD_FY, PAD_HMIN, PAD_MP
 
 GROUPS = ("probes", "journal", "bearing", "pads", "dampers", "nodes", "keyphasor")
 FILM_JUMP = 0.5
@@ -463,8 +463,10 @@ class Simulation:
         films = self._relative_films(W.pad_res, W.dmp_res)
         names_tpb = [s.name for s in self.model.tilting_pad_supports]
         names_dmp = [s.name for s in self.model.damper_supports]
-        margins = films - np.concatenate([S.pad_params[:, P_CONTACT] / S.pad_params[:, P_CP],
-                                          S.dmp_params[:, D_CONTACT] / S.dmp_params[:, D_CD]])
+        solid = np.concatenate([S.pad_params[:, P_SOLID], S.dmp_params[:, D_SOLID]]) > 0.0
+        margins = np.where(solid, films + 1.0, films - np.concatenate(
+            [S.pad_params[:, P_CONTACT] / S.pad_params[:, P_CP],
+             S.dmp_params[:, D_CONTACT] / S.dmp_params[:, D_CD]]))
         i = int(np.argmin(margins)) if films.size else -1
         where: tuple[str | None, str | None, int | None] = (None, None, None)
         clearance = math.nan
@@ -479,7 +481,8 @@ class Simulation:
             clearance = S.dmp_params[d, D_CD]
         min_film = float(films[i] * clearance) if i >= 0 else math.nan
         before = float(self._last_films[i] * clearance) if i >= 0 else None
-        if kind == CONTACT and (films[i] < -1.0 or self._last_films[i] - films[i] > FILM_JUMP):
+        if kind == CONTACT and (films[i] < -1.0 or self._last_films[i] - films[i] > FILM_JUMP
+                                or solid[i]):
             kind = UNSTABLE_STEP
         if kind in (NON_FINITE, DIVERGED):
             return FailureEvent(kind, f.t, None, None, None, min_film, before, self.dt)

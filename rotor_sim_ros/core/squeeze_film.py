@@ -47,13 +47,15 @@ from .film import (
     solve_film,
     subtract_laminar_matrix_change,
 )
+from .tilting_pad import SolidContact, floor_film, solid_params, solid_threshold
 
 # Layout of the damper kernels (the scratch ``work`` rows are :mod:`.film`'s ``WORK_*``; the
 # nodal tables hold film's rows (cos θ, sin θ) only).
 # columns of the per-damper parameter table
-# (D_CONTACT: the contact threshold, m)
-D_CD, D_DTH, D_B1, D_B2, D_AXIAL, D_CAV, D_CONTACT = range(7)
-N_DAMPER_PARAMS = 7
+# (D_CONTACT: the contact threshold, m; D_KC, D_CC, D_SOLID: the solid contact as on a pad,
+# :func:`.tilting_pad.solid_params`, without friction)
+D_CD, D_DTH, D_B1, D_B2, D_AXIAL, D_CAV, D_CONTACT, D_KC, D_CC, D_SOLID = range(10)
+N_DAMPER_PARAMS = 10
 # columns of the per-damper result table; the first N_DAMPER_OUTPUTS are the film's outputs,
 # the rows of damper_film_derivatives
 DAMPER_FX, DAMPER_FY, DAMPER_HMIN, DAMPER_ITER = range(4)
@@ -85,6 +87,7 @@ class SqueezeFilmDamper:
     centering_stiffness: float = 0.0
     centering_damping: float = 0.0
     contact_threshold: float = 0.0
+    contact: SolidContact | None = None
 
     @property
     def radius(self) -> float:
@@ -129,7 +132,10 @@ class DamperFilmKernel(FilmKernel):
             r = d.radius
             scale = r * d.length * ax_frac * d.viscosity * r * r / d.clearance**2
             rows.append([d.clearance, th[1] - th[0], b1, b2, 3.0 * (d.diameter / d.length) ** 2,
-                         CAVITATION_MODELS[d.cavitation], d.contact_threshold])
+                         CAVITATION_MODELS[d.cavitation], d.contact_threshold] + [
+                             v for i, v in enumerate(solid_params(
+                                 d.contact, d.clearance, d.viscosity * r * r / d.clearance**2,
+                                 d.axial_exponent)) if i != 2])
             trig.append(np.stack([np.cos(th), np.sin(th)]))
             weights.append(element_weights(th, [np.cos, np.sin], periodic=True) * scale)
             theta.append(th)
@@ -212,7 +218,11 @@ def damper_films(housing, params, node_off, trig, weights, out, pressure, work, 
         h, ht = work[WORK_H, :nn], work[WORK_HT, :nn]
         out[k, DAMPER_HMIN] = hmin * cd
         p = pressure[o0:o0 + nn]
-        if hmin <= 0.0:
+        touch = solid_threshold(params[k, D_CONTACT] / cd)
+        solid = params[k, D_SOLID] > 0.0 and hmin <= touch
+        if solid:
+            floor_film(h, touch)
+        elif hmin <= 0.0:
             for i in range(nn):
                 p[i] = 0.0
             out[k, DAMPER_FX] = 0.0
@@ -230,6 +240,20 @@ def damper_films(housing, params, node_off, trig, weights, out, pressure, work, 
                         work[:N_SOLVER_ROWS, :nn])
         damper_outputs(weights, o0, nn, p, out[k, :N_DAMPER_OUTPUTS])
         out[k, DAMPER_ITER] = it
+        if solid:
+            # the housing on the damper wall: the contact pressure of the unfloored film
+            damper_film_geometry(k, housing, params, node_off, trig, work)
+            thr = touch
+            pc = work[WORK_RHS, :nn]
+            for i in range(nn):
+                pen = thr - h[i]
+                pc[i] = 0.0
+                if pen > 0.0:
+                    pc[i] = params[k, D_KC] * pen + params[k, D_CC] * max(-ht[i], 0.0)
+            c = work[WORK_DIA, :N_DAMPER_OUTPUTS]
+            damper_outputs(weights, o0, nn, pc, c)
+            out[k, DAMPER_FX] += c[0]
+            out[k, DAMPER_FY] += c[1]
 
 
 @njit
@@ -255,6 +279,24 @@ def damper_film_derivatives(housing, params, node_off, trig, weights, fixed, out
         for o in range(N_DAMPER_OUTPUTS):
             for c in range(N_DAMPER_INPUTS):
                 out[k, o, c] = 0.0
+        thr = solid_threshold(params[k, D_CONTACT] / cd)
+        if params[k, D_SOLID] > 0.0 and hmin <= thr:
+            # on the damper wall: the lining's stiffness and damping only (as on a pad)
+            dp = work[WORK_RHS, :nn]
+            c2 = work[WORK_DIA, :N_DAMPER_OUTPUTS]
+            for col in range(N_DAMPER_INPUTS):
+                for i in range(nn):
+                    s_hi = -trig[T_COS + col % DAMPER_RATE, o0 + i] / cd
+                    dp[i] = 0.0
+                    if thr - h[i] > 0.0:
+                        if col < DAMPER_RATE:
+                            dp[i] = -params[k, D_KC] * s_hi
+                        elif -ht[i] > 0.0:
+                            dp[i] = -params[k, D_CC] * s_hi
+                damper_outputs(weights, o0, nn, dp, c2)
+                out[k, 0, col] = c2[0]
+                out[k, 1, col] = c2[1]
+            continue
         if hmin <= 0.0:
             continue
         sub = work[WORK_SUB, :nn]

@@ -159,6 +159,30 @@ def pad_centroid(radius: float, pad_clearance: float, arc: float, offset: float,
 
 
 @dataclass(frozen=True)
+class SolidContact:
+    """What takes over where a film closes to its contact threshold (contact as a state).
+
+    Where the film thickness ``h`` falls to ``h_c``, the contact threshold or
+    :data:`FILM_FLOOR` of the clearance if thicker, the surfaces touch: the contact pressure
+    ``p_c = k_a (h_c − h) + c_a max(−ḣ, 0)`` (``k_a`` Pa/m, ``c_a`` Pa·s/m, an
+    elastic foundation of the bearing lining, on the whole bearing length) adds to the film's,
+    the film itself stays at ``h_c``, and on a pad Coulomb friction ``μ`` of the contact force
+    opposes the journal's surface speed; the pad's pivot carries its reaction.
+    """
+
+    stiffness: float = 1.0e13
+    damping: float = 1.0e8
+    friction: float = 0.15
+
+
+FILM_FLOOR = 0.02
+"""Where contact is a state, the surfaces touch at the contact threshold or at this fraction of
+the clearance, whichever is thicker (the asperities of real surfaces touch at a few µm): the
+fluid film is solved with at least this thickness, and the solid contact's overlap counts from
+it."""
+
+
+@dataclass(frozen=True)
 class TiltingPadBearing:
     """A tilting-pad journal bearing at shaft node ``node`` (Table 1 is the paper's example).
 
@@ -182,6 +206,7 @@ class TiltingPadBearing:
     pad_weight: bool = False
     housing_acceleration: bool = False
     contact_threshold: float = 0.0
+    contact: SolidContact | None = None
 
     def __post_init__(self) -> None:
         if self.pivot_location not in PIVOT_LOCATIONS:
@@ -231,6 +256,21 @@ class TiltingPadBearing:
                              np.asarray(pads, float).reshape(-1, 4), speed)
 
 
+def solid_params(contact: SolidContact | None, clearance: float, unit: float,
+                 n: float) -> list[float]:
+    """Kernel columns of a film's solid contact: ``(k̃, c̃, μ, on)``.
+
+    ``k̃``, ``c̃`` give the contact's ``p̃`` per unit of ``−h̄`` and of ``−∂h̄/∂t`` (1/s):
+    ``p_c/(μR²/C²)`` with the film's axial-profile factor ``(n+1)/n`` undone (the contact acts
+    on the whole length).  ``None`` (stop on contact) gives zeros.
+    """
+    if contact is None:
+        return [0.0, 0.0, 0.0, 0.0]
+    f = (n + 1.0) / n / unit
+    return [contact.stiffness * clearance * f, contact.damping * clearance * f,
+            contact.friction, 1.0]
+
+
 def m_matrix(axial: float, dth: float, b1: float, turbulent: bool) -> bool:
     """Tell whether the film matrix of eq (5) is an M-matrix for every film shape.
 
@@ -274,9 +314,11 @@ class BearingForces:
 # Layout of the pad kernels (the scratch ``work`` rows are :mod:`.film`'s ``WORK_*``).
 # columns of the per-pad parameter table
 # (P_ARM: the tilt's lever arm a; P_CONTACT: the contact threshold, m)
+# (P_KC, P_CC: the solid contact's stiffness and damping in p̃ per unit of −h̄ and −∂h̄/∂t,
+# P_MU its friction, P_SOLID 1 when contact is a state, 0 when it stops the run)
 (P_PRELOAD, P_CP, P_ARM, P_DTH, P_B1, P_B2, P_AXIAL, P_RE, P_SCALE, P_TURB, P_CAV, P_MMATRIX,
- P_CONTACT) = range(13)
-N_PAD_PARAMS = 13
+ P_CONTACT, P_KC, P_CC, P_MU, P_SOLID) = range(17)
+N_PAD_PARAMS = 17
 # rows of the nodal tables after film's (cos θ, sin θ): trig (cos, sin of θ − θp), weights
 T_COS_PIVOT, T_SIN_PIVOT = 2, 3
 W_FP, W_MP, W_FT = 2, 3, 4
@@ -315,7 +357,9 @@ class PadFilmKernel(FilmKernel):
                              brg.density * r * cp / brg.viscosity, scale,
                              1.0 if brg.turbulence else 0.0, CAVITATION_MODELS[brg.cavitation],
                              1.0 if m_matrix(axial, dth, b1, brg.turbulence) else 0.0,
-                             brg.contact_threshold])
+                             brg.contact_threshold] + solid_params(
+                                 brg.contact, cp, brg.viscosity * r * r / (cp * cp),
+                                 brg.axial_exponent))
                 fp = (lambda t: np.ones_like(t)) if brg.pivot_force == "printed" else \
                     (lambda t, tp=tp: np.cos(t - tp))
                 w = element_weights(th, [np.cos, np.sin, fp,
@@ -507,7 +551,11 @@ def pad_films(journal, pads, omega, params, pad_bearing, node_off, trig, weights
         sup = work[WORK_SUP, :nn]
         rhs = work[WORK_RHS, :nn]
         cav = int(params[k, P_CAV])
-        unloaded = hmin <= 0.0
+        touch = solid_threshold(params[k, P_CONTACT] / params[k, P_CP])
+        solid = params[k, P_SOLID] > 0.0 and hmin <= touch
+        if solid:
+            floor_film(work[WORK_H, :nn], touch)
+        unloaded = hmin <= 0.0 and not solid
         if unloaded:
             for i in range(nn):
                 p[i] = 0.0
@@ -521,15 +569,115 @@ def pad_films(journal, pads, omega, params, pad_bearing, node_off, trig, weights
         if unloaded:
             for o in (PAD_FX, PAD_FY, PAD_FP, PAD_MP, PAD_FT, PAD_ITER):
                 out[k, o] = 0.0
-            continue
-        pad_film_turbulence(k, omega, params, node_off, work)
-        assemble_matrix(work[WORK_H, :nn], work[WORK_IKX, :nn], work[WORK_IKZ, :nn],
-                        params[k, P_DTH], params[k, P_B1], params[k, P_AXIAL], False, sub, dia,
-                        sup)
-        it = solve_film(sub, dia, sup, rhs, False, cav, p, fixed[o0:o0 + nn],
-                        work[:N_SOLVER_ROWS, :nn])
-        pad_outputs(weights, o0, nn, p, out[k, :N_PAD_OUTPUTS])
-        out[k, PAD_ITER] = it
+            if not solid:
+                continue
+        else:
+            pad_film_turbulence(k, omega, params, node_off, work)
+            assemble_matrix(work[WORK_H, :nn], work[WORK_IKX, :nn], work[WORK_IKZ, :nn],
+                            params[k, P_DTH], params[k, P_B1], params[k, P_AXIAL], False, sub,
+                            dia, sup)
+            it = solve_film(sub, dia, sup, rhs, False, cav, p, fixed[o0:o0 + nn],
+                            work[:N_SOLVER_ROWS, :nn])
+            pad_outputs(weights, o0, nn, p, out[k, :N_PAD_OUTPUTS])
+            out[k, PAD_ITER] = it
+        if solid:
+            _pad_contact(k, omega, journal, pads, params, pad_bearing, node_off, trig, weights,
+                         work, out)
+
+
+@njit
+def solid_threshold(threshold):
+    """``h̄`` at which the surfaces touch: the contact threshold, at least :data:`FILM_FLOOR`."""
+    return max(threshold, FILM_FLOOR)
+
+
+@njit
+def floor_film(h, touch):
+    """Hold a closing film at ``touch`` (``h̄``, :func:`solid_threshold`)."""
+    for i in range(h.shape[0]):
+        if h[i] < touch:
+            h[i] = touch
+
+
+@njit
+def _pad_contact(k, omega, journal, pads, params, pad_bearing, node_off, trig, weights, work,
+                 out):
+    """Add the solid contact of pad ``k`` (:class:`SolidContact`) to its outputs.
+
+    The contact pressure at the nodes whose film (recomputed, unfloored) is at or below the
+    threshold, integrated with the pad's force weights, and the friction of its normal force
+    on the journal (opposing the surface speed) with its reaction on the pad.
+    """
+    o0 = node_off[k]
+    nn = node_off[k + 1] - o0
+    pad_film_geometry(k, journal, pads, params, pad_bearing, node_off, trig, work)
+    thr = solid_threshold(params[k, P_CONTACT] / params[k, P_CP])
+    pc = work[WORK_RATE, :nn]
+    for i in range(nn):
+        pen = thr - work[WORK_H, i]
+        pc[i] = 0.0
+        if pen > 0.0:
+            pc[i] = params[k, P_KC] * pen + params[k, P_CC] * max(-work[WORK_HT, i], 0.0)
+    c = work[WORK_DIA, :N_PAD_OUTPUTS]
+    pad_outputs(weights, o0, nn, pc, c)
+    # the contact pressure acts on the whole length, the weights carry the film's n/(n+1):
+    # P_KC and P_CC already undo it
+    sgn = 1.0 if omega >= 0.0 else -1.0
+    mu = params[k, P_MU] * sgn
+    c0 = trig[T_COS, o0]
+    s0 = trig[T_SIN, o0]
+    cpv = trig[T_COS_PIVOT, o0]
+    spv = trig[T_SIN_PIVOT, o0]
+    ctp = c0 * cpv + s0 * spv       # cos θp
+    stp = s0 * cpv - c0 * spv       # sin θp
+    fx, fy = c[PAD_FX], c[PAD_FY]
+    out[k, PAD_FX] += fx - mu * fy
+    out[k, PAD_FY] += fy + mu * fx
+    out[k, PAD_FP] += c[PAD_FP]
+    out[k, PAD_MP] += c[PAD_MP]
+    out[k, PAD_FT] += c[PAD_FT] - mu * (fy * stp + fx * ctp)
+
+
+@njit
+def _pad_contact_derivatives(k, omega, params, node_off, trig, weights, work, out):
+    """Add the derivatives of pad ``k``'s solid contact (:func:`_pad_contact`) to ``out[k]``.
+
+    ``∂p̃_c/∂x = −k̃ ∂h̄/∂x`` at the nodes in contact (and ``−c̃ ∂ḣ̄/∂ẋ`` where they close),
+    with the friction of the contact force; the film state is that of :func:`pad_film_state`.
+    """
+    o0 = node_off[k]
+    nn = node_off[k + 1] - o0
+    cp = params[k, P_CP]
+    r = params[k, P_ARM]
+    thr = solid_threshold(params[k, P_CONTACT] / cp)
+    dp = work[WORK_RATE, :nn]
+    s_h = work[WORK_DU, :nn]
+    s_dh = work[WORK_DV, :nn]
+    c = work[WORK_DIA, :N_PAD_OUTPUTS]
+    sgn = 1.0 if omega >= 0.0 else -1.0
+    mu = params[k, P_MU] * sgn
+    c0 = trig[T_COS, o0]
+    s0 = trig[T_SIN, o0]
+    cpv = trig[T_COS_PIVOT, o0]
+    spv = trig[T_SIN_PIVOT, o0]
+    ctp = c0 * cpv + s0 * spv
+    stp = s0 * cpv - c0 * spv
+    for col in range(N_PAD_INPUTS):
+        _unit_sensitivity(col, trig, o0, nn, cp, r, s_h, s_dh)
+        for i in range(nn):
+            dp[i] = 0.0
+            if thr - work[WORK_H, i] > 0.0:
+                if col < PAD_RATE:
+                    dp[i] = -params[k, P_KC] * s_h[i]
+                elif -work[WORK_HT, i] > 0.0:
+                    dp[i] = -params[k, P_CC] * s_h[i]
+        pad_outputs(weights, o0, nn, dp, c)
+        fx, fy = c[PAD_FX], c[PAD_FY]
+        out[k, PAD_FX, col] += fx - mu * fy
+        out[k, PAD_FY, col] += fy + mu * fx
+        out[k, PAD_FP, col] += c[PAD_FP]
+        out[k, PAD_MP, col] += c[PAD_MP]
+        out[k, PAD_FT, col] += c[PAD_FT] - mu * (fy * stp + fx * ctp)
 
 
 @njit
@@ -583,6 +731,12 @@ def pad_film_derivatives(journal, pads, omega, params, pad_bearing, node_off, tr
         for i in range(nn):
             if not fx_set[i]:
                 wetted = True
+        if params[k, P_SOLID] > 0.0 and hmin <= solid_threshold(params[k, P_CONTACT]
+                                                                 / params[k, P_CP]):
+            # in solid contact: the lining's stiffness and damping (the floored film's are left
+            # out: the fast method keeps its order with any Jacobian)
+            _pad_contact_derivatives(k, omega, params, node_off, trig, weights, work, out)
+            continue
         if hmin <= 0.0 or not wetted:
             continue  # a closed film (contact) or a fully cavitated pad: no derivatives
         cp = params[k, P_CP]
@@ -633,7 +787,8 @@ def pad_film_derivatives(journal, pads, omega, params, pad_bearing, node_off, tr
             pad_outputs(weights, o0, nn, dp, out[k, :, c])
 
 
-__all__ = ["Pad", "TiltingPadBearing", "BearingForces", "PadFilmKernel", "pad_films",
+__all__ = ["Pad", "TiltingPadBearing", "SolidContact", "FILM_FLOOR", "BearingForces",
+           "PadFilmKernel", "pad_films",
            "pad_film_state", "pad_film_derivatives",
            "pad_mass_properties", "pad_centroid", "pivot_radius", "PIVOT_FORCE_MODELS",
            "PIVOT_LOCATIONS"]

@@ -70,4 +70,5 @@ outputs:
 integration:
   dt: 1.0e-6                       # RK4: its light pads need it (test_simulation.py)
   contact_threshold: {pads: 2.5e-5}   # a pad film at half its clearance counts as contact
+  on_contact: stop                    # and stops the run
 sensor_noise: 0.0
