@@ -5,7 +5,8 @@ without the dampers), each with its unbalance read as the total over disks #4 an
 each, the shipped reading) and as the amount at each disk, run in the paper's form of the
 bearing model (:func:`~.variants.paper_form`) and with each modelling item added in turn:
 re-forming films, the pads' weight, the housing's acceleration, the shipped options, and a
-pivot on the pad back.  Every run uses the fast method, to its case's end or a contact.
+pivot on the pad back.  Every run uses the fast method, to its case's end or a contact (a
+closing film stops the run here, ``on_contact: stop``, as in the paper).
 """
 
 from __future__ import annotations
@@ -22,8 +23,17 @@ CASES = (("CASE 1", "case1_16x", 6.0), ("CASE 2 without dampers", "case2_32x_tpb
 """``(label, shipped scenario, seconds run after the step)``."""
 
 
+def stop_on_contact(model: Model) -> Model:
+    """Return the model with a closing film stopping the run, as in the paper."""
+    return replace(model, supports=tuple(
+        replace(s, tilting_pad=replace(s.tilting_pad, contact=None) if s.tilting_pad else None,
+                damper=replace(s.damper, contact=None) if s.damper else None)
+        for s in model.supports))
+
+
 def forms(shipped: Model) -> list[tuple[str, Model]]:
     """List the bearing-model forms, from the paper's to the shipped options and a back pivot."""
+    shipped = stop_on_contact(shipped)
     paper = paper_form(shipped)
     dampers = any(s.damper is not None for s in shipped.supports)
     weight = bearing_options(paper, pad_weight=True)
