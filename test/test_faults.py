@@ -222,6 +222,7 @@ def test_bow_force_is_the_elastic_force_of_the_turning_bent_shape(jeffcott):
     wx, wy = bow_shape(jeffcott.rotor, bow)
     assert wx[16] == pytest.approx(1.0) and wy[17] == pytest.approx(1.0)
     assert wx[0] == pytest.approx(0.0, abs=1e-15) and wx[32] == pytest.approx(0.0, abs=1e-12)
+    # a stress-free shape: no elastic force on the bearings' DOFs beyond the bow's own
     om = 2.0
     sys_ = RotorSystem(replace(jeffcott, gravity=0.0), faults=(Fault("b", bow, step(0.0)),))
     ctrl = SpeedSegment(0.0, 0.0, om, 0.0, 0.0, om).array()

@@ -77,20 +77,28 @@ def fault_dofs(rotor, m) -> list[int]:
 
 
 def bow_shape(rotor, bow: ThermalBow) -> tuple[np.ndarray, np.ndarray]:
-    """Return the bow's unit shapes ``W_x``, ``W_y`` (half-sine over the span, with its slopes)."""
+    """Return the bow's unit shapes ``W_x``, ``W_y``: a stress-free bent rotor.
+
+    A half-sine between the span's nodes and, beyond them, straight on along its end slopes
+    (a bent shaft's overhangs stay straight), with the slopes on the rotation DOFs.
+    """
     z = np.asarray(rotor.nodes_z)
     z1, z2 = z[bow.span[0]], z[bow.span[1]]
+    length = z2 - z1
     wx = np.zeros(rotor.n_dof)
     wy = np.zeros(rotor.n_dof)
     for i, zi in enumerate(z):
-        if z1 <= zi <= z2:
-            a = math.pi * (zi - z1) / (z2 - z1)
-            w = math.sin(a)
-            slope = math.pi / (z2 - z1) * math.cos(a)
-            wx[4 * i] = w
-            wx[4 * i + 3] = slope           # x–z plane: dx/dz = θy
-            wy[4 * i + 1] = w
-            wy[4 * i + 2] = -slope          # y–z plane: dy/dz = −θx
+        if zi < z1:
+            w, slope = math.pi / length * (zi - z1), math.pi / length
+        elif zi > z2:
+            w, slope = -math.pi / length * (zi - z2), -math.pi / length
+        else:
+            a = math.pi * (zi - z1) / length
+            w, slope = math.sin(a), math.pi / length * math.cos(a)
+        wx[4 * i] = w
+        wx[4 * i + 3] = slope           # x–z plane: dx/dz = θy
+        wy[4 * i + 1] = w
+        wy[4 * i + 2] = -slope          # y–z plane: dy/dz = −θx
     return wx, wy
 
 

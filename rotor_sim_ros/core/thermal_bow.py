@@ -5,8 +5,9 @@ the displacement from it, ``−K (u − u_b)``, with
 
     u_b = b(t) (cos(φ + θ_b(t)) W_x + sin(φ + θ_b(t)) W_y)
 
-``W`` a half-sine between the two bearings (``w(z) = sin(π (z − z_1)/(z_2 − z_1))``, with its
-slopes on the rotation DOFs; zero outside), ``b(t) = s(t) b₀ (1 − e^{−(t − t₀)/τ})`` growing
+``W`` a half-sine between the span's ends (``w(z) = sin(π (z − z_1)/(z_2 − z_1))``, with its
+slopes on the rotation DOFs) and straight beyond them along its end slopes (overhangs stay
+straight: the bent shape is stress-free), ``b(t) = s(t) b₀ (1 − e^{−(t − t₀)/τ})`` growing
 with the thermal time constant ``τ`` from the fault's onset ``t₀`` (``s`` its severity), and
 ``θ_b(t) = θ₀ + ω_d (t − t₀)`` turning slowly as the hot spot moves around the journal
 (Keogh & Morton 1993; de Jongh & Morton 1996).  The signature is a 1X vector that grows and
