@@ -54,7 +54,9 @@ def chunk_truth(raw: Chunk, sim: Simulation, first_index: int, n: int) -> dict:
     ``first_index … first_index + n − 1``.
 
     Faults: ``name``, ``kind``, ``severity`` (at the chunk's end), ``active``; a rub adds
-    ``contact_fraction``, ``min_gap`` (m), ``max_normal_force`` (N) and ``whirl``; a coupling
+    ``contact_fraction`` (of the samples inside the ring's clearance while the ring is engaged,
+    severity > 0), ``min_gap`` (m, geometric: negative where the orbit crosses the ring's
+    circle), ``max_normal_force`` (N) and ``whirl``; a coupling
     its static ``force`` (N); a crack its ``stiffness_loss``.  Films: ``min_pad_film`` and
     ``min_damper_film`` (m, ``None`` without such films).
     """
@@ -67,7 +69,10 @@ def chunk_truth(raw: Chunk, sim: Simulation, first_index: int, n: int) -> dict:
                  "severity": float(sev[-1]), "active": bool(sev.max() > 0.0)}
         if isinstance(f.model, Rub):
             gap = r[FR_GAP]
-            entry.update(contact_fraction=float(np.mean(gap < 0.0)), min_gap=float(gap.min()),
+            # in contact: inside the ring's circle while the ring is engaged (severity > 0;
+            # at severity 0 the kernel applies no force, whatever the geometry)
+            contact = (gap < 0.0) & (sev > 0.0)
+            entry.update(contact_fraction=float(np.mean(contact)), min_gap=float(gap.min()),
                          max_normal_force=float(r[FR_FORCE].max()),
                          whirl=whirl_direction(r[FR_X], r[FR_Y], raw.dt, speed))
         elif isinstance(f.model, CouplingMisalignment):

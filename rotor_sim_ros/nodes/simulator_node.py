@@ -4,7 +4,8 @@ Wiring only (``docs/topics.md``): parameters → :class:`~rotor_sim_ros.core.run
 core's run loop state, with :class:`~rotor_sim_ros.messages.streams.OutputStreams` packing)
 driven by a :class:`~rotor_sim_ros.core.worker.RunWorker` thread → publishers.  The node is
 the worker's sink; services and parameter changes reach the worker as commands run between
-chunks.  Data topics are relative (remappable); ``/clock`` and ``/diagnostics`` are absolute.
+chunks.  Data topics (and ``ground_truth``, ``ground_truth/schedule``) are relative
+(remappable); ``/clock`` and ``/diagnostics`` are absolute.
 """
 
 from __future__ import annotations
@@ -31,6 +32,12 @@ from ..core.schema import ModelFileError
 from ..core.worker import RunWorker
 from ..messages import qos
 from ..messages.diagnostics import clock_message, diagnostic_array, run_status
+from ..messages.ground_truth import (
+    SCHEDULE_TOPIC,
+    TRUTH_TOPIC,
+    schedule_message,
+    truth_message,
+)
 from ..messages.streams import OutputStreams
 from .entry import (
     NODE_OPTIONS,
@@ -92,6 +99,9 @@ class SimulatorNode(Node):
                           for s in streams.streams}
         for topic, msg in streams.info_messages():
             self.create_publisher(String, topic, qos.LATCHED).publish(msg)
+        self._truth_pub = self.create_publisher(String, TRUTH_TOPIC, data_qos)
+        self._schedule_pub = self.create_publisher(String, SCHEDULE_TOPIC, qos.LATCHED)
+        self._schedule_pub.publish(schedule_message(self.run.sim))
         self._clock_pub = self.create_publisher(ClockMsg, "/clock", qos.CLOCK)
         self._diag_pub = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
         self.worker = RunWorker(self.run, self, p["start_paused"], p["wait_for_subscribers"])
@@ -233,15 +243,19 @@ class SimulatorNode(Node):
 
     # -- the worker's sink (worker thread) --------------------------------------------------------
     def publish_chunk(self, result: ChunkResult) -> None:
-        """Publish every stream of a chunk, then ``/clock`` at its last sample."""
+        """Publish every stream of a chunk, its ground truth, then ``/clock`` at its last sample."""
         for topic, msg in result.messages:
             self._data_pub[topic].publish(msg)
+        truth = truth_message(result)
+        if truth is not None:
+            self._truth_pub.publish(truth)
         if result.messages:
             self._clock_pub.publish(clock_message(self.run.sample_time(result.out)))
 
     def run_restarted(self) -> None:
-        """Publish ``/clock`` = 0 after a reset."""
+        """Publish ``/clock`` = 0 and the fault schedule (latched) again after a reset."""
         self._clock_pub.publish(clock_message(0.0))
+        self._schedule_pub.publish(schedule_message(self.run.sim))
 
     def run_state_changed(self, status: RunStatus) -> None:
         """Publish the new status at once and bring the control parameters up to date."""

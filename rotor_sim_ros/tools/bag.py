@@ -16,7 +16,8 @@ plugin) writes, so ``ros2 bag play``/``info``, ``rosbags``, ``mcap_ros2`` and Fo
 
 :func:`read_streams` reads the waveform topics of such a bag (or of any bag holding the
 simulator's topics) back into one array per topic, checked with
-:func:`~rotor_sim_ros.messages.waveform.unpack_waveform` against the latched descriptions.
+:func:`~rotor_sim_ros.messages.waveform.unpack_waveform` against the latched descriptions, and
+the ground truth (``ground_truth``, ``ground_truth/schedule``) back into dicts.
 """
 
 from __future__ import annotations
@@ -27,7 +28,7 @@ import math
 import re
 import struct
 import sys
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import cache
 from pathlib import Path
 from types import TracebackType
@@ -40,6 +41,14 @@ from mcap.writer import CompressionType, Writer
 from rclpy.serialization import deserialize_message, serialize_message
 from std_msgs.msg import Float64MultiArray, String
 
+from ..messages.ground_truth import (
+    SCHEDULE_TOPIC,
+    TRUTH_TOPIC,
+    GroundTruthError,
+    truth_span,
+    unpack_schedule,
+    unpack_truth,
+)
 from ..messages.spectrum import KINDS
 from ..messages.waveform import H_DT, H_FIRST, H_NS, ChannelInfo, LayoutError, unpack_waveform
 from ..paths import ament_share
@@ -336,6 +345,25 @@ class Recording:
     metadata: dict[str, dict[str, str]]
     truncated: str | None = None
     """``None`` for a complete bag; else what was recovered from a file cut short."""
+    truths: dict[str, list[dict]] = field(default_factory=dict)
+    """``ground_truth`` topic → its truths (:func:`~..messages.ground_truth.unpack_truth`),
+    in file order."""
+    schedules: dict[str, dict] = field(default_factory=dict)
+    """``ground_truth/schedule`` topic → its (first) fault schedule."""
+
+    @property
+    def truth(self) -> list[dict]:
+        """The truths of the bag's ``ground_truth`` topic (``[]`` if it has none).
+
+        Raises :class:`MissingDataError` if the bag holds several (several namespaces): pick
+        one from :attr:`truths`.
+        """
+        return _only(self.truths, [], self.path, "ground_truth")
+
+    @property
+    def schedule(self) -> dict | None:
+        """The fault schedule of the bag's ``ground_truth/schedule`` (``None`` if none)."""
+        return _only(self.schedules, None, self.path, "ground_truth/schedule")
 
     def stream(self, name: str) -> StreamData:
         """Return the stream of topic ``name`` (absolute, or its last component: ``probes``)."""
@@ -429,7 +457,11 @@ def read_streams(path: str | Path, t0: float | None = None, t1: float | None = N
     results (spectra, vectors, orbits: :func:`scan_bag` reads those); its description is the
     first message on ``<topic>/info``, and every chunk must carry its ``info_id``.  Samples are
     kept when their time is in ``[t0, t1]`` (s; ``None``: unbounded).  Other
-    ``std_msgs/msg/String`` topics are returned as text (their first message).
+    ``std_msgs/msg/String`` topics are returned as text (their first message), except the
+    per-chunk ``ground_truth``: its messages, unpacked and checked, are in
+    :attr:`Recording.truths` (:attr:`Recording.truth` for a bag of one simulator), and the
+    ``ground_truth/schedule`` also in :attr:`Recording.schedules` (:attr:`Recording.schedule`).
+    The truths follow the sample window: those whose samples overlap ``[t0, t1]`` are kept.
 
     The file is read front to back, so a bag cut short (its writer killed, a full disk) is
     recovered up to its last complete MCAP chunk; the streams are then trimmed to the
@@ -440,7 +472,8 @@ def read_streams(path: str | Path, t0: float | None = None, t1: float | None = N
     BagError
         If the file is not a readable MCAP file.
     LayoutError
-        If a chunk does not follow the waveform layout or contradicts its description.
+        If a chunk does not follow the waveform layout or contradicts its description, or a
+        ground-truth message is malformed (naming the topic and field).
 
     """
     scan = scan_bag(path)
@@ -451,7 +484,56 @@ def read_streams(path: str | Path, t0: float | None = None, t1: float | None = N
         raw, truncated = _complete_chunks(raw, truncated)
     streams = {topic: _concatenate(topic, chunks, texts.get(f"{topic}/info"), t0, t1)
                for topic, chunks in raw.items()}
-    return Recording(scan.path, streams, texts, scan.topics, scan.metadata, truncated)
+    truth_topics = [t for t in scan.strings if _is_truth_topic(t)]
+    kept = ({int(m.data[H_FIRST]) for chunks in raw.values() for _, m in chunks}
+            if scan.truncated is not None else None)
+    truths = {t: _truths(t, scan.strings[t], kept, t0, t1) for t in truth_topics}
+    schedules = {}
+    for topic in scan.strings:
+        if topic == f"/{SCHEDULE_TOPIC}" or topic.endswith(f"/{SCHEDULE_TOPIC}"):
+            try:
+                schedules[topic] = unpack_schedule(texts[topic])
+            except GroundTruthError as exc:
+                raise LayoutError(f"{topic}: {exc}") from None
+    texts = {t: text for t, text in texts.items() if t not in truths}
+    return Recording(scan.path, streams, texts, scan.topics, scan.metadata, truncated, truths,
+                     schedules)
+
+
+def _is_truth_topic(topic: str) -> bool:
+    """Whether a topic is a simulator's per-chunk ``ground_truth`` (any namespace)."""
+    return topic.rsplit("/", 1)[-1] == TRUTH_TOPIC
+
+
+def _truths(topic: str, texts: list[tuple[int, str]], kept: set[int] | None,
+            t0: float | None, t1: float | None) -> list[dict]:
+    """Unpack a ``ground_truth`` topic's messages, checked.
+
+    Keeps those of the kept chunks (``kept``: their first indices, ``None``: all) whose samples
+    overlap ``[t0, t1]``.
+    """
+    out = []
+    for k, (_, text) in enumerate(texts):
+        try:
+            truth = unpack_truth(text)
+        except GroundTruthError as exc:
+            raise LayoutError(f"{topic} message {k}: {exc}") from None
+        if kept is not None and truth["first_index"] not in kept:
+            continue
+        start, end = truth_span(truth)
+        if (t0 is not None and end < t0 - 1e-12) or (t1 is not None and start > t1 + 1e-12):
+            continue
+        out.append(truth)
+    return out
+
+
+def _only(by_topic: dict, empty: object, path: Path, what: str) -> object:
+    if not by_topic:
+        return empty
+    if len(by_topic) > 1:
+        raise MissingDataError(f"{path}: several {what} topics ({', '.join(by_topic)}); "
+                               f"pick one by topic")
+    return next(iter(by_topic.values()))
 
 
 def _is_result(msg: Float64MultiArray) -> bool:

@@ -16,6 +16,7 @@ from rosgraph_msgs.msg import Clock
 from std_msgs.msg import Float64MultiArray, String
 
 from ..core import run_config
+from ..messages.ground_truth import SCHEDULE_TOPIC, TRUTH_TOPIC
 from ..messages.streams import GROUP_TOPICS
 from .common import UsageError
 
@@ -45,13 +46,16 @@ def record_topics(namespace: str = "", data_topics: Sequence[str] | None = None
                   ) -> list[tuple[str, type, bool, int]]:
     """Return the simulator's topics as ``(name, type, latched, depth)``.
 
-    ``data_topics``: the waveform topics (default: every output group's); they and their
-    ``/info`` are under ``namespace``; ``/clock`` and ``/diagnostics`` are absolute.
+    ``data_topics``: the waveform topics (default: every output group's); they, their
+    ``/info``, ``ground_truth`` and the latched ``ground_truth/schedule`` are under
+    ``namespace``; ``/clock`` and ``/diagnostics`` are absolute.
     """
     ns = "/" + namespace.strip("/") if namespace.strip("/") else ""
     data = list(GROUP_TOPICS.values()) if data_topics is None else list(data_topics)
     topics = [(f"{ns}/{t}/info", String, True, 1) for t in data]
+    topics.append((f"{ns}/{SCHEDULE_TOPIC}", String, True, 1))
     topics += [(f"{ns}/{t}", Float64MultiArray, False, DATA_QOS_DEPTH) for t in data]
+    topics.append((f"{ns}/{TRUTH_TOPIC}", String, False, DATA_QOS_DEPTH))
     topics += [("/clock", Clock, False, CLOCK_QOS_DEPTH),
                ("/diagnostics", DiagnosticArray, False, DIAGNOSTICS_QOS_DEPTH)]
     return topics

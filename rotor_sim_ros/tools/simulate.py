@@ -15,13 +15,20 @@ import signal
 import sys
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
 
 from ..core import run_config
 from ..core.run import open_run
 from ..messages.diagnostics import clock_message, diagnostic_array, run_status, time_message
+from ..messages.ground_truth import (
+    SCHEDULE_TOPIC,
+    TRUTH_TOPIC,
+    fault_labels,
+    schedule_message,
+    truth_message,
+)
 from ..messages.streams import OutputStreams
 from .bag import RESULT_METADATA, RUN_METADATA, BagError, BagWriter, model_summary
 from .bag_output import Interrupt, check_out, record_topics
@@ -61,6 +68,8 @@ class RunResult:
     counts: dict[str, int]
     failure: object | None = None
     signum: int | None = None
+    labels: dict[str, float] = field(default_factory=dict)
+    """Per-run labels of the ground truth (:func:`~..messages.ground_truth.fault_labels`)."""
 
 
 class OfflineSimulator:
@@ -70,11 +79,12 @@ class OfflineSimulator:
     :class:`~rotor_sim_ros.core.run.Run` (pacing target 0: as fast as possible; the sampling
     and the chunk are checked against the model by :func:`~rotor_sim_ros.core.run.open_run`,
     :class:`~rotor_sim_ros.core.run_config.RunConfigError` if they do not fit): every stream's
-    message is written on ``/<topic>``, then ``/clock`` (the sim time of the chunk's last
-    output sample), then one ``/diagnostics`` array with the simulator status (stamped with
-    the sim time of the chunk end, which stands in for the node's clock).  The latched
-    ``/<topic>/info`` descriptions come first, at time 0.  Every message of a chunk is logged
-    at the sim time of the chunk's end (integer ns).
+    message is written on ``/<topic>``, then the chunk's ``/ground_truth``, then ``/clock``
+    (the sim time of the chunk's last output sample), then one ``/diagnostics`` array with the
+    simulator status (stamped with the sim time of the chunk end, which stands in for the
+    node's clock).  The latched ``/<topic>/info`` descriptions and ``/ground_truth/schedule``
+    come first, at time 0.  Every message of a chunk is logged at the sim time of the chunk's
+    end (integer ns).
     """
 
     def __init__(self, model, scenario=None, method: str = "rosw", dt: float | None = None,
@@ -161,6 +171,8 @@ class OfflineSimulator:
             self._register(bag)
             for topic, msg in state.packer.info_messages():
                 bag.write(f"/{topic}", msg, 0)
+            bag.write(f"/{SCHEDULE_TOPIC}", schedule_message(sim), 0)
+            truths = []
             for topic, msg in latched:
                 bag.add_topic(topic, type(msg), latched=True, depth=1)
                 bag.write(topic, msg, 0)
@@ -173,6 +185,10 @@ class OfflineSimulator:
                     stamp = to_ns(sim.t)
                     for topic, msg in result.messages:
                         bag.write(f"/{topic}", msg, stamp)
+                    truth = truth_message(result)
+                    if truth is not None:
+                        bag.write(f"/{TRUTH_TOPIC}", truth, stamp)
+                        truths.append(result.truth)
                     if result.messages:
                         bag.write("/clock", clock_message(state.sample_time(result.out)),
                                   stamp)
@@ -197,7 +213,8 @@ class OfflineSimulator:
                 "failure_time": repr(failure.time) if failure is not None else "",
                 "failure_location": failure.location if failure is not None else ""})
         meter.finish(sim.t)
-        return RunResult(status, sim.t, wall, state.chunks, dict(bag.counts), failure)
+        return RunResult(status, sim.t, wall, state.chunks, dict(bag.counts), failure,
+                         labels=fault_labels(truths))
 
 
 def simulate_to_bag(model, scenario, out: Path, method: str = "rosw", dt: float | None = None,

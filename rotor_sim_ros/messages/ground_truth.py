@@ -1,0 +1,267 @@
+"""The ground truth of faults as ``std_msgs/String`` JSON messages (``docs/topics.md``).
+
+Two topics, relative (they follow the node's namespace and can be remapped):
+
+* ``ground_truth/schedule`` (:data:`SCHEDULE_TOPIC`, latched like ``<topic>/info``): the run's
+  fault schedule, published at start and after every reset;
+* ``ground_truth`` (:data:`TRUTH_TOPIC`, QoS of the data topics): one message per published
+  data chunk, with that chunk's ``sequence``, ``first_index`` and ``n``, so it joins the data
+  topics on ``first_index`` (and ``sequence`` across resets).
+
+The JSON text has its keys sorted and every value in SI units.
+
+``ground_truth``, one per chunk (:func:`truth_message`; the values are those of the core's
+:func:`~rotor_sim_ros.core.ground_truth.chunk_truth`):
+
+=====================  ==========  ======================================================
+key                    unit        content
+=====================  ==========  ======================================================
+``kind``               –           ``"ground_truth"``
+``version``            –           :data:`VERSION`
+``sequence``           –           ``sequence`` of the data chunks this truth goes with
+``first_index``        –           ``first_sample_index`` of those chunks
+``n``                  –           their number of samples
+``sample_interval``    s (rad)     their ``sample_interval`` (rad with synchronous sampling)
+``t0``                 s           sim time of the chunk's first integrator step; the values
+                                   below are over the chunk's integration span, which leads
+                                   its output samples by the output filter's delay
+``healthy``            –           ``true`` when no fault is active in the chunk
+``faults``             –           one object per fault of the schedule, in its order
+``films``              –           ``min_pad_film``, ``min_damper_film`` (m; ``null``
+                                   without such films): the chunk's thinnest films
+=====================  ==========  ======================================================
+
+A fault's object: ``name``, ``kind``, ``location`` (as in the schedule), ``severity`` (0–1,
+the fraction of the fault's full size at the chunk's end), ``active`` (severity > 0 somewhere
+in the chunk); a ``rub`` adds ``contact_fraction`` (0–1, of the samples in contact),
+``min_gap`` (m, the smallest radial clearance left to the ring, negative where the orbit
+crosses the ring's circle), ``max_normal_force`` (N) and ``whirl`` (``forward``,
+``backward``, ``none``: the rubbing node's orbit relative to the rotation); a coupling
+misalignment adds ``force`` (N, its static force at the chunk's end); a crack
+``stiffness_loss`` (0–1, mean over the chunk).
+
+``ground_truth/schedule`` (:func:`schedule_message`): ``kind`` ``"fault_schedule"``,
+``version``, ``model``, ``scenario`` (``null`` without one) and ``faults``: per fault
+``name``, ``kind``, ``location`` (``node``, ``coupling_node``, ``support``, ``element`` or
+``span``), ``parameters`` (its full-size parameters, SI) and ``growth`` (``[time s,
+severity]`` points of its piecewise-linear severity history).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Iterable
+from typing import Any
+
+from std_msgs.msg import String
+
+from ..core.ground_truth import schedule_description
+from ..core.run import ChunkResult
+from ..core.simulation import Simulation
+from .waveform import H_SEQ
+
+TRUTH_TOPIC = "ground_truth"
+"""The per-chunk ground truth (relative name)."""
+SCHEDULE_TOPIC = "ground_truth/schedule"
+"""The latched fault schedule (relative name)."""
+VERSION = 1
+"""Version of both messages' JSON layout."""
+TRUTH_KIND, SCHEDULE_KIND = "ground_truth", "fault_schedule"
+
+
+class GroundTruthError(ValueError):
+    """A ground-truth or schedule message that does not follow the documented layout."""
+
+
+def _dump(d: dict[str, Any]) -> str:
+    try:
+        return json.dumps(d, sort_keys=True, allow_nan=False)
+    except ValueError as exc:
+        raise GroundTruthError(f"{d.get('kind')}: a value is not finite: {exc}") from None
+
+
+def truth_text(truth: dict[str, Any], sequence: int, sample_interval: float) -> str:
+    """Return the JSON text of one chunk's truth (the core's dict) with its chunk's keys."""
+    return _dump({**truth, "kind": TRUTH_KIND, "version": VERSION, "sequence": int(sequence),
+                  "sample_interval": float(sample_interval)})
+
+
+def truth_message(result: ChunkResult) -> String | None:
+    """Return the ``ground_truth`` message of a computed chunk, ``None`` if none is published.
+
+    The ``sequence`` is that of the chunk's data messages (every stream's header carries it).
+    """
+    if result.truth is None or not result.messages or result.out is None:
+        return None
+    sequence = int(result.messages[0][1].data[H_SEQ])
+    return String(data=truth_text(result.truth, sequence, result.out.dt))
+
+
+def schedule_text(sim: Simulation) -> str:
+    """Return the JSON text of a simulation's fault schedule."""
+    return _dump({**schedule_description(sim.faults), "kind": SCHEDULE_KIND,
+                  "version": VERSION, "model": sim.model.name,
+                  "scenario": sim.scenario.name if sim.scenario is not None else None})
+
+
+def schedule_message(sim: Simulation) -> String:
+    """Return the latched ``ground_truth/schedule`` message of a simulation."""
+    return String(data=schedule_text(sim))
+
+
+# -- unpacking ----------------------------------------------------------------------------------
+
+_NUMBER = (int, float)
+
+
+def _load(text: object, kind: str) -> dict[str, Any]:
+    if isinstance(text, String):
+        text = text.data
+    if not isinstance(text, str):
+        raise GroundTruthError(f"{kind}: expected JSON text, got {type(text).__name__}")
+    try:
+        d = json.loads(text)
+    except ValueError as exc:
+        raise GroundTruthError(f"{kind}: not JSON: {exc}") from None
+    if not isinstance(d, dict):
+        raise GroundTruthError(f"{kind}: expected a JSON object, got {type(d).__name__}")
+    if d.get("kind") != kind:
+        raise GroundTruthError(f"{kind}: field kind = {d.get('kind')!r}: must be {kind!r}")
+    if d.get("version") != VERSION:
+        raise GroundTruthError(f"{kind}: field version = {d.get('version')!r}: this reader "
+                               f"reads version {VERSION}")
+    return d
+
+
+def _field(d: dict[str, Any], key: str, types: type | tuple[type, ...], where: str,
+           nullable: bool = False) -> Any:
+    if key not in d:
+        raise GroundTruthError(f"{where}: missing field {key}")
+    v = d[key]
+    if v is None and nullable:
+        return v
+    allowed = types if isinstance(types, tuple) else (types,)
+    # JSON true/false are Python bools, which are ints too: a number field refuses them
+    if not isinstance(v, allowed) or (isinstance(v, bool) and bool not in allowed):
+        names = "/".join(t.__name__ for t in allowed)
+        raise GroundTruthError(f"{where}: field {key} = {v!r}: must be {names}"
+                               f"{' or null' if nullable else ''}")
+    if isinstance(v, float) and not math.isfinite(v):
+        raise GroundTruthError(f"{where}: field {key} = {v!r}: must be finite")
+    return v
+
+
+def _unit(d: dict[str, Any], key: str, where: str) -> float:
+    v = _field(d, key, _NUMBER, where)
+    if not 0.0 <= v <= 1.0:
+        raise GroundTruthError(f"{where}: field {key} = {v!r}: must be in [0, 1]")
+    return v
+
+
+def unpack_truth(msg: String | str) -> dict[str, Any]:
+    """Parse a ``ground_truth`` message (or its text) into a dict, checked.
+
+    Raises :class:`GroundTruthError` naming the field that is missing, of the wrong type or
+    out of range.
+    """
+    where = TRUTH_KIND
+    d = _load(msg, where)
+    for key in ("sequence", "first_index", "n"):
+        if _field(d, key, int, where) < 0:
+            raise GroundTruthError(f"{where}: field {key} = {d[key]}: must be >= 0")
+    if _field(d, "sample_interval", _NUMBER, where) <= 0:
+        raise GroundTruthError(f"{where}: field sample_interval = {d['sample_interval']}: "
+                               "must be > 0")
+    _field(d, "t0", _NUMBER, where)
+    _field(d, "healthy", bool, where)
+    films = _field(d, "films", dict, where)
+    for key in ("min_pad_film", "min_damper_film"):
+        _field(films, key, _NUMBER, f"{where}: films", nullable=True)
+    for i, f in enumerate(_field(d, "faults", list, where)):
+        at = f"{where}: faults[{i}]"
+        if not isinstance(f, dict):
+            raise GroundTruthError(f"{at}: must be an object")
+        for key in ("name", "kind"):
+            _field(f, key, str, at)
+        _field(f, "location", dict, at)
+        _unit(f, "severity", at)
+        _field(f, "active", bool, at)
+        if f["kind"] == "rub":
+            _unit(f, "contact_fraction", at)
+            _field(f, "min_gap", _NUMBER, at)
+            _field(f, "max_normal_force", _NUMBER, at)
+            if _field(f, "whirl", str, at) not in ("forward", "backward", "none"):
+                raise GroundTruthError(f"{at}: field whirl = {f['whirl']!r}: must be forward, "
+                                       "backward or none")
+    return d
+
+
+def unpack_schedule(msg: String | str) -> dict[str, Any]:
+    """Parse a ``ground_truth/schedule`` message (or its text) into a dict, checked.
+
+    Raises :class:`GroundTruthError` naming the field that is missing or of the wrong type.
+    """
+    where = SCHEDULE_KIND
+    d = _load(msg, where)
+    _field(d, "model", str, where)
+    _field(d, "scenario", str, where, nullable=True)
+    for i, f in enumerate(_field(d, "faults", list, where)):
+        at = f"{where}: faults[{i}]"
+        if not isinstance(f, dict):
+            raise GroundTruthError(f"{at}: must be an object")
+        for key in ("name", "kind"):
+            _field(f, key, str, at)
+        _field(f, "location", dict, at)
+        _field(f, "parameters", dict, at)
+        for k, point in enumerate(_field(f, "growth", list, at)):
+            if not (isinstance(point, list) and len(point) == 2
+                    and all(isinstance(v, _NUMBER) and not isinstance(v, bool)
+                            for v in point)):
+                raise GroundTruthError(f"{at}: field growth[{k}] = {point!r}: must be "
+                                       "[time s, severity]")
+    return d
+
+
+# -- summaries ----------------------------------------------------------------------------------
+
+def truth_span(truth: dict[str, Any]) -> tuple[float, float]:
+    """Return the times (s) of the first and last output sample a truth goes with."""
+    dt = truth["sample_interval"]
+    return truth["first_index"] * dt, (truth["first_index"] + max(truth["n"], 1) - 1) * dt
+
+
+def fault_labels(truths: Iterable[dict[str, Any]]) -> dict[str, float]:
+    """Return per-run labels of a run's truths: each fault's largest severity, rub contact.
+
+    Keys ``fault_<name>_max_severity`` and ``fault_<name>_contact_fraction`` (rubs only: the
+    fraction of all the run's samples in contact);
+    ``healthy_fraction``: the fraction of samples in chunks without an active fault.  Empty
+    when there are no truths.
+    """
+    samples = 0
+    healthy = 0
+    severity: dict[str, float] = {}
+    contact: dict[str, float] = {}
+    for t in truths:
+        n = t["n"]
+        samples += n
+        healthy += n if t["healthy"] else 0
+        for f in t["faults"]:
+            name = f["name"]
+            severity[name] = max(severity.get(name, 0.0), float(f["severity"]))
+            if "contact_fraction" in f:
+                contact[name] = contact.get(name, 0.0) + f["contact_fraction"] * n
+    if samples == 0:
+        return {}
+    labels = {"healthy_fraction": healthy / samples}
+    for name, s in severity.items():
+        labels[f"fault_{name}_max_severity"] = s
+        if name in contact:
+            labels[f"fault_{name}_contact_fraction"] = contact[name] / samples
+    return labels
+
+
+__all__ = ["TRUTH_TOPIC", "SCHEDULE_TOPIC", "VERSION", "GroundTruthError", "truth_text",
+           "truth_message", "schedule_text", "schedule_message", "unpack_truth",
+           "unpack_schedule", "truth_span", "fault_labels"]
