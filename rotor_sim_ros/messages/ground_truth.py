@@ -51,7 +51,6 @@ from __future__ import annotations
 
 import json
 import math
-from collections.abc import Iterable
 from typing import Any
 
 from std_msgs.msg import String
@@ -231,37 +230,6 @@ def truth_span(truth: dict[str, Any]) -> tuple[float, float]:
     return truth["first_index"] * dt, (truth["first_index"] + max(truth["n"], 1) - 1) * dt
 
 
-def fault_labels(truths: Iterable[dict[str, Any]]) -> dict[str, float]:
-    """Return per-run labels of a run's truths: each fault's largest severity, rub contact.
-
-    Keys ``fault_<name>_max_severity`` and ``fault_<name>_contact_fraction`` (rubs only: the
-    fraction of all the run's samples in contact);
-    ``healthy_fraction``: the fraction of samples in chunks without an active fault.  Empty
-    when there are no truths.
-    """
-    samples = 0
-    healthy = 0
-    severity: dict[str, float] = {}
-    contact: dict[str, float] = {}
-    for t in truths:
-        n = t["n"]
-        samples += n
-        healthy += n if t["healthy"] else 0
-        for f in t["faults"]:
-            name = f["name"]
-            severity[name] = max(severity.get(name, 0.0), float(f["severity"]))
-            if "contact_fraction" in f:
-                contact[name] = contact.get(name, 0.0) + f["contact_fraction"] * n
-    if samples == 0:
-        return {}
-    labels = {"healthy_fraction": healthy / samples}
-    for name, s in severity.items():
-        labels[f"fault_{name}_max_severity"] = s
-        if name in contact:
-            labels[f"fault_{name}_contact_fraction"] = contact[name] / samples
-    return labels
-
-
 __all__ = ["TRUTH_TOPIC", "SCHEDULE_TOPIC", "VERSION", "GroundTruthError", "truth_text",
            "truth_message", "schedule_text", "schedule_message", "unpack_truth",
-           "unpack_schedule", "truth_span", "fault_labels"]
+           "unpack_schedule", "truth_span"]

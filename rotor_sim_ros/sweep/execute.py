@@ -38,6 +38,7 @@ from pathlib import Path
 from typing import Any
 
 from .index import (
+    LABEL_PREFIX,
     RESULT_COLUMNS,
     RUNS_DIR,
     bag_name,
@@ -168,6 +169,7 @@ def _resume(runs: list[PlannedRun], out: Path, rows: dict[str, dict[str, Any]]
             continue
         if old is not None and old.get("bag"):
             result = {k: old.get(k) for k in RESULT_COLUMNS}
+            result.update({k: v for k, v in old.items() if k.startswith(LABEL_PREFIX)})
         else:
             try:
                 result = result_from_bag(bag)

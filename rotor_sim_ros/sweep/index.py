@@ -43,6 +43,40 @@ RESULT_COLUMNS = ("outcome", "message", "failure_kind", "failure_time", "failure
                   "duration", "sim_time", "setup_time", "run_time", "wall_time",
                   "real_time_factor", "bag", "worker")
 """The index's columns after the factors (``docs/sweep.md`` says what each holds)."""
+LABEL_PREFIX = "truth_"
+"""Start of the names of the ground-truth label columns (:func:`truth_labels`), which follow
+the factors."""
+
+
+def truth_labels(truths: Iterable[dict[str, Any]]) -> dict[str, float]:
+    """Return per-run labels of a run's truths: each fault's largest severity, rub contact.
+
+    Keys (all starting with :data:`LABEL_PREFIX`): ``truth_<fault>_max_severity``,
+    ``truth_<fault>_contact_fraction`` (rubs only: the fraction of all the run's samples in
+    contact) and ``truth_healthy_fraction``: the fraction of samples in chunks without an
+    active fault.  Empty when there are no truths.
+    """
+    samples = 0
+    healthy = 0
+    severity: dict[str, float] = {}
+    contact: dict[str, float] = {}
+    for t in truths:
+        n = t["n"]
+        samples += n
+        healthy += n if t["healthy"] else 0
+        for f in t["faults"]:
+            name = f["name"]
+            severity[name] = max(severity.get(name, 0.0), float(f["severity"]))
+            if "contact_fraction" in f:
+                contact[name] = contact.get(name, 0.0) + f["contact_fraction"] * n
+    if samples == 0:
+        return {}
+    labels = {f"{LABEL_PREFIX}healthy_fraction": healthy / samples}
+    for name, s in severity.items():
+        labels[f"{LABEL_PREFIX}{name}_max_severity"] = s
+        if name in contact:
+            labels[f"{LABEL_PREFIX}{name}_contact_fraction"] = contact[name] / samples
+    return labels
 
 
 def bag_name(run_id: str) -> str:

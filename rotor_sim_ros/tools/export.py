@@ -2,7 +2,8 @@
 
 One table per waveform topic (``probes``, ``keyphasor``, ``journal``, ``bearing_forces``,
 ``pads``, ``dampers``, ``nodes``): a row per sample, columns ``sample_index``, ``time_s`` and
-one per channel named ``<channel>_<unit>``. One table each for the FFT node's ``vectors`` and
+one per channel named ``<channel>_<unit>``. The simulator's ``ground_truth``: a row per chunk
+and fault (:func:`truth_table`). One table each for the FFT node's ``vectors`` and
 ``orbits``: a row per block and probe (pair), columns ``sequence``, ``t_start_s``, ``t_end_s``,
 ``speed_rad_per_s``, ``channel`` and the fields with their units. The vectors and orbits are
 the bag's own (a ``rotor-sim monitor`` bag) or, for a simulator bag, computed with the FFT
@@ -13,10 +14,12 @@ from __future__ import annotations
 
 import argparse
 import csv
+import math
 from pathlib import Path
 
 import numpy as np
 
+from ..messages.ground_truth import truth_span
 from ..messages.spectrum import TableInfo, unpack_result
 from ..messages.waveform import LayoutError
 from ..monitoring import MonitorConfig
@@ -47,7 +50,11 @@ Table = dict[str, np.ndarray]
 
 def waveform_tables(path: Path, t0: float | None = None, t1: float | None = None
                     ) -> dict[str, Table]:
-    """Return one table per waveform topic of the bag, named after its last component."""
+    """Return one table per waveform topic of the bag, named after its last component.
+
+    A bag with the simulator's ground truth also gets the ``ground_truth`` table
+    (:func:`truth_table`).
+    """
     rec = read_streams(path, t0, t1)
     tables = {}
     for topic, stream in rec.streams.items():
@@ -55,7 +62,57 @@ def waveform_tables(path: Path, t0: float | None = None, t1: float | None = None
         for name, unit, values in zip(stream.channels, stream.units, stream.data, strict=True):
             table[name + unit_suffix(unit)] = values
         tables[topic.rsplit("/", 1)[-1]] = table
+    for topic, truths in rec.truths.items():
+        tables[topic.rsplit("/", 1)[-1]] = truth_table(truths)
     return tables
+
+
+TRUTH_FLOATS = (("severity", "1"), ("contact_fraction", "1"), ("min_gap", "m"),
+                ("max_normal_force", "N"), ("force", "N"), ("stiffness_loss", "1"))
+"""Per-fault values of the ground truth (``docs/topics.md``) and their units."""
+TRUTH_FILMS = (("min_pad_film", "m"), ("min_damper_film", "m"))
+
+
+def _location(location: dict) -> str:
+    return " ".join(f"{k}={v}" for k, v in sorted(location.items()))
+
+
+def truth_table(truths: list[dict]) -> Table:
+    """Return the ground-truth table: one row per chunk and fault.
+
+    Columns ``sequence``, ``first_index``, ``n_samples``, ``t_start_s``, ``t_end_s`` (the
+    chunk's first and last output sample), ``t0_s`` (its integration start), ``healthy``,
+    ``fault``, ``kind``, ``location`` (``node=4``), ``active``, ``whirl``, then
+    :data:`TRUTH_FLOATS` and :data:`TRUTH_FILMS` with their units (``min_gap_m``,
+    ``max_normal_force_N``).  A value a fault's kind does not have is NaN (``whirl``: empty).
+    A chunk without faults (a healthy run) has one row with empty ``fault`` and ``kind``.
+    """
+    rows = []
+    for t in truths:
+        start, end = truth_span(t)
+        chunk = {"sequence": t["sequence"], "first_index": t["first_index"], "n_samples": t["n"],
+                 "t_start_s": start, "t_end_s": end, "t0_s": t["t0"], "healthy": t["healthy"]}
+        films = {name + unit_suffix(unit): _float(t["films"].get(name))
+                 for name, unit in TRUTH_FILMS}
+        for f in t["faults"] or [None]:
+            f = f or {}
+            row = {**chunk, "fault": f.get("name", ""), "kind": f.get("kind", ""),
+                   "location": _location(f.get("location", {})),
+                   "active": bool(f.get("active", False)), "whirl": f.get("whirl", "")}
+            row.update({name + unit_suffix(unit): _float(f.get(name))
+                        for name, unit in TRUTH_FLOATS})
+            rows.append({**row, **films})
+    names = ["sequence", "first_index", "n_samples", "t_start_s", "t_end_s", "t0_s", "healthy",
+             "fault", "kind", "location", "active", "whirl",
+             *(n + unit_suffix(u) for n, u in TRUTH_FLOATS + TRUTH_FILMS)]
+    kinds = {"sequence": np.int64, "first_index": np.int64, "n_samples": np.int64,
+             "healthy": bool, "active": bool, "fault": str, "kind": str, "location": str,
+             "whirl": str}
+    return {n: np.array([r[n] for r in rows], dtype=kinds.get(n, float)) for n in names}
+
+
+def _float(value: object) -> float:
+    return math.nan if value is None else float(value)
 
 
 def result_tables(scan: BagScan, t0: float | None = None, t1: float | None = None

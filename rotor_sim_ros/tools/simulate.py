@@ -25,7 +25,6 @@ from ..messages.diagnostics import clock_message, diagnostic_array, run_status, 
 from ..messages.ground_truth import (
     SCHEDULE_TOPIC,
     TRUTH_TOPIC,
-    fault_labels,
     schedule_message,
     truth_message,
 )
@@ -68,8 +67,8 @@ class RunResult:
     counts: dict[str, int]
     failure: object | None = None
     signum: int | None = None
-    labels: dict[str, float] = field(default_factory=dict)
-    """Per-run labels of the ground truth (:func:`~..messages.ground_truth.fault_labels`)."""
+    truths: list[dict] = field(default_factory=list)
+    """The ground truth of every chunk written (the core's dicts), in order."""
 
 
 class OfflineSimulator:
@@ -214,7 +213,7 @@ class OfflineSimulator:
                 "failure_location": failure.location if failure is not None else ""})
         meter.finish(sim.t)
         return RunResult(status, sim.t, wall, state.chunks, dict(bag.counts), failure,
-                         labels=fault_labels(truths))
+                         truths=truths)
 
 
 def simulate_to_bag(model, scenario, out: Path, method: str = "rosw", dt: float | None = None,

@@ -6,8 +6,9 @@ the inputs it is given (a worker needs the package installed, not the sweep's fi
 :class:`~.simulate.OfflineSimulator` into a bag under a temporary name and, when the bag is
 closed, either renames it into the sweep's ``runs/`` directory (``bags: shared``: the
 directory is visible to the worker under the same path) or returns its bytes for the client to
-write (``bags: client``).  Every problem becomes a ``failed`` result with its message; nothing
-is raised.
+write (``bags: client``).  The result carries the run's ground-truth labels
+(:func:`~rotor_sim_ros.sweep.index.truth_labels`: ``truth_…`` columns of the index).
+Every problem becomes a ``failed`` result with its message; nothing is raised.
 """
 
 from __future__ import annotations
@@ -25,7 +26,14 @@ from typing import Any
 from std_msgs.msg import String
 
 from ..core.schema import ModelFileError
-from ..sweep.index import RUNS_DIR, bag_name, failed_result, outcome_of, part_name
+from ..sweep.index import (
+    RUNS_DIR,
+    bag_name,
+    failed_result,
+    outcome_of,
+    part_name,
+    truth_labels,
+)
 from ..sweep.runs import RunInputs, build
 from .common import UsageError
 from .simulate import OfflineSimulator
@@ -94,4 +102,5 @@ def run_task(task: dict[str, Any]) -> tuple[dict[str, Any], bytes | None]:
             "run_time": result.wall_time, "wall_time": time.monotonic() - started,
             "real_time_factor": result.sim_time / result.wall_time if result.wall_time > 0
             else math.nan,
-            "bag": bag_name(task["run_id"]), "worker": socket.gethostname()}, data
+            "bag": bag_name(task["run_id"]), "worker": socket.gethostname(),
+            **truth_labels(result.truths)}, data
