@@ -22,6 +22,7 @@ from rclpy.serialization import deserialize_message  # noqa: E402
 from rosbags.highlevel import AnyReader  # noqa: E402
 from rosbags.interfaces import QosDurability  # noqa: E402
 from rosbags.typesys import Stores, get_typestore  # noqa: E402
+from std_msgs.msg import String  # noqa: E402
 
 from rotor_sim_ros.core.failures import SimulationFailure  # noqa: E402
 from rotor_sim_ros.core.modelfile import load_model  # noqa: E402
@@ -29,6 +30,7 @@ from rotor_sim_ros.core.output import OutputStage  # noqa: E402
 from rotor_sim_ros.core.scenariofile import load_scenario  # noqa: E402
 from rotor_sim_ros.core.simulation import METHODS, Simulation  # noqa: E402
 from rotor_sim_ros.messages.diagnostics import ERROR, OK, clock_message  # noqa: E402
+from rotor_sim_ros.messages.ground_truth import unpack_schedule, unpack_truth  # noqa: E402
 from rotor_sim_ros.messages.streams import OutputStreams  # noqa: E402
 from rotor_sim_ros.messages.waveform import unpack_waveform  # noqa: E402
 from rotor_sim_ros.paths import resolve_model, resolve_scenario  # noqa: E402
@@ -114,25 +116,35 @@ def test_bag_equals_core_and_streams(step_bag):
     streams, chunks = expected_run("jeffcott", scenario)
     records = file_order(path)
 
-    # latched descriptions first, at t = 0, exactly the streams' info messages
+    # latched descriptions first, at t = 0, exactly the streams' info messages, then the
+    # fault schedule (this scenario has no faults)
     infos = streams.info_messages()
-    head = records[:len(infos)]
+    head = records[:len(infos) + 1]
     assert [(r[0], r[1], r[3]) for r in head] == [
-        (f"/{t}", 0, "std_msgs/msg/String") for t, _ in infos]
-    assert all(same(r[4], m) for r, (_, m) in zip(head, infos, strict=True))
+        (f"/{t}", 0, "std_msgs/msg/String") for t, _ in infos] + [
+        ("/ground_truth/schedule", 0, "std_msgs/msg/String")]
+    assert all(same(r[4], m) for r, (_, m) in zip(head, infos, strict=False))
+    schedule = unpack_schedule(deserialize_message(head[-1][4], String))
+    assert (schedule["faults"], schedule["model"], schedule["scenario"]) == (
+        [], "jeffcott", "quick_step")
 
-    # then per chunk: every stream in OutputStreams order, /clock, /diagnostics, all at the
-    # sim time of the chunk end
-    body = records[len(infos):]
-    per_chunk = len(streams.streams) + 2
+    # then per chunk: every stream in OutputStreams order, /ground_truth, /clock,
+    # /diagnostics, all at the sim time of the chunk end
+    body = records[len(infos) + 1:]
+    per_chunk = len(streams.streams) + 3
     assert len(body) == per_chunk * len(chunks)
     for k, (stamp, messages, last_sample) in enumerate(chunks):
         got = body[k * per_chunk:(k + 1) * per_chunk]
-        assert [r[0] for r in got] == [f"/{t}" for t, _ in messages] + ["/clock",
-                                                                       "/diagnostics"]
+        assert [r[0] for r in got] == [f"/{t}" for t, _ in messages] + [
+            "/ground_truth", "/clock", "/diagnostics"]
         assert {(r[1], r[2]) for r in got} == {(stamp, stamp)}
         for r, (_, msg) in zip(got, messages, strict=False):
             assert same(r[4], msg)  # layout and every sample exactly equal
+        truth = unpack_truth(deserialize_message(got[-3][4], String))
+        head_of = unpack_waveform(dict(messages)["probes"])
+        assert (truth["sequence"], truth["first_index"], truth["n"]) == (
+            head_of.sequence, head_of.first_index, head_of.data.shape[1])
+        assert truth["healthy"] and truth["faults"] == []
         assert same(got[-2][4], clock_message(last_sample))
     assert chunks[-1][0] == _ns(0.2)
 
