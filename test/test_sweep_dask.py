@@ -109,6 +109,9 @@ def test_local_cluster_sweep_writes_an_index_that_matches_its_bags(local_sweep):
     completed = [r for r in rows if r["outcome"] == "completed"]
     assert len(completed) == 4 and all(r["gravity"] == 9.80665 for r in completed)
     assert all(r["sim_time"] == pytest.approx(0.02, abs=1e-9) for r in completed)
+    # the ground-truth labels: these runs have no faults
+    assert all(r["truth_healthy_fraction"] == 1.0 for r in completed)
+    assert all(r["truth_healthy_fraction"] is None for r in rows if r["outcome"] == "failed")
 
 
 def test_a_run_that_fails_inside_a_worker_is_recorded_and_the_sweep_goes_on(local_sweep):
@@ -165,6 +168,7 @@ def test_a_resumed_sweep_skips_the_runs_that_have_a_bag(local_sweep):
     for rid in kept:  # the skipped runs keep their rows, times included
         if rid != unlisted:
             assert again[rid]["wall_time"] == rows[rid]["wall_time"]
+            assert again[rid]["truth_healthy_fraction"] == 1.0  # the labels are kept
     assert again[removed]["outcome"] == "completed"
     # the unlisted run's row comes back from its bag: its result, not the worker's timings
     assert again[unlisted]["run_time"] == pytest.approx(rows[unlisted]["run_time"], abs=1e-3)
