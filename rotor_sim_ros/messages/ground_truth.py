@@ -51,14 +51,15 @@ from __future__ import annotations
 
 import json
 import math
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from std_msgs.msg import String
 
-from ..core.ground_truth import schedule_description
-from ..core.run import ChunkResult
-from ..core.simulation import Simulation
 from .waveform import H_SEQ
+
+if TYPE_CHECKING:  # the readers of bags (plot, export) need not import the physics core
+    from ..core.run import ChunkResult
+    from ..core.simulation import Simulation
 
 TRUTH_TOPIC = "ground_truth"
 """The per-chunk ground truth (relative name)."""
@@ -99,6 +100,7 @@ def truth_message(result: ChunkResult) -> String | None:
 
 def schedule_text(sim: Simulation) -> str:
     """Return the JSON text of a simulation's fault schedule."""
+    from ..core.ground_truth import schedule_description
     return _dump({**schedule_description(sim.faults), "kind": SCHEDULE_KIND,
                   "version": VERSION, "model": sim.model.name,
                   "scenario": sim.scenario.name if sim.scenario is not None else None})
