@@ -156,7 +156,9 @@ def test_export_tables_carry_units_and_the_bag_values(bag, monitored, tmp_path, 
     rec = read_streams(bag)
     files = {p.stem for p in out.iterdir()}
     assert {"probes", "keyphasor", "journal", "bearing_forces", "pads", "nodes", "vectors",
-            "orbits"} == files
+            "orbits", "ground_truth"} == files
+    truth = _read_table(out / f"ground_truth.{fmt}", fmt)  # a healthy run: no fault
+    assert len(truth["first_index"]) == len(rec.truth) and set(truth["fault"]) == {""}
     table = _read_table(out / f"probes.{fmt}", fmt)
     probes = rec.stream("probes")
     assert list(table)[:2] == ["sample_index", "time_s"]
@@ -188,12 +190,19 @@ def test_export_of_a_monitor_bag_gives_its_vectors(monitored, tmp_path):
     assert cli.main(["export", str(monitored.path), "--format", "csv", "--out", str(out)]) == 2
 
 
+def _numbers_or_text(col):
+    try:
+        return np.array(col, float)
+    except ValueError:  # a text column (the ground truth's fault, kind, whirl, flags)
+        return list(col)
+
+
 def _read_table(path, fmt):
     if fmt == "csv":
         with open(path, newline="") as f:
             rows = list(csv.reader(f))
         cols = list(zip(*rows[1:], strict=True)) or [()] * len(rows[0])
-        return {name: list(col) if name == "channel" else np.array(col, float)
+        return {name: list(col) if name == "channel" else _numbers_or_text(col)
                 for name, col in zip(rows[0], cols, strict=True)}
     if fmt == "parquet":
         import pyarrow.parquet as pq

@@ -274,3 +274,4 @@ def test_malformed_truth_in_a_bag_is_a_clear_export_error(tmp_path, capsys):
     assert cli.main(["export", str(out), "--format", "csv", "--out", str(tmp_path / "t")]) == 2
     err = capsys.readouterr().err
     assert "/ground_truth message 0" in err and "missing field" in err and "Traceback" not in err
+    assert read_streams(out, ground_truth=False).truths == {}  # what plot reads: no error

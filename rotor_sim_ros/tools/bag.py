@@ -450,7 +450,8 @@ def scan_bag(path: str | Path) -> BagScan:
     return BagScan(path, arrays, strings, topics, metadata, truncated)
 
 
-def read_streams(path: str | Path, t0: float | None = None, t1: float | None = None) -> Recording:
+def read_streams(path: str | Path, t0: float | None = None, t1: float | None = None,
+                 ground_truth: bool = True) -> Recording:
     """Read the waveform topics of a bag, each concatenated over its chunks.
 
     A waveform topic is a ``std_msgs/msg/Float64MultiArray`` topic other than the FFT node's
@@ -462,6 +463,8 @@ def read_streams(path: str | Path, t0: float | None = None, t1: float | None = N
     :attr:`Recording.truths` (:attr:`Recording.truth` for a bag of one simulator), and the
     ``ground_truth/schedule`` also in :attr:`Recording.schedules` (:attr:`Recording.schedule`).
     The truths follow the sample window: those whose samples overlap ``[t0, t1]`` are kept.
+    ``ground_truth=False`` leaves both out (empty), unread: a reader of the waveforms only
+    (``rotor-sim plot``) is then not stopped by a malformed ground-truth message.
 
     The file is read front to back, so a bag cut short (its writer killed, a full disk) is
     recovered up to its last complete MCAP chunk; the streams are then trimmed to the
@@ -487,15 +490,16 @@ def read_streams(path: str | Path, t0: float | None = None, t1: float | None = N
     truth_topics = [t for t in scan.strings if _is_truth_topic(t)]
     kept = ({int(m.data[H_FIRST]) for chunks in raw.values() for _, m in chunks}
             if scan.truncated is not None else None)
-    truths = {t: _truths(t, scan.strings[t], kept, t0, t1) for t in truth_topics}
+    truths = {t: _truths(t, scan.strings[t], kept, t0, t1) for t in truth_topics} \
+        if ground_truth else {}
     schedules = {}
-    for topic in scan.strings:
+    for topic in scan.strings if ground_truth else ():
         if topic == f"/{SCHEDULE_TOPIC}" or topic.endswith(f"/{SCHEDULE_TOPIC}"):
             try:
                 schedules[topic] = unpack_schedule(texts[topic])
             except GroundTruthError as exc:
                 raise LayoutError(f"{topic}: {exc}") from None
-    texts = {t: text for t, text in texts.items() if t not in truths}
+    texts = {t: text for t, text in texts.items() if t not in truth_topics}
     return Recording(scan.path, streams, texts, scan.topics, scan.metadata, truncated, truths,
                      schedules)
 

@@ -20,7 +20,7 @@ def cmd_plot(args: argparse.Namespace) -> int:
     if args.t0 is not None and args.t1 is not None and args.t1 <= args.t0:
         raise UsageError(f"--t1 {args.t1} must be greater than --t0 {args.t0}")
     try:
-        rec = read_streams(path, args.t0, args.t1)
+        rec = read_streams(path, args.t0, args.t1, ground_truth=False)  # waveforms only
     except (BagError, LayoutError) as exc:
         raise UsageError(str(exc)) from None
     if rec.truncated:
