@@ -459,6 +459,12 @@ def test_record_of_the_live_node_equals_the_offline_bag(tmp_path):
                                                      assume_unique=True, return_indices=True)
         assert common.size > 5_000 and common[-1] == stream.index[-1]
         np.testing.assert_array_equal(live_stream.data[:, at_live], stream.data[:, at_offline])
+    # the ground truth: one per chunk, the same for the chunks both bags hold
+    live_truth = {t["first_index"]: t for t in got.truth}
+    assert len(live_truth) > 5 and got.schedule == want.schedule
+    for truth in want.truth:
+        if truth["first_index"] in live_truth:
+            assert live_truth[truth["first_index"]] == truth
 
     def clocks_and_keys(path):
         clocks, keys = [], set()
