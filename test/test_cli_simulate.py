@@ -33,7 +33,7 @@ from rotor_sim_ros.messages.diagnostics import ERROR, OK, clock_message  # noqa:
 from rotor_sim_ros.messages.ground_truth import unpack_schedule, unpack_truth  # noqa: E402
 from rotor_sim_ros.messages.streams import OutputStreams  # noqa: E402
 from rotor_sim_ros.messages.waveform import unpack_waveform  # noqa: E402
-from rotor_sim_ros.paths import resolve_model, resolve_scenario  # noqa: E402
+from rotor_sim_ros.paths import resolve_model  # noqa: E402
 from rotor_sim_ros.tools import cli, common  # noqa: E402
 from rotor_sim_ros.tools.bag import (  # noqa: E402
     RESULT_METADATA,
@@ -246,12 +246,14 @@ def test_read_streams_round_trip(step_bag):
 
 def test_failure_writes_partial_chunk_and_error(tmp_path, capsys):
     out = tmp_path / "contact.mcap"
-    rc = cli.main(["simulate", "--scenario", "case2_32x_tpb", "--out", str(out)])
+    # a model whose pads stop the run at a 25 µm film (on_contact: stop)
+    path = str(Path(__file__).parent / "data" / "contact_jeffcott.yaml")
+    rc = cli.main(["simulate", "--scenario", path, "--out", str(out)])
     err = capsys.readouterr().err
     assert rc == common.EXIT_FAILURE
     assert "film closed (contact)" in err
-    scenario = load_scenario(resolve_scenario("case2_32x_tpb"), resolve_model)
-    sim = Simulation(load_model(resolve_model("compressor8_tpb")), scenario, method="rosw")
+    scenario = load_scenario(path, resolve_model)
+    sim = Simulation(load_model(scenario.model), scenario, method="rosw")
     stage = OutputStage(sim, 25600.0)
     streams = OutputStreams(stage)
     n = round(0.05 / sim.dt)
