@@ -13,6 +13,9 @@ Prints, side by side,
   converged by halving (RK4 at 1 µs; the table shows RK4 at 2 µs and at the paper's 8 µs
   against it), error = max |x − x_ref| / max |x_ref| over each group's channels;
 
+* the fast method's real-time factor with each shipped fault scenario's fault active against
+  the same run without it;
+
 and ends with one summary line ``rtf_compressor_tpb_sfd=… err=…``.
 
 Usage: ``python bench/bench_realtime.py [--quick]`` (``--quick`` skips the accuracy runs).
@@ -22,6 +25,7 @@ from __future__ import annotations
 
 import argparse
 import time
+from dataclasses import replace
 
 import numba
 import numpy as np
@@ -30,11 +34,12 @@ from rotor_sim_ros.core.dynamics import rhs
 from rotor_sim_ros.core.modelfile import load_model
 from rotor_sim_ros.core.output import OutputStage
 from rotor_sim_ros.core.scenario import Event, Scenario
+from rotor_sim_ros.core.scenariofile import load_scenario
 from rotor_sim_ros.core.simulation import Simulation, unbalance_scaled
 from rotor_sim_ros.core.squeeze_film import damper_films
 from rotor_sim_ros.core.tilting_pad import pad_films
 from rotor_sim_ros.messages.streams import OutputStreams
-from rotor_sim_ros.paths import resolve_model
+from rotor_sim_ros.paths import resolve_model, resolve_scenario
 
 MODELS = (("a) jeffcott", "jeffcott"), ("b) compressor TPB", "compressor8_tpb"),
           ("c) compressor TPB+SFD", "compressor8_tpb_sfd"))
@@ -129,6 +134,33 @@ def accuracy(model, t_event=0.05, window=0.2, ref_dt=1e-6):
     return {"fast": err(fast, ref), "ref_halving": err(coarse, ref), "paper_dt": err(paper, ref)}
 
 
+FAULTS = ("fault_rub_partial", "fault_misalignment", "fault_crack_growth", "fault_thermal_bow")
+"""The shipped fault scenarios timed against their healthy runs (the full rub is a contact
+study: its steps are set by the contacts, not by the fault's cost)."""
+
+
+def fault_rtf(name: str, faulty: bool, seconds: float = 0.3, repeats: int = 3) -> float:
+    """Core real-time factor of the fast method on a shipped fault scenario after its onset.
+
+    ``faulty`` False runs the same scenario without its faults; the best of ``repeats``
+    stretches of ``seconds`` once every fault has started.
+    """
+    sc = load_scenario(resolve_scenario(name), resolve_model)
+    if not faulty:
+        sc = replace(sc, faults=())
+    sim = Simulation(load_model(sc.model), sc, method="rosw")
+    onset = max((f.growth.onset for f in load_scenario(resolve_scenario(name),
+                                                       resolve_model).faults), default=0.0)
+    sim.advance(int(round((onset + 0.05) / sim.dt)))
+    n = int(round(seconds / sim.dt))
+    best = 0.0
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        sim.advance(n)
+        best = max(best, seconds / (time.perf_counter() - t0))
+    return best
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--quick", action="store_true", help="skip the accuracy runs")
@@ -145,6 +177,12 @@ def main() -> None:
             print(f"{label:24s} {method:6s} {dt:10.3e} {core:9.3f} {node:9.3f} {t_film:9.1f} "
                   f"{t_rhs:8.1f}", flush=True)
             summary[(label, method)] = node
+    print("\nfaults: the fast method's core RTF with each shipped fault active (goal: at "
+          "least 85 % of the healthy run's)")
+    print(f"{'scenario':24s} {'healthy':>8s} {'faulty':>8s} {'ratio':>6s}")
+    for name in FAULTS:
+        healthy, faulty = fault_rtf(name, False), fault_rtf(name, True)
+        print(f"{name:24s} {healthy:8.3f} {faulty:8.3f} {faulty / healthy:6.2f}", flush=True)
     err_line = ""
     if not args.quick:
         print("\naccuracy: 0.2 s after a 4x API unbalance step, vs RK4 full model at 1 µs")
