@@ -152,9 +152,15 @@ class MachineDisplay:
     def __init__(self, display: Display, name: str):
         self.display, self.prefix = display, f"[{name}]"
 
-    def status(self, line: str) -> None:
-        """Print a status line (a fleet's status lines scroll, one per machine and period)."""
-        self.display.message(f"{self.prefix} {line}")
+    @property
+    def width(self) -> int:
+        """Columns left for a status line after the machine's prefix."""
+        return max(self.display.width - len(self.prefix) - 1, 20)
+
+    def status(self, lines: list[str]) -> None:
+        """Print a status block (a fleet's blocks scroll, one per machine and period)."""
+        for line in lines:
+            self.display.message(f"{self.prefix} {line}")
 
     def message(self, text: str) -> None:
         """Print other output of the machine."""
