@@ -225,6 +225,17 @@ def _fault_dofs(f, y, nq, nu, S, u, v):
 
 
 @njit
+def _rub_frame(p, u):
+    """Distance ``r`` of a rub node from its ring centre and the unit vector ``e`` to it."""
+    rx = u[0] - p[FP_OX]
+    ry = u[1] - p[FP_OY]
+    r = math.hypot(rx, ry)
+    if r == 0.0:
+        return 0.0, 1.0, 0.0
+    return r, rx / r, ry / r
+
+
+@njit
 def _crack_frame(f, phi, u, S):
     """Crack normal angle β, breathing factor f(ψ) and planar DOFs along the normal."""
     beta = phi + S.flt_par[f, FP_THC]
@@ -275,14 +286,10 @@ def fault_forces(t, phi, om, y, nq, nu, S, W):
         W.flt_res[f, FR_X] = u[0]
         W.flt_res[f, FR_Y] = u[1]
         if kind == FK_RUB:
-            rx = u[0] - p[FP_OX]
-            ry = u[1] - p[FP_OY]
-            r = math.hypot(rx, ry)
+            r, ex, ey = _rub_frame(p, u)
             W.flt_res[f, FR_GAP] = p[FP_C] - r
             if s_f == 0.0 or r <= p[FP_C]:
                 continue
-            ex = rx / r
-            ey = ry / r
             rdot = v[0] * ex + v[1] * ey
             fn = s_f * (p[FP_K] * (r - p[FP_C]) + p[FP_CD] * rdot)
             if fn <= 0.0:
@@ -354,16 +361,10 @@ def fault_jacobian(t, phi, om, y, nq, nu, S, W, Jp, Jv):
                 D[a, b] = 0.0
                 Dv[a, b] = 0.0
         _fault_dofs(f, y, nq, nu, S, u, v)
-        W.flt_res[f, FR_X] = u[0]
-        W.flt_res[f, FR_Y] = u[1]
         if kind == FK_RUB:
-            rx = u[0] - p[FP_OX]
-            ry = u[1] - p[FP_OY]
-            r = math.hypot(rx, ry)
+            r, ex, ey = _rub_frame(p, u)
             if s_f == 0.0 or r <= p[FP_C]:
                 continue
-            ex = rx / r
-            ey = ry / r
             k = s_f * p[FP_K]
             geo = s_f * p[FP_K] * (r - p[FP_C]) / r
             e = (ex, ey)

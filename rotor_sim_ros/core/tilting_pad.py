@@ -622,8 +622,18 @@ def _pad_contact(k, omega, journal, pads, params, pad_bearing, node_off, trig, w
     pad_outputs(weights, o0, nn, pc, c)
     # the contact pressure acts on the whole length, the weights carry the film's n/(n+1):
     # P_KC and P_CC already undo it
-    sgn = 1.0 if omega >= 0.0 else -1.0
-    mu = params[k, P_MU] * sgn
+    _add_contact(k, omega, params, trig, o0, c, out[k])
+
+
+@njit
+def _add_contact(k, omega, params, trig, o0, c, target):
+    """Add a contact's integrated pressure ``c`` (pad outputs) and its friction to ``target``.
+
+    The friction ``μ`` of the contact force on the journal opposes its surface speed (the
+    force turned by +90° for ``Ω > 0``); the pad takes its reaction, of which the pivot carries
+    the component along the pad's tangential direction ``(−sin θp, cos θp)``.
+    """
+    mu = params[k, P_MU] * (1.0 if omega >= 0.0 else -1.0)
     c0 = trig[T_COS, o0]
     s0 = trig[T_SIN, o0]
     cpv = trig[T_COS_PIVOT, o0]
@@ -631,11 +641,11 @@ def _pad_contact(k, omega, journal, pads, params, pad_bearing, node_off, trig, w
     ctp = c0 * cpv + s0 * spv       # cos θp
     stp = s0 * cpv - c0 * spv       # sin θp
     fx, fy = c[PAD_FX], c[PAD_FY]
-    out[k, PAD_FX] += fx - mu * fy
-    out[k, PAD_FY] += fy + mu * fx
-    out[k, PAD_FP] += c[PAD_FP]
-    out[k, PAD_MP] += c[PAD_MP]
-    out[k, PAD_FT] += c[PAD_FT] - mu * (fy * stp + fx * ctp)
+    target[PAD_FX] += fx - mu * fy
+    target[PAD_FY] += fy + mu * fx
+    target[PAD_FP] += c[PAD_FP]
+    target[PAD_MP] += c[PAD_MP]
+    target[PAD_FT] += c[PAD_FT] - mu * (fy * stp + fx * ctp)
 
 
 @njit
@@ -654,14 +664,6 @@ def _pad_contact_derivatives(k, omega, params, node_off, trig, weights, work, ou
     s_h = work[WORK_DU, :nn]
     s_dh = work[WORK_DV, :nn]
     c = work[WORK_DIA, :N_PAD_OUTPUTS]
-    sgn = 1.0 if omega >= 0.0 else -1.0
-    mu = params[k, P_MU] * sgn
-    c0 = trig[T_COS, o0]
-    s0 = trig[T_SIN, o0]
-    cpv = trig[T_COS_PIVOT, o0]
-    spv = trig[T_SIN_PIVOT, o0]
-    ctp = c0 * cpv + s0 * spv
-    stp = s0 * cpv - c0 * spv
     for col in range(N_PAD_INPUTS):
         _unit_sensitivity(col, trig, o0, nn, cp, r, s_h, s_dh)
         for i in range(nn):
@@ -672,12 +674,7 @@ def _pad_contact_derivatives(k, omega, params, node_off, trig, weights, work, ou
                 elif -work[WORK_HT, i] > 0.0:
                     dp[i] = -params[k, P_CC] * s_h[i]
         pad_outputs(weights, o0, nn, dp, c)
-        fx, fy = c[PAD_FX], c[PAD_FY]
-        out[k, PAD_FX, col] += fx - mu * fy
-        out[k, PAD_FY, col] += fy + mu * fx
-        out[k, PAD_FP, col] += c[PAD_FP]
-        out[k, PAD_MP, col] += c[PAD_MP]
-        out[k, PAD_FT, col] += c[PAD_FT] - mu * (fy * stp + fx * ctp)
+        _add_contact(k, omega, params, trig, o0, c, out[k, :, col])
 
 
 @njit
