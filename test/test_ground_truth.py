@@ -50,7 +50,8 @@ def rub_truth(first_index=1205, n=1280, severity=1.0, contact=0.2):
                         "severity": severity, "active": severity > 0.0,
                         "contact_fraction": contact, "min_gap": -8.5e-6,
                         "max_normal_force": 85.6, "whirl": "forward"}],
-            "films": {"min_pad_film": 2.7e-5, "min_damper_film": None}}
+            "films": {"min_pad_film": 2.7e-5, "min_damper_film": None,
+                      "pad_contact_fraction": 0.0, "damper_contact_fraction": None}}
 
 
 def fake_sim(faults=()):

@@ -17,6 +17,8 @@ from .fault_schedule import Fault
 from .misalignment import CouplingMisalignment
 from .rub import Rub
 from .simulation import Chunk, Simulation
+from .squeeze_film import D_CD, D_CONTACT, D_SOLID
+from .tilting_pad import FILM_FLOOR, P_CONTACT, P_CP, P_SOLID
 
 WHIRL_TOLERANCE = 1e-3
 """Whirl with ``|⟨x ẏ − y ẋ⟩|`` below this fraction of ``⟨r²⟩ Ω`` is reported as ``none``."""
@@ -47,6 +49,19 @@ def whirl_direction(x: np.ndarray, y: np.ndarray, dt: float, speed: float) -> st
     return "forward" if h * speed > 0 else "backward"
 
 
+def _contact_fraction(h_min: np.ndarray, threshold: np.ndarray, clearance: np.ndarray,
+                      solid: np.ndarray) -> float | None:
+    """Fraction of the samples in which any film of a kind is in solid contact.
+
+    ``h_min`` is ``(films, samples)``; a film touches at or below its contact threshold, or,
+    where contact is a state, at :func:`.tilting_pad.solid_threshold` of its clearance.
+    """
+    if not h_min.size:
+        return None
+    touch = np.where(solid > 0.0, np.maximum(threshold, FILM_FLOOR * clearance), threshold)
+    return float(np.mean(np.any(h_min <= touch[:, None], axis=0)))
+
+
 def chunk_truth(raw: Chunk, sim: Simulation, first_index: int, n: int) -> dict:
     """Return the ground truth of a chunk.
 
@@ -58,7 +73,9 @@ def chunk_truth(raw: Chunk, sim: Simulation, first_index: int, n: int) -> dict:
     severity > 0), ``min_gap`` (m, geometric: negative where the orbit crosses the ring's
     circle), ``max_normal_force`` (N) and ``whirl``; a coupling
     its static ``force`` (N); a crack its ``stiffness_loss``.  Films: ``min_pad_film`` and
-    ``min_damper_film`` (m, ``None`` without such films).
+    ``min_damper_film`` (m), ``pad_contact_fraction`` and ``damper_contact_fraction`` (the
+    fraction of samples with any film of that kind in contact; all ``None`` without such
+    films).
     """
     speed = float(np.mean(raw.data["keyphasor"][1])) if raw.n else 0.0
     faults = []
@@ -82,7 +99,14 @@ def chunk_truth(raw: Chunk, sim: Simulation, first_index: int, n: int) -> dict:
         faults.append(entry)
     pads = raw.data["pads"][4::5]
     dmp = raw.data["dampers"][4::5]
+    S = sim.system.arrays
     films = {"min_pad_film": float(pads.min()) if pads.size else None,
-             "min_damper_film": float(dmp.min()) if dmp.size else None}
+             "min_damper_film": float(dmp.min()) if dmp.size else None,
+             "pad_contact_fraction": _contact_fraction(pads, S.pad_params[:, P_CONTACT],
+                                                       S.pad_params[:, P_CP],
+                                                       S.pad_params[:, P_SOLID]),
+             "damper_contact_fraction": _contact_fraction(dmp, S.dmp_params[:, D_CONTACT],
+                                                          S.dmp_params[:, D_CD],
+                                                          S.dmp_params[:, D_SOLID])}
     return {"first_index": int(first_index), "n": int(n), "t0": float(raw.t0),
             "healthy": not any(e["active"] for e in faults), "faults": faults, "films": films}

@@ -28,7 +28,9 @@ key                    unit        content
 ``healthy``            –           ``true`` when no fault is active in the chunk
 ``faults``             –           one object per fault of the schedule, in its order
 ``films``              –           ``min_pad_film``, ``min_damper_film`` (m; ``null``
-                                   without such films): the chunk's thinnest films
+                                   without such films): the chunk's thinnest films, and
+                                   ``pad_contact_fraction``, ``damper_contact_fraction``
+                                   (–): the fraction of its samples in solid contact
 =====================  ==========  ======================================================
 
 A fault's object: ``name``, ``kind``, ``location`` (as in the schedule), ``severity`` (0–1,
@@ -177,7 +179,8 @@ def unpack_truth(msg: String | str) -> dict[str, Any]:
     _field(d, "t0", _NUMBER, where)
     _field(d, "healthy", bool, where)
     films = _field(d, "films", dict, where)
-    for key in ("min_pad_film", "min_damper_film"):
+    for key in ("min_pad_film", "min_damper_film", "pad_contact_fraction",
+                "damper_contact_fraction"):
         _field(films, key, _NUMBER, f"{where}: films", nullable=True)
     for i, f in enumerate(_field(d, "faults", list, where)):
         at = f"{where}: faults[{i}]"
