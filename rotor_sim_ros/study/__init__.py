@@ -17,7 +17,7 @@ module                 role
 ``contact_figure``     the touching bearing's pads from the step to the contact
 ``report``             the study's run cache, report lines and tables, figures written
 ``contact_study``      parts ``case1``, ``case2``, ``steps*``, ``variants*``, ``checks*``
-``through_case1``      part ``through1``: CASE 1 figures from the variants that run through
+``through_case1``      part ``through1``: CASE 1 figures from the paper-exact case and a variant
 ``through_case2``      part ``through2``: CASE 2 figures from the variants that run through
 ``cli``                the command line (:func:`~rotor_sim_ros.study.cli.main`)
 =====================  =========================================================================

@@ -11,6 +11,8 @@ from __future__ import annotations
 from ..core.scenario import Scenario
 from .cases import (
     FIG_VARIANT,
+    PAPER_CASE1,
+    STEP12,
     TILT_VARIANT,
     case1_model,
     case1_variants,
@@ -25,7 +27,7 @@ from .contact_figure import fig_contact
 from .figures import fig_step_convergence
 from .report import Study, outcome
 from .runs import UM
-from .variants import event_time, load_shipped
+from .variants import event_time, load_shipped, paper_form
 
 
 def _variant_end(sc: Scenario, post: float) -> float:
@@ -34,11 +36,16 @@ def _variant_end(sc: Scenario, post: float) -> float:
 
 
 def part_case1(study: Study) -> None:
-    """CASE 1 as in the paper, fast method over the paper's 9 s (or until contact)."""
+    """CASE 1 as in the paper, fast method over the paper's 9 s (or until contact).
+
+    The run records the figure window (:func:`~.cases.figure_window`): the ``through1`` part
+    reuses it for the CASE 1 figures.
+    """
     model, sc, te = case1_model(study.quick)
-    t_end = te + (0.06 if study.quick else 6.0)
+    t_end = te + (0.12 if study.quick else 6.0)
     study.emit(f"## CASE 1 as in the paper (rosw, step at {te:g} s, to {t_end:g} s)\n")
-    r = study.run(model, sc, "rosw", t_end=t_end, label="CASE 1 rosw")
+    r = study.run(model, sc, "rosw", t_end=t_end, label="CASE 1 rosw",
+                  **figure_window(te, t_end))
     study.table(["run", "outcome", "where", "max orbit % Cb", "min film µm", "wall s"],
                 [[r.label] + outcome(r, te)])
     c = contact_location(r)
@@ -111,8 +118,8 @@ def part_variants(study: Study, case: str) -> None:
     for label, m, s in variants:
         t_ev = s.events[0].time if s.events else 0.0
         t_end = _variant_end(s, post)
-        figure = figure_window(t_ev, t_end) if label.endswith((FIG_VARIANT, TILT_VARIANT)) \
-            else {}
+        figure = figure_window(t_ev, t_end) if label.endswith(
+            (FIG_VARIANT, TILT_VARIANT, PAPER_CASE1)) else {}
         r = study.run(m, s, "rosw", t_end=t_end, label=label, **figure)
         rows.append([label] + outcome(r, t_ev) + (
             [f"{r.stats['sfd_hmin'] * UM:.0f}"] if "sfd_hmin" in r.stats else ["—"]))
@@ -131,8 +138,7 @@ def part_checks(study: Study, case: str) -> None:
         model, sc, _ = case1_model(study.quick)
         sc = event_time(sc, te)
         variants = case1_variants(model, sc)
-        keep = ("as in the paper (25.4 mm pads)", "pad tilt stiffness ×5", TILT_VARIANT,
-                FIG_VARIANT, "step 6× API per disk (1.23e-2)")
+        keep = (PAPER_CASE1, "pad tilt stiffness ×5", TILT_VARIANT, FIG_VARIANT, STEP12)
     else:
         model, sc, _ = case2_model(True)
         m_t, s_t, _ = case2_model(False)
@@ -152,7 +158,7 @@ def part_checks(study: Study, case: str) -> None:
         # the CASE 1 variant with the dampers, where the fast method failed: the reference
         # from t = 0 (the housings sink onto the damper bottom during the 3 s pre-phase)
         model, sc, te0 = case1_model(study.quick)
-        m = load_shipped("compressor8_tpb_sfd")
+        m = paper_form(load_shipped("compressor8_tpb_sfd"))
         for method, step in (("rosw", None), ("rk4", dt)):
             r = study.run(m, sc, method, step, t_end=te0 + 0.1,
                           label="with the Table 2 dampers", progress=True)

@@ -1,8 +1,10 @@
-"""CASE 1 figures (the paper's Figs. 11–16) from the variants that run through.
+"""CASE 1 figures (the paper's Figs. 11–16) from the runs that go through.
 
-The ``through1`` part: the runs of :data:`~rotor_sim_ros.study.cases.FIG_VARIANT` and
+The ``through1`` part: the paper-exact CASE 1 (:data:`~rotor_sim_ros.study.cases.PAPER_CASE1`,
+the paper's form of the bearings), :data:`~rotor_sim_ros.study.cases.FIG_VARIANT` and
 :data:`~rotor_sim_ros.study.cases.TILT_VARIANT` over the paper's 9 s, their spectra over the
-last 2 s (the paper's 7–9 s) and settling, and the figures drawn from them.
+last 2 s (the paper's 7–9 s) and settling; the figures are drawn from the paper-exact case and
+:data:`~rotor_sim_ros.study.cases.FIG_VARIANT` where they run through.
 """
 
 from __future__ import annotations
@@ -10,7 +12,15 @@ from __future__ import annotations
 import numpy as np
 
 from .analysis import node_scan, spectrum_summary, whole_revolutions
-from .cases import FIG_VARIANT, TILT_VARIANT, case1_model, fig_variant, figure_window, tilt_variant
+from .cases import (
+    FIG_VARIANT,
+    PAPER_CASE1,
+    TILT_VARIANT,
+    case1_model,
+    fig_variant,
+    figure_window,
+    tilt_variant,
+)
 from .figures import fig_histories, fig_orbits, fig_rotor_orbits, fig_spectra
 from .report import Study, report_settling
 from .runs import UM
@@ -18,15 +28,16 @@ from .variants import DISK5
 
 
 def part_through1(study: Study) -> None:
-    """CASE 1 figures (paper Figs. 11–16) from the variant that runs through."""
+    """CASE 1 figures (paper Figs. 11–16) from the paper-exact case and the figure variant."""
     model, sc, te = case1_model(study.quick)
     post = 0.12 if study.quick else 6.0
     t_end = te + post
     a0, a1 = (t_end - 2.0, t_end) if not study.quick else (te + 0.04, t_end)
-    study.emit(f"## CASE 1 variants that run through (rosw, to {t_end:g} s; spectra "
+    study.emit(f"## CASE 1 runs that go through (rosw, to {t_end:g} s; spectra "
                f"{a0:g}–{a1:g} s, the paper's 7–9 s)\n")
     runs = {}
-    for label, m in ((FIG_VARIANT, fig_variant(model)), (TILT_VARIANT, tilt_variant(model))):
+    for label, m in ((PAPER_CASE1, model), (FIG_VARIANT, fig_variant(model)),
+                     (TILT_VARIANT, tilt_variant(model))):
         r = study.run(m, sc, "rosw", t_end=t_end, label=label, **figure_window(te, t_end))
         runs[label] = r
         study.emit(f"{r.describe()}")
@@ -48,10 +59,10 @@ def part_through1(study: Study) -> None:
                    f"{100 * np.mean(fp <= 0.0):.1f} % of the time")
         report_settling(study, r, te, "left", f"  {label}")
         study.emit()
-    order = [v for v in (TILT_VARIANT, FIG_VARIANT) if runs[v].through]
+    order = [v for v in (PAPER_CASE1, FIG_VARIANT) if runs[v].through]
     if not order:
         return
-    name = "CASE 1 variants that run through, fast method"
+    name = "CASE 1 runs that go through, paper's form of the bearings, fast method"
     study.save(fig_rotor_orbits([(runs[v], t_end - 3.0 / runs[v].speed_hz, t_end, v)
                                  for v in order],
                                 f"{name}: shaft orbits, last 3 revolutions before {t_end:g} s "

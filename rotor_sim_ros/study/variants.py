@@ -209,6 +209,27 @@ def unbalance_scale(scenario: Scenario, factor: float) -> Scenario:
     return replace(scenario, events=events)
 
 
+def per_disk_reading(model: Model, scenario: Scenario) -> tuple[Model, Scenario]:
+    """Model and scenario with the paper's magnitudes read as the amount at each disk.
+
+    The shipped files put half of each of the paper's magnitudes on each of disks #4 and #5
+    (totals); this doubles the model's initial unbalance and every event's step.
+
+    Parameters
+    ----------
+    model, scenario : Model, Scenario
+        A shipped case (totals reading).
+
+    Returns
+    -------
+    tuple of (Model, Scenario)
+        The case with twice the unbalance at every disk, before and after the step.
+
+    """
+    return (replace(model, unbalance=unbalance_scaled(model.unbalance, 2.0)),
+            unbalance_scale(scenario, 2.0))
+
+
 def event_time(scenario: Scenario, t: float) -> Scenario:
     """Scenario with its single event moved to time ``t`` (s); ``t = 0`` starts with it.
 
