@@ -12,7 +12,7 @@ from rotor_sim_ros.core.scenario import Event, Scenario
 from rotor_sim_ros.core.simulation import unbalance_scaled
 from rotor_sim_ros.core.tilting_pad import pad_mass_properties
 from rotor_sim_ros.paths import resolve_model
-from rotor_sim_ros.study import analysis, contact, readings, report, runs, variants
+from rotor_sim_ros.study import analysis, cases, contact, readings, report, runs, variants
 
 SPEED_HZ = 837.76 / (2 * math.pi)      # the compressor's 8000 rpm
 
@@ -89,6 +89,35 @@ def test_scenario_variants(case1):
         sc.events[0].set_unbalance
     at_zero = variants.event_time(sc, 0.0)
     assert at_zero.events == () and at_zero.unbalance == sc.events[0].set_unbalance
+
+
+def test_cases_in_the_papers_form_and_the_per_disk_reading(case1):
+    shipped, sc = case1
+    model, sc1, te = cases.case1_model(quick=False)
+    assert te == 3.0 and sc1 == sc
+    for m in (model, cases.case2_model(True)[0], cases.case2_model(False)[0]):
+        assert all((s.tilting_pad.pad_weight, s.tilting_pad.housing_acceleration,
+                    s.tilting_pad.cavitation) == (False, False, "reynolds_no_reformation")
+                   for s in m.supports)
+    # the shipped files read the paper's magnitudes as totals: half at each disk
+    assert [u.magnitude for u in sc.events[0].set_unbalance] == [1.64e-2, 1.64e-2]
+    m2, s2 = variants.per_disk_reading(model, sc)
+    assert [u.magnitude for u in s2.events[0].set_unbalance] == [3.28e-2, 3.28e-2]
+    assert [u.magnitude for u in m2.unbalance] == pytest.approx(
+        [2.0 * u.magnitude for u in model.unbalance])
+    v1 = {label: (m, s) for label, m, s in cases.case1_variants(model, sc)}
+    assert v1[cases.PAPER_CASE1][0] is model
+    assert {cases.FIG_VARIANT, cases.TILT_VARIANT, cases.STEP12} <= set(v1)
+    reform = v1["re-forming films (reynolds)"][0].supports[0].tilting_pad
+    weight = v1["with pad weight"][0].supports[0].tilting_pad
+    assert (reform.cavitation, reform.pad_weight) == ("reynolds", False)
+    assert (weight.cavitation, weight.pad_weight) == ("reynolds_no_reformation", True)
+    dampers = v1["with the Table 2 dampers"][0].supports[0]
+    assert dampers.damper is not None and dampers.tilting_pad.cavitation == \
+        "reynolds_no_reformation"
+    m5, s5 = cases.case2_model(True)[:2]
+    v2 = {label: m for label, m, _ in cases.case2_variants(m5, s5)}
+    assert v2["with housing acceleration"].supports[0].tilting_pad.housing_acceleration
 
 
 def test_pad_film_eq7(case1):
