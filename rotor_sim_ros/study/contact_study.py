@@ -12,7 +12,6 @@ from ..core.scenario import Scenario
 from .cases import (
     FIG_VARIANT,
     PAPER_CASE1,
-    STEP12,
     TILT_VARIANT,
     case1_model,
     case1_variants,
@@ -138,7 +137,8 @@ def part_checks(study: Study, case: str) -> None:
         model, sc, _ = case1_model(study.quick)
         sc = event_time(sc, te)
         variants = case1_variants(model, sc)
-        keep = (PAPER_CASE1, "pad tilt stiffness ×5", TILT_VARIANT, FIG_VARIANT, STEP12)
+        keep = (PAPER_CASE1, "with pad weight", "re-forming films (reynolds)",
+                "Gümbel cavitation", "pads 50.8 mm thick", FIG_VARIANT)
     else:
         model, sc, _ = case2_model(True)
         m_t, s_t, _ = case2_model(False)
@@ -155,8 +155,8 @@ def part_checks(study: Study, case: str) -> None:
             r = study.run(m, s, method, step, t_end=te + post, label=label, progress=True)
             rows.append([label, f"{r.method} {r.dt * 1e6:.3g} µs"] + outcome(r, te))
     if case == "case1" and not study.quick:
-        # the CASE 1 variant with the dampers, where the fast method failed: the reference
-        # from t = 0 (the housings sink onto the damper bottom during the 3 s pre-phase)
+        # the CASE 1 variant with the dampers: the reference from t = 0 (the housings sink
+        # onto the damper bottom during the 3 s pre-phase)
         model, sc, te0 = case1_model(study.quick)
         m = paper_form(load_shipped("compressor8_tpb_sfd"))
         for method, step in (("rosw", None), ("rk4", dt)):
