@@ -10,7 +10,7 @@ description: >-
   multi-circle orbits with sub- and super-synchronous peaks (Figs. 11-16, 7-9 s), no
   shaft-pad touching, and at least 7 s to settle. Times are the paper's. In the paper's form
   of the bearing (no pad weight, cavitation without re-formation) this reconstruction runs
-  through; with the shipped bearing options (pad weight, re-forming films) an upper pad's
+  through, close to the contact boundary; with the shipped bearing options (pad weight, re-forming films) an upper pad's
   leading edge touches the journal tens of milliseconds after the step
   (docs/paper_reproduction.md).
 model: compressor8_tpb

@@ -7,10 +7,10 @@ journal, prints the tables of ``docs/paper_reproduction.md`` and writes its figu
 
     python scripts/paper_study.py [--quick] [--out docs/figures/paper] [--only PART ...]
 
-``--quick`` shortens every run (smoke test, about 1.3 min, figures to /tmp/paper_study_quick);
+``--quick`` shortens every run (smoke test, about 4.5 min, figures to /tmp/paper_study_quick);
 the parts are ``readings`` (the unbalance and bearing-model readings against the paper's
 cases), ``case1``, ``steps1``, ``variants1``, ``checks1``, ``through1``, ``case2``,
-``steps2``, ``variants2``, ``checks2``, ``through2`` (all of them: about 21 min on 2 shared
+``steps2``, ``variants2``, ``checks2``, ``through2`` (all of them: about 47 min on 2 shared
 cores).  A run in which a journal or housing moves by more than half its clearance between two
 recorded samples is labelled NOT PHYSICAL (a fast-method step accepted beyond its tolerance).
 """
