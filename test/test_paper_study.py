@@ -65,8 +65,8 @@ def test_paper_form_and_back_pivot(case1):
     paper = variants.paper_form(model)
     for s in paper.supports:
         b = s.tilting_pad
-        assert (b.pad_weight, b.housing_acceleration, b.cavitation) == (
-            False, False, "reynolds_no_reformation")
+        assert (b.pad_weight, b.housing_acceleration, b.cavitation, b.contact) == (
+            False, False, "reynolds_no_reformation", None)
     back = variants.back_pivot(model).supports[0].tilting_pad
     face = model.supports[0].tilting_pad
     assert back.pivot_location == "back" and face.pivot_location == "face"

@@ -16,19 +16,18 @@ from dataclasses import replace
 from ..core.model import Model
 from ..core.simulation import unbalance_scaled
 from .report import Study, outcome
-from .variants import back_pivot, bearing_options, load_case, paper_form, unbalance_scale
+from .variants import (
+    back_pivot,
+    bearing_options,
+    load_case,
+    paper_form,
+    stop_on_contact,
+    unbalance_scale,
+)
 
 CASES = (("CASE 1", "case1_16x", 6.0), ("CASE 2 without dampers", "case2_32x_tpb", 0.8),
          ("CASE 2 with dampers", "case2_32x_sfd", 0.8))
 """``(label, shipped scenario, seconds run after the step)``."""
-
-
-def stop_on_contact(model: Model) -> Model:
-    """Return the model with a closing film stopping the run, as in the paper."""
-    return replace(model, supports=tuple(
-        replace(s, tilting_pad=replace(s.tilting_pad, contact=None) if s.tilting_pad else None,
-                damper=replace(s.damper, contact=None) if s.damper else None)
-        for s in model.supports))
 
 
 def forms(shipped: Model) -> list[tuple[str, Model]]:

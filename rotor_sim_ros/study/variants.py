@@ -254,15 +254,24 @@ def event_time(scenario: Scenario, t: float) -> Scenario:
     return replace(scenario, events=(replace(ev, time=t),))
 
 
+def stop_on_contact(model: Model) -> Model:
+    """Return the model with a closing film stopping the run (``on_contact: stop``)."""
+    return replace(model, supports=tuple(
+        replace(s, tilting_pad=replace(s.tilting_pad, contact=None) if s.tilting_pad else None,
+                damper=replace(s.damper, contact=None) if s.damper else None)
+        for s in model.supports))
+
+
 def paper_form(model: Model) -> Model:
     """Model with the paper's bearing equations: no pad body forces, films without re-formation.
 
     Eq (23) as printed (the pads' weight and the housing's acceleration left out) with the
     reading of the Reynolds condition that the paper's pad forces support
-    (``cavitation="reynolds_no_reformation"``, docs/model.md).
+    (``cavitation="reynolds_no_reformation"``, docs/model.md), and a closing film stopping the
+    run, as the paper's runs did (:func:`stop_on_contact`).
     """
-    return bearing_options(model, pad_weight=False, housing_acceleration=False,
-                           cavitation="reynolds_no_reformation")
+    return stop_on_contact(bearing_options(model, pad_weight=False, housing_acceleration=False,
+                                           cavitation="reynolds_no_reformation"))
 
 
 def back_pivot(model: Model) -> Model:
