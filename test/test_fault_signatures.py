@@ -16,6 +16,7 @@ from rotor_sim_ros.core.ground_truth import chunk_truth, whirl_direction
 from rotor_sim_ros.core.modelfile import load_model
 from rotor_sim_ros.core.scenariofile import load_scenario
 from rotor_sim_ros.core.simulation import Simulation
+from rotor_sim_ros.monitoring import ConditionMonitor, MonitorConfig, ProbeSetup
 
 pytestmark = pytest.mark.slow
 
@@ -66,6 +67,28 @@ def test_partial_rub_adds_a_half_order_component():
     (fault,) = truth["faults"]
     assert fault["kind"] == "rub" and fault["severity"] == 1.0
     assert 0.05 < fault["contact_fraction"] < 0.5      # one touch per revolution
+
+
+def test_the_fft_nodes_half_order_vector_sees_the_partial_rub():
+    # the monitoring code of the FFT node (and of rotor-sim monitor) on the same runs
+    def half_x(chunk, model):
+        probes = ProbeSetup(tuple(p.name for p in model.probes),
+                            tuple(math.degrees(p.angle) for p in model.probes),
+                            ((0, 1), (2, 3)))
+        monitor = ConditionMonitor(MonitorConfig(), probes, ("shaft_angle", "shaft_speed"),
+                                   chunk.dt)
+        results = monitor.push_probes(0, chunk.first_index, chunk.dt, chunk.data["probes"])
+        results += monitor.push_keyphasor(0, chunk.first_index, chunk.dt,
+                                          chunk.data["keyphasor"])
+        last = results[-1]
+        return last.vectors.amplitude[0, last.vectors.orders.index(0.5)], last
+    more = lambda sc: replace(sc, duration=1.8)  # noqa: E731
+    sim, chunk = run("fault_rub_partial", t_end=1.8, scenario_change=more)
+    _, healthy = run("fault_rub_partial", t_end=1.8, healthy=True, scenario_change=more)
+    rub, last = half_x(chunk, sim.model)
+    ref, _ = half_x(healthy, sim.model)
+    assert last.block_t_start > 0.3                 # a block after the rub engaged
+    assert rub > 20 * ref and rub > 0.1 * last.vectors.amplitude[0, 1]
 
 
 def test_full_rub_with_high_friction_whirls_backward():
