@@ -11,6 +11,7 @@ from rotor_sim_ros.core.crack import Crack, cracked_inertia
 from rotor_sim_ros.core.equilibrium import static_equilibrium
 from rotor_sim_ros.core.fault_kernels import FR_FORCE, FR_GAP, bow_shape
 from rotor_sim_ros.core.fault_schedule import Fault, Growth, ramp, step
+from rotor_sim_ros.core.linearize import system_jacobian
 from rotor_sim_ros.core.misalignment import CouplingMisalignment, HousingOffset
 from rotor_sim_ros.core.modelfile import load_model
 from rotor_sim_ros.core.rub import Rub
@@ -234,3 +235,34 @@ def test_bow_force_is_the_elastic_force_of_the_turning_bent_shape(jeffcott):
     force = sys_.M @ dy[sys_.n_u:sys_.n_u + sys_.n_q]
     Kub = sys_.K @ ub
     assert force == pytest.approx(Kub, rel=1e-9, abs=1e-9 * abs(Kub).max())
+
+
+def test_fault_stiffness_in_the_jacobian_equals_central_differences(jeffcott):
+    # a rub in contact (no friction: the Jacobian leaves friction out), a coupling and an open
+    # crack bent along its normal (where the breathing law is stationary)
+    faults = (Fault("rub", Rub(node=4, clearance=5e-6, stiffness=1e7, damping=50.0,
+                               friction=0.0, shaft_radius=0.02), step(0.0)),
+              Fault("cpl", CouplingMisalignment(node=0, lateral_stiffness=1e6,
+                                                angular_stiffness=1e3, offset=(0, 1e-5)),
+                    step(0.0)),
+              Fault("crack", Crack(element=5, depth=0.015, angle=0.0), step(0.0)))
+    sys_ = RotorSystem(jeffcott, faults=faults)
+    om = 1e-9
+    ctrl = SpeedSegment(0.0, 0.0, om, 0.0, 0.0, om).array()
+    unb = np.zeros((len(sys_.unbalance_nodes), 2))
+    y = np.zeros(sys_.n_y)
+    y[16], y[17] = 8e-6, 3e-6                           # the rub node pressed into its ring
+    y[20:28] = [1e-5, 0, 0, 1e-4, 1.5e-5, 0, 0, -5e-5]  # element 5 bent in x (crack normal)
+    y[sys_.n_u + 16] = 1e-3
+    A = system_jacobian(sys_, y, om)
+    nu = sys_.n_u
+    for c in (16, 17, 20, 23, 24, 0, 1, 2, nu + 16, nu + 17):
+        h = 1e-9 if c < nu else 1e-6
+        e = np.zeros_like(y)
+        e[c] = h
+        fp = sys_.evaluate(0.0, y + e, ctrl, unb)[0]
+        fm = sys_.evaluate(0.0, y - e, ctrl, unb)[0]
+        fd = (fp - fm) / (2 * h)
+        rows = slice(nu, nu + sys_.n_q)
+        scale = np.abs(A[rows, c]).max()
+        assert np.allclose(A[rows, c], fd[rows], rtol=0, atol=2e-5 * scale), c

@@ -142,6 +142,8 @@ class Workspace(NamedTuple):
     flt_f: np.ndarray
     flt_d: np.ndarray
     flt_dv: np.ndarray
+    flt_bd: np.ndarray      # (n_q, 8) scratch of the faults' Jacobian
+    flt_bdv: np.ndarray
 
 
 @njit
@@ -334,4 +336,5 @@ def make_workspace(S: SystemArrays, n_unbalance: int) -> Workspace:
         flt_res=np.zeros((S.flt_kind.shape[0], N_FAULT_RESULTS)), flt_u=np.zeros(N_FAULT_DOFS),
         flt_v=np.zeros(N_FAULT_DOFS), flt_f=np.zeros(N_FAULT_DOFS),
         flt_d=np.zeros((N_FAULT_DOFS, N_FAULT_DOFS)),
-        flt_dv=np.zeros((N_FAULT_DOFS, N_FAULT_DOFS)))
+        flt_dv=np.zeros((N_FAULT_DOFS, N_FAULT_DOFS)), flt_bd=np.zeros((S.n_q, N_FAULT_DOFS)),
+        flt_bdv=np.zeros((S.n_q, N_FAULT_DOFS)))

@@ -396,17 +396,26 @@ def fault_jacobian(t, phi, om, y, nq, nu, S, W, Jp, Jv):
                     for i in range(2):
                         for j in range(2):
                             D[ra[i], cbb[j]] += kab * rsa[i] * csb[j]
+        # B D first (nq × 8), then times T: 8 (nq + nq²) products instead of 64 nq²
+        BD = W.flt_bd
+        BDv = W.flt_bdv
         for r in range(nq):
-            for c in range(nq):
+            for b in range(N_FAULT_DOFS):
                 aq = 0.0
                 av = 0.0
                 for a in range(N_FAULT_DOFS):
                     ba = S.flt_B[f, r, a]
-                    if ba == 0.0:
-                        continue
-                    for b in range(N_FAULT_DOFS):
-                        tb = S.flt_T[f, b, c]
-                        aq += ba * D[a, b] * tb
-                        av += ba * Dv[a, b] * tb
+                    aq += ba * D[a, b]
+                    av += ba * Dv[a, b]
+                BD[r, b] = aq
+                BDv[r, b] = av
+        for r in range(nq):
+            for c in range(nq):
+                aq = 0.0
+                av = 0.0
+                for b in range(N_FAULT_DOFS):
+                    tb = S.flt_T[f, b, c]
+                    aq += BD[r, b] * tb
+                    av += BDv[r, b] * tb
                 Jp[r, c] += aq
                 Jv[r, c] += av
