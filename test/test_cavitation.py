@@ -27,6 +27,7 @@ from rotor_sim_ros.core.tilting_pad import (
     N_PAD_INPUTS,
     N_PAD_OUTPUTS,
     PadFilmKernel,
+    SolidContact,
     pad_film_derivatives,
 )
 
@@ -119,3 +120,31 @@ def test_damper_derivatives_without_reformation_equal_central_differences():
     assert kern.fixed.any() and not kern.fixed.all()
     scales = np.array([cd, cd, cd * WHIRL, cd * WHIRL])
     assert_derivatives_match(exact, damper_differences(kern, housing, scales), scales)
+
+
+def test_derivatives_of_a_pad_in_solid_contact_equal_central_differences():
+    # a pad whose film is held at the touching thickness over part of its arc, with the
+    # lining's pressure and friction: the film (held nodes fixed) and the lining together
+    brg = replace(table1_bearing(), contact=SolidContact(stiffness=1e13, damping=1e8,
+                                                         friction=0.15))
+    kern = PadFilmKernel((brg,))
+    journal = np.array([[0.0, -0.992 * CP, 0.0, -0.02 * OMEGA * CP]])
+    pads = np.zeros((4, 4))
+    f0 = kern.evaluate(journal, pads, OMEGA)
+    touch = 0.02 * CP
+    assert f0.h_min.min() < touch            # pads 3 and 4 touch
+    fixed = kern.fixed.copy()
+    exact = np.zeros((kern.n_pads, N_PAD_OUTPUTS, N_PAD_INPUTS))
+    pad_film_derivatives(journal, pads, OMEGA, *kern.args(), kern.fixed, exact,
+                         np.zeros(kern.node_off[-1]), kern.work)
+    same_set = []
+
+    def outputs(dx):
+        f = kern.evaluate(journal + dx[[0, 1, 4, 5]], pads + dx[[2, 3, 6, 7]], OMEGA)
+        same_set.append(np.array_equal(kern.fixed, fixed))
+        return np.stack([f.fx, f.fy, f.fp, f.mp, f.ft], axis=1)
+
+    scales = np.array([CP, CP, CP / R, CP, OMEGA * CP, OMEGA * CP, OMEGA * CP / R, OMEGA * CP])
+    reference = central_differences(outputs, scales)
+    assert all(same_set)
+    assert_derivatives_match(exact, reference, scales)

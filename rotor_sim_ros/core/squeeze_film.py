@@ -280,24 +280,15 @@ def damper_film_derivatives(housing, params, node_off, trig, weights, fixed, out
             for c in range(N_DAMPER_INPUTS):
                 out[k, o, c] = 0.0
         thr = solid_threshold(params[k, D_CONTACT] / cd)
-        if params[k, D_SOLID] > 0.0 and hmin <= thr:
-            # on the damper wall: the lining's stiffness and damping only (as on a pad)
-            dp = work[WORK_RHS, :nn]
-            c2 = work[WORK_DIA, :N_DAMPER_OUTPUTS]
-            for col in range(N_DAMPER_INPUTS):
-                for i in range(nn):
-                    s_hi = -trig[T_COS + col % DAMPER_RATE, o0 + i] / cd
-                    dp[i] = 0.0
-                    if thr - h[i] > 0.0:
-                        if col < DAMPER_RATE:
-                            dp[i] = -params[k, D_KC] * s_hi
-                        elif -ht[i] > 0.0:
-                            dp[i] = -params[k, D_CC] * s_hi
-                damper_outputs(weights, o0, nn, dp, c2)
-                out[k, 0, col] = c2[0]
-                out[k, 1, col] = c2[1]
-            continue
-        if hmin <= 0.0:
+        solid = params[k, D_SOLID] > 0.0 and hmin <= thr
+        floored = work[N_FACTOR_ROWS, :nn]   # a solver row free here: 1 where h̄ is held
+        if solid:
+            # on the damper wall: the film as damper_films solved it, held at the touching
+            # thickness where a position no longer moves it, then the lining
+            for i in range(nn):
+                floored[i] = 1.0 if h[i] < thr else 0.0
+            floor_film(h, thr)
+        elif hmin <= 0.0:
             continue
         sub = work[WORK_SUB, :nn]
         dia = work[WORK_DIA, :nn]
@@ -316,6 +307,8 @@ def damper_film_derivatives(housing, params, node_off, trig, weights, fixed, out
             # x, y move h̄ (eq (A5)), ẋ, ẏ move ∂h̄/∂t (eq (A6)) by −(cos θ, sin θ)/Cd
             for i in range(nn):
                 s_h[i] = -trig[T_COS + c % DAMPER_RATE, o0 + i] / cd
+                if solid and c < DAMPER_RATE and floored[i] > 0.0:
+                    s_h[i] = 0.0
             if c < DAMPER_RATE:
                 # ω = 0: no wedge load; only the matrix changes
                 for i in range(nn):
@@ -325,3 +318,30 @@ def damper_film_derivatives(housing, params, node_off, trig, weights, fixed, out
                 assemble_load(s_h, dth, b2, True, rhs)
             solve_factored(fac, rhs, fx_set, True, dp)
             damper_outputs(weights, o0, nn, dp, out[k, :, c])
+        if solid:
+            _damper_contact_derivatives(k, housing, params, node_off, trig, weights, work, out,
+                                        thr)
+
+
+@njit
+def _damper_contact_derivatives(k, housing, params, node_off, trig, weights, work, out, thr):
+    """Add the lining's stiffness and damping of damper ``k`` on its wall to ``out[k]``."""
+    cd = params[k, D_CD]
+    o0 = node_off[k]
+    nn = node_off[k + 1] - o0
+    damper_film_geometry(k, housing, params, node_off, trig, work)
+    h, ht = work[WORK_H, :nn], work[WORK_HT, :nn]
+    dp = work[WORK_RHS, :nn]
+    c2 = work[WORK_DIA, :N_DAMPER_OUTPUTS]
+    for col in range(N_DAMPER_INPUTS):
+        for i in range(nn):
+            s_hi = -trig[T_COS + col % DAMPER_RATE, o0 + i] / cd
+            dp[i] = 0.0
+            if thr - h[i] > 0.0:
+                if col < DAMPER_RATE:
+                    dp[i] = -params[k, D_KC] * s_hi
+                elif -ht[i] > 0.0:
+                    dp[i] = -params[k, D_CC] * s_hi
+        damper_outputs(weights, o0, nn, dp, c2)
+        out[k, 0, col] += c2[0]
+        out[k, 1, col] += c2[1]

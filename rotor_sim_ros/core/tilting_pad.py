@@ -728,60 +728,88 @@ def pad_film_derivatives(journal, pads, omega, params, pad_bearing, node_off, tr
         for i in range(nn):
             if not fx_set[i]:
                 wetted = True
-        if params[k, P_SOLID] > 0.0 and hmin <= solid_threshold(params[k, P_CONTACT]
-                                                                 / params[k, P_CP]):
-            # in solid contact: the lining's stiffness and damping (the floored film's are left
-            # out: the fast method keeps its order with any Jacobian)
+        touch = solid_threshold(params[k, P_CONTACT] / params[k, P_CP])
+        solid = params[k, P_SOLID] > 0.0 and hmin <= touch
+        floored = work[N_FACTOR_ROWS, :nn]   # a solver row free here: 1 where h̄ is held
+        if solid:
+            # the film as pad_films solved it: held at the touching thickness, where a position
+            # no longer moves it
+            h_all = work[WORK_H, :nn]
+            for i in range(nn):
+                floored[i] = 1.0 if h_all[i] < touch else 0.0
+            floor_film(h_all, touch)
+            pad_film_turbulence(k, omega, params, node_off, work)
+        elif hmin <= 0.0:
+            continue  # a closed film stopping the run: no derivatives
+        if wetted:
+            _pad_film_columns(k, omega, params, node_off, trig, weights, fixed, out, pressure,
+                              work, solid, floored)
+        if solid:
+            pad_film_geometry(k, journal, pads, params, pad_bearing, node_off, trig, work)
             _pad_contact_derivatives(k, omega, params, node_off, trig, weights, work, out)
-            continue
-        if hmin <= 0.0 or not wetted:
-            continue  # a closed film (contact) or a fully cavitated pad: no derivatives
-        cp = params[k, P_CP]
-        r = params[k, P_ARM]
-        dth = params[k, P_DTH]
-        b1 = params[k, P_B1]
-        b2 = params[k, P_B2]
-        axial = params[k, P_AXIAL]
-        h = work[WORK_H, :nn]
-        ikx = work[WORK_IKX, :nn]
-        ikz = work[WORK_IKZ, :nn]
-        sub = work[WORK_SUB, :nn]
-        dia = work[WORK_DIA, :nn]
-        sup = work[WORK_SUP, :nn]
-        rhs = work[WORK_RHS, :nn]
-        du = work[WORK_DU, :nn]
-        dv = work[WORK_DV, :nn]
-        re_fac = params[k, P_RE] * abs(omega)
-        turbulent = params[k, P_TURB] > 0.0
-        for i in range(nn):
-            h2 = h[i] * h[i]
-            sx = 0.0
-            sz = 0.0
-            if turbulent:
-                sx, sz = inverse_kx_kz_slope(re_fac * h[i])
-            du[i] = 3.0 * h2 * ikx[i] + h2 * h[i] * sx * re_fac
-            dv[i] = 3.0 * h2 * ikz[i] + h2 * h[i] * sz * re_fac
-        _pad_load(k, omega, params, work, nn, rhs)
-        assemble_matrix(h, ikx, ikz, dth, b1, axial, False, sub, dia, sup)
-        fac = work[:N_FACTOR_ROWS, :nn]
-        factor_fixed_set(sub, dia, sup, fx_set, False, fac)
-        p0 = pressure[o0:o0 + nn]
-        solve_factored(fac, rhs, fx_set, False, p0)
-        dp = work[WORK_DH, :nn]     # ∂h̄/∂θ is not needed any more: reuse as the column
-        s_h = work[WORK_HT, :nn]    # sensitivity of h̄ (positions) or of ∂h̄/∂t (rates)
-        tmp = work[WORK_RATE, :nn]  # sensitivity of ∂h̄/∂θ (positions)
-        for c in range(N_PAD_INPUTS):
-            _unit_sensitivity(c, trig, o0, nn, cp, r, s_h, tmp)
-            if c < PAD_RATE:
-                # load of ½ ω δ(∂h̄/∂θ), minus the matrix change times the pressure
+
+
+@njit
+def _pad_film_columns(k, omega, params, node_off, trig, weights, fixed, out, pressure, work,
+                      solid, floored):
+    """Compute the film part of :func:`pad_film_derivatives` for pad ``k`` (state in ``work``).
+
+    With ``solid`` the nodes ``floored`` are held at the touching thickness: positions do not
+    move their ``h̄``.
+    """
+    o0 = node_off[k]
+    nn = node_off[k + 1] - o0
+    fx_set = fixed[o0:o0 + nn]
+    cp = params[k, P_CP]
+    r = params[k, P_ARM]
+    dth = params[k, P_DTH]
+    b1 = params[k, P_B1]
+    b2 = params[k, P_B2]
+    axial = params[k, P_AXIAL]
+    h = work[WORK_H, :nn]
+    ikx = work[WORK_IKX, :nn]
+    ikz = work[WORK_IKZ, :nn]
+    sub = work[WORK_SUB, :nn]
+    dia = work[WORK_DIA, :nn]
+    sup = work[WORK_SUP, :nn]
+    rhs = work[WORK_RHS, :nn]
+    du = work[WORK_DU, :nn]
+    dv = work[WORK_DV, :nn]
+    re_fac = params[k, P_RE] * abs(omega)
+    turbulent = params[k, P_TURB] > 0.0
+    for i in range(nn):
+        h2 = h[i] * h[i]
+        sx = 0.0
+        sz = 0.0
+        if turbulent:
+            sx, sz = inverse_kx_kz_slope(re_fac * h[i])
+        du[i] = 3.0 * h2 * ikx[i] + h2 * h[i] * sx * re_fac
+        dv[i] = 3.0 * h2 * ikz[i] + h2 * h[i] * sz * re_fac
+    _pad_load(k, omega, params, work, nn, rhs)
+    assemble_matrix(h, ikx, ikz, dth, b1, axial, False, sub, dia, sup)
+    fac = work[:N_FACTOR_ROWS, :nn]
+    factor_fixed_set(sub, dia, sup, fx_set, False, fac)
+    p0 = pressure[o0:o0 + nn]
+    solve_factored(fac, rhs, fx_set, False, p0)
+    dp = work[WORK_DH, :nn]     # ∂h̄/∂θ is not needed any more: reuse as the column
+    s_h = work[WORK_HT, :nn]    # sensitivity of h̄ (positions) or of ∂h̄/∂t (rates)
+    tmp = work[WORK_RATE, :nn]  # sensitivity of ∂h̄/∂θ (positions)
+    for c in range(N_PAD_INPUTS):
+        _unit_sensitivity(c, trig, o0, nn, cp, r, s_h, tmp)
+        if c < PAD_RATE:
+            if solid:
                 for i in range(nn):
-                    tmp[i] *= 0.5 * omega
-                assemble_load(tmp, dth, b2, False, rhs)
-                subtract_matrix_change(du, dv, s_h, p0, dth, b1, axial, False, rhs)
-            else:
-                assemble_load(s_h, dth, b2, False, rhs)
-            solve_factored(fac, rhs, fx_set, False, dp)
-            pad_outputs(weights, o0, nn, dp, out[k, :, c])
+                    if floored[i] > 0.0:
+                        s_h[i] = 0.0
+            # load of ½ ω δ(∂h̄/∂θ), minus the matrix change times the pressure
+            for i in range(nn):
+                tmp[i] *= 0.5 * omega
+            assemble_load(tmp, dth, b2, False, rhs)
+            subtract_matrix_change(du, dv, s_h, p0, dth, b1, axial, False, rhs)
+        else:
+            assemble_load(s_h, dth, b2, False, rhs)
+        solve_factored(fac, rhs, fx_set, False, dp)
+        pad_outputs(weights, o0, nn, dp, out[k, :, c])
 
 
 __all__ = ["Pad", "TiltingPadBearing", "SolidContact", "FILM_FLOOR", "BearingForces",
