@@ -93,7 +93,12 @@ def test_a_circular_centred_orbit_has_one_zone_either_way():
 @pytest.mark.parametrize("case", ["open", "cavitated", "unloaded"])
 def test_pad_derivatives_without_reformation_equal_central_differences(case):
     brg, journal, pads = pad_case(case)
-    kern = PadFilmKernel((replace(brg, cavitation=NO_REFORMATION),))
+    check_pad_derivatives(PadFilmKernel((replace(brg, cavitation=NO_REFORMATION),)), journal,
+                          pads)
+
+
+def check_pad_derivatives(kern, journal, pads):
+    """The exact pad derivatives at ``journal``, ``pads`` against central differences."""
     kern.evaluate(journal, pads, OMEGA)
     fixed = kern.fixed.copy()
     exact = np.zeros((kern.n_pads, N_PAD_OUTPUTS, N_PAD_INPUTS))
@@ -131,20 +136,5 @@ def test_derivatives_of_a_pad_in_solid_contact_equal_central_differences():
     journal = np.array([[0.0, -0.992 * CP, 0.0, -0.02 * OMEGA * CP]])
     pads = np.zeros((4, 4))
     f0 = kern.evaluate(journal, pads, OMEGA)
-    touch = 0.02 * CP
-    assert f0.h_min.min() < touch            # pads 3 and 4 touch
-    fixed = kern.fixed.copy()
-    exact = np.zeros((kern.n_pads, N_PAD_OUTPUTS, N_PAD_INPUTS))
-    pad_film_derivatives(journal, pads, OMEGA, *kern.args(), kern.fixed, exact,
-                         np.zeros(kern.node_off[-1]), kern.work)
-    same_set = []
-
-    def outputs(dx):
-        f = kern.evaluate(journal + dx[[0, 1, 4, 5]], pads + dx[[2, 3, 6, 7]], OMEGA)
-        same_set.append(np.array_equal(kern.fixed, fixed))
-        return np.stack([f.fx, f.fy, f.fp, f.mp, f.ft], axis=1)
-
-    scales = np.array([CP, CP, CP / R, CP, OMEGA * CP, OMEGA * CP, OMEGA * CP / R, OMEGA * CP])
-    reference = central_differences(outputs, scales)
-    assert all(same_set)
-    assert_derivatives_match(exact, reference, scales)
+    assert f0.h_min.min() < 0.02 * CP        # pads 3 and 4 touch
+    check_pad_derivatives(kern, journal, pads)
