@@ -23,6 +23,7 @@ from rotor_sim_ros.core.simulation import Chunk, Simulation, unbalance_scaled
 from rotor_sim_ros.core.system import RotorSystem
 from rotor_sim_ros.core.tilting_pad import FILM_FLOOR
 from rotor_sim_ros.paths import resolve_model
+from rotor_sim_ros.study.variants import stop_on_contact
 
 
 @pytest.fixture(scope="module")
@@ -75,14 +76,6 @@ def test_speed_ramp_and_keyphasor_angle():
 
 def impeller_loss(model, factor=1000.0):
     return scenario([Event(0.01, "impeller_loss", unbalance_scaled(model.unbalance, factor))])
-
-
-def stop_on_contact(model):
-    """The model with contact stopping the run (``on_contact: stop``), as the paper's."""
-    return replace(model, supports=tuple(
-        replace(s, tilting_pad=replace(s.tilting_pad, contact=None) if s.tilting_pad else None,
-                damper=replace(s.damper, contact=None) if s.damper else None)
-        for s in model.supports))
 
 
 def test_a_film_jumping_shut_within_one_step_is_an_unstable_step_not_a_contact():

@@ -51,8 +51,11 @@ def _rows(T: np.ndarray, dofs: list[int]) -> np.ndarray:
     return out
 
 
-def fault_loads(rotor, faults: tuple[Fault, ...]) -> list[np.ndarray]:
-    """Physical force vectors a reduced basis must represent exactly for ``faults``."""
+def fault_loads(rotor, K: np.ndarray, faults: tuple[Fault, ...]) -> list[np.ndarray]:
+    """Physical force vectors a reduced basis must represent exactly for ``faults``.
+
+    ``K`` is the rotor's stiffness matrix (a bow's forces are ``K W``).
+    """
     n = rotor.n_dof
     loads = []
     for f in faults:
@@ -61,7 +64,7 @@ def fault_loads(rotor, faults: tuple[Fault, ...]) -> list[np.ndarray]:
             v[dof] = 1.0
             loads.append(v)
         if f.model.kind == "thermal_bow":
-            loads += list(bow_forces(rotor, f.model))
+            loads += list(bow_forces(rotor, K, f.model))
     return loads
 
 
@@ -102,19 +105,19 @@ def bow_shape(rotor, bow: ThermalBow) -> tuple[np.ndarray, np.ndarray]:
     return wx, wy
 
 
-def bow_forces(rotor, bow: ThermalBow) -> tuple[np.ndarray, np.ndarray]:
+def bow_forces(rotor, K: np.ndarray, bow: ThermalBow) -> tuple[np.ndarray, np.ndarray]:
     """Return the elastic forces ``K W_x``, ``K W_y`` of a unit bow (N per m of bow)."""
-    _, K, _, _ = rotor.matrices()
     wx, wy = bow_shape(rotor, bow)
     return K @ wx, K @ wy
 
 
-def fault_arrays(rotor, supports, T: np.ndarray, Minv: np.ndarray,
+def fault_arrays(rotor, K: np.ndarray, supports, T: np.ndarray, Minv: np.ndarray,
                  faults: tuple[Fault, ...]) -> dict[str, np.ndarray]:
     """Constant fault arrays of :class:`~.dynamics.SystemArrays` (module docstring).
 
-    ``supports`` are the model's supports (for a housing offset's index), ``T`` the structural
-    basis (physical DOFs × coordinates) and ``Minv`` the inverse reduced mass matrix.
+    ``K`` is the rotor's stiffness matrix, ``supports`` the model's supports (for a housing
+    offset's index), ``T`` the structural basis (physical DOFs × coordinates) and ``Minv``
+    the inverse reduced mass matrix.
     """
     n_f = len(faults)
     nq = T.shape[1]
@@ -158,7 +161,7 @@ def fault_arrays(rotor, supports, T: np.ndarray, Minv: np.ndarray,
             kp[i] = Ke[np.ix_(xz, xz)]
         elif isinstance(m, ThermalBow):
             kind[i] = FK_BOW
-            fx, fy = bow_forces(rotor, m)
+            fx, fy = bow_forces(rotor, K, m)
             G[i, 0] = m.amplitude * (Minv @ (T.T @ fx))
             G[i, 1] = m.amplitude * (Minv @ (T.T @ fy))
             par[i, :4] = [m.angle, m.time_constant, m.drift, f.growth.onset]
@@ -354,7 +357,7 @@ def fault_jacobian(t, phi, om, y, nq, nu, S, W, Jp, Jv):
         kind = S.flt_kind[f]
         if kind == FK_HOUSING or kind == FK_BOW:
             continue
-        s_f = severity_at(t, S.flt_sev[f])
+        s_f = W.flt_res[f, FR_SEV]   # of the rhs call at the Jacobian's state
         p = S.flt_par[f]
         for a in range(N_FAULT_DOFS):
             for b in range(N_FAULT_DOFS):

@@ -68,7 +68,7 @@ class RotorSystem:
             self.basis = full_basis(n_dof)
         elif basis == "craig_bampton":
             loads = [self.Fg] + [self._unit_force(n, c) for n in self.unbalance_nodes
-                                 for c in (0, 1)] + fault_loads(rotor, self.faults)
+                                 for c in (0, 1)] + fault_loads(rotor, self.K, self.faults)
             boundary = [4 * n + c for n in self.support_nodes for c in (0, 1)]
             self.basis = craig_bampton(self.M, self.K, boundary, max_frequency, loads)
         else:
@@ -127,7 +127,7 @@ class RotorSystem:
         lin_kc = [[*supports[i].linear.K.ravel(), *supports[i].linear.C.ravel()] for i in lin]
         pk, dk = self.pad_kernel, self.damper_kernel
         c = lambda a: np.ascontiguousarray(a, dtype=float)  # noqa: E731
-        flt = fault_arrays(self.model.rotor, supports, T, Minv, self.faults)
+        flt = fault_arrays(self.model.rotor, self.K, supports, T, Minv, self.faults)
         return SystemArrays(
             n_q=self.n_q, AK=c(Minv @ (T.T @ self.K @ T)), AC=c(Minv @ (T.T @ self.C @ T)),
             AG=c(Minv @ (T.T @ self.G @ T)), ag=c(Minv @ (T.T @ self.Fg)), Bj=c(Minv @ Tj.T),
