@@ -425,7 +425,7 @@ def test_record_of_the_live_node_equals_the_offline_bag(tmp_path):
     from rosutil import Domain, Listener, NodeProcess, simulator, wait_until
 
     offline = tmp_path / "offline.mcap"
-    assert cli.main(["simulate", "jeffcott", "--duration", "3.0", "--out", str(offline),
+    assert cli.main(["simulate", "jeffcott", "--duration", "4.0", "--out", str(offline),
                      "--no-progress"]) == 0
     live = tmp_path / "live.mcap"
     with Domain() as domain:
@@ -439,11 +439,13 @@ def test_record_of_the_live_node_equals_the_offline_bag(tmp_path):
                 def past_offline_end():
                     clocks = listener.get("/clock")
                     return clocks and clocks[-1].clock.sec * NS + clocks[-1].clock.nanosec > \
-                        3.5 * NS
+                        4.5 * NS
 
+                # the node holds its first chunk until the recorder's probe subscription matches
                 with simulator(domain, "-p", "model:=jeffcott", "-p", "scenario:=''",
-                               "-p", "real_time_factor:=1.0") as node:
-                    wait_until("sim time past the offline bag's 3 s", past_offline_end,
+                               "-p", "real_time_factor:=1.0", "-p", "wait_for_subscribers:=1") \
+                        as node:
+                    wait_until("sim time past the offline bag's 4 s", past_offline_end,
                                timeout=90, process=node)
                     time.sleep(1.0)  # the recorder is not behind the listener by more
             finally:

@@ -85,10 +85,16 @@ def test_a_fleet_of_two_machines_with_their_own_models_and_fft_nodes():
                 assert wait_until("both machines discovered", lambda: fleet.discover(
                     listener.node) == ["/machine_1", "/machine_2"], timeout=TIMEOUT)
                 statuses = {}
-                for array in listener.get("/diagnostics"):
-                    for status in array.status:
-                        if status.name.startswith("simulator: "):
-                            statuses[status.hardware_id] = status_values(status)
+
+                def both_statuses():
+                    for array in listener.get("/diagnostics"):
+                        for status in array.status:
+                            if status.name.startswith("simulator: "):
+                                statuses[status.hardware_id] = status_values(status)
+                    return {"/machine_1/simulator", "/machine_2/simulator"} <= set(statuses)
+
+                wait_until("a status of each simulator", both_statuses, timeout=TIMEOUT,
+                           process=process)
                 assert statuses["/machine_1/simulator"]["scenario"] == "jeffcott_step"
                 assert statuses["/machine_2/simulator"]["scenario"] == "none"
                 for ns in ("/machine_1", "/machine_2"):  # each machine has its own sim time
