@@ -14,6 +14,7 @@ import pytest
 from rotor_sim_ros import paths
 from rotor_sim_ros.core.ground_truth import chunk_truth, whirl_direction
 from rotor_sim_ros.core.modelfile import load_model
+from rotor_sim_ros.core.rub import Stator
 from rotor_sim_ros.core.scenariofile import load_scenario
 from rotor_sim_ros.core.simulation import Simulation
 from rotor_sim_ros.monitoring import ConditionMonitor, MonitorConfig, ProbeSetup
@@ -67,6 +68,27 @@ def test_partial_rub_adds_a_half_order_component():
     (fault,) = truth["faults"]
     assert fault["kind"] == "rub" and fault["severity"] == 1.0
     assert 0.05 < fault["contact_fraction"] < 0.5      # one touch per revolution
+
+
+def _with_stator(stator):
+    def change(sc):
+        (rub,) = sc.faults
+        return replace(sc, faults=(replace(rub, model=replace(rub.model, stator=stator)),))
+    return change
+
+
+def test_a_stiff_stator_ring_converges_to_the_rigid_ring():
+    """A flexible stator mounted 100 times stiffer than the contact gives the rigid ring's
+    partial rub (the series stiffness is 1 % lower); a soft mount takes the ½X down."""
+    om = load_model(paths.resolve_model("compressor8_tpb")).speed
+    amps = {}
+    for label, ring in (("rigid", None), ("stiff", Stator(5.0, 3e10, 1e3)),
+                        ("soft", Stator(5.0, 3e7, 1e3))):
+        _, chunk = run("fault_rub_partial", t_end=0.7, scenario_change=_with_stator(ring))
+        amps[label] = [order_amplitude(chunk, 0, 0.4, 0.7, order, om) for order in (0.5, 1.0)]
+    assert amps["stiff"][0] == pytest.approx(amps["rigid"][0], rel=0.05)
+    assert amps["stiff"][1] == pytest.approx(amps["rigid"][1], rel=0.01)
+    assert amps["soft"][0] < 0.5 * amps["rigid"][0]
 
 
 def test_the_fft_nodes_half_order_vector_sees_the_partial_rub():

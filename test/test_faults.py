@@ -14,7 +14,7 @@ from rotor_sim_ros.core.fault_schedule import Fault, Growth, ramp, step
 from rotor_sim_ros.core.linearize import system_jacobian
 from rotor_sim_ros.core.misalignment import CouplingMisalignment, HousingOffset
 from rotor_sim_ros.core.modelfile import load_model
-from rotor_sim_ros.core.rub import Rub
+from rotor_sim_ros.core.rub import Rub, Stator
 from rotor_sim_ros.core.scenariofile import scenario_from_dict
 from rotor_sim_ros.core.schema import ModelFileError
 from rotor_sim_ros.core.speed import SpeedSegment
@@ -44,7 +44,7 @@ def test_growth_tables():
 def test_faults_section_reads_each_kind():
     d = dict(SCENARIO, faults=[
         {"name": "seal", "kind": "rub", "node": 4, "clearance": 1e-4, "stiffness": 1e7,
-         "onset": 0.3},
+         "onset": 0.3, "stator": {"mass": 2.0, "stiffness": 1e6}},
         {"name": "coupling", "kind": "misalignment", "coupling_node": 0,
          "lateral_stiffness": 1e6, "offset": [1e-4, 0], "growth": "ramp", "onset": 0.1,
          "duration": 1.0, "severity": 0.5},
@@ -61,6 +61,7 @@ def test_faults_section_reads_each_kind():
     assert sc.faults[3].model.angle == pytest.approx(math.pi / 2)
     assert sc.faults[3].growth.points == ((0, 0), (1, 0.5), (2, 1))
     assert sc.faults[0].describe()["location"] == {"node": 4}
+    assert sc.faults[0].model.stator == Stator(mass=2.0, stiffness=1e6, damping=0.0)
 
 
 @pytest.mark.parametrize(("fault", "message"), [
@@ -81,6 +82,11 @@ def test_faults_section_reads_each_kind():
     ({"kind": "rub", "node": 4, "clearance": 1e-4, "stiffness": 1e7, "severity": 2},
      r"faults\[0\]\.severity = 2: must be in \[0, 1\]"),
     ({"kind": "wear", "node": 4}, r"faults\[0\]\.kind = 'wear': must be one of"),
+    ({"kind": "rub", "node": 4, "clearance": 1e-4, "stiffness": 1e7,
+      "stator": {"mass": 2.0, "stiffness": 0.0}},
+     r"faults\[0\]\.stator\.stiffness = 0(\.0)?: must be > 0"),
+    ({"kind": "rub", "node": 4, "clearance": 1e-4, "stiffness": 1e7,
+      "stator": {"stiffness": 1e6}}, r"faults\[0\]\.stator\.mass: missing required field"),
     ({"kind": "thermal_bow", "span": [5, 2], "amplitude": 1e-5},
      r"faults\[0\]\.span = \[5, 2\]: the last node must be after the first"),
 ])
@@ -266,3 +272,85 @@ def test_fault_stiffness_in_the_jacobian_equals_central_differences(jeffcott):
         rows = slice(nu, nu + sys_.n_q)
         scale = np.abs(A[rows, c]).max()
         assert np.allclose(A[rows, c], fd[rows], rtol=0, atol=2e-5 * scale), c
+
+
+def _newton_static(sys_, y, om, iterations=30):
+    """Static state of ``sys_`` from ``y``: Newton on ``f(y) = 0`` with the system Jacobian."""
+    ctrl = SpeedSegment(0.0, 0.0, om, 0.0, 0.0, om).array()
+    unb = np.zeros((len(sys_.unbalance_nodes), 2))
+    for _ in range(iterations):
+        f = sys_.evaluate(0.0, y, ctrl, unb)[0]
+        y = y - np.linalg.solve(system_jacobian(sys_, y, om), f)
+    return y, sys_.evaluate(0.0, y, ctrl, unb)
+
+
+@pytest.mark.parametrize("stator", [None, Stator(mass=2.0, stiffness=5e6, damping=30.0)])
+def test_a_shaft_resting_on_its_seal_ring_carries_the_series_stiffness(stator):
+    """The jeffcott on linear bearings sags onto a seal ring set high at its disk: the static
+    contact force is the closed form of the disk's flexibility in series with the contact
+    stiffness and, for a flexible stator, the ring's mount (``k k_s / (k + k_s)``)."""
+    model = load_model(paths.resolve_model("jeffcott_linear"))
+    k, c, lift = 1e7, 5e-5, 2e-5
+    rub = Rub(node=4, clearance=c, stiffness=k, damping=100.0, friction=0.0,
+              shaft_radius=0.02, offset=(0.0, c + lift), stator=stator)
+    sys_ = RotorSystem(model, faults=(Fault("seal", rub, step(0.0)),))
+    y, (dy, _, w) = _newton_static(sys_, np.zeros(sys_.n_y), model.speed)
+    assert np.abs(dy).max() < 1e-9 * np.abs(sys_.Fg).max() * model.gravity
+    # independent closed form: shaft FE + bearing springs, gravity, a spring at the disk
+    M, K, _, _ = model.rotor.matrices()
+    for s in model.supports:
+        dofs = [4 * s.node, 4 * s.node + 1]
+        K[np.ix_(dofs, dofs)] += s.linear.K
+    flex = np.linalg.inv(K)
+    sag = flex @ model.rotor.gravity_force(model.gravity, M)
+    f44, y_g = flex[17, 17], sag[17]               # node 4, y
+    k_eff = k if stator is None else k * stator.stiffness / (k + stator.stiffness)
+    y_4 = (y_g + f44 * k_eff * lift) / (1.0 + f44 * k_eff)
+    assert y_g < lift                                     # the ring bottom above the free sag
+    assert y[17] == pytest.approx(y_4, rel=1e-9)
+    assert w.flt_res[0, FR_FORCE] == pytest.approx(k_eff * (lift - y_4), rel=1e-9)
+    if stator is not None:                                # the ring pushed down on its mount
+        ring = sys_.n_shaft + 1
+        assert y[ring] == pytest.approx(-k_eff * (lift - y_4) / stator.stiffness, rel=1e-9)
+
+
+def test_a_free_stator_ring_is_a_stator_mode_at_its_own_frequency():
+    model = load_model(paths.resolve_model("jeffcott_linear"))
+    ring = Stator(mass=3.0, stiffness=2e7, damping=0.0)
+    rub = Rub(node=4, clearance=1e-3, stiffness=1e7, damping=0.0, friction=0.1,
+              shaft_radius=0.02, stator=ring)
+    from rotor_sim_ros.core.linearize import modal_analysis
+    modes = modal_analysis(RotorSystem(model, faults=(Fault("seal", rub, step(0.0)),)),
+                           n_modes=20)
+    found = [f for f, kind, where in zip(modes.frequency, modes.kind, modes.location,
+                                         strict=True) if kind == "stator"]
+    assert len(found) == 2 and {modes.location[i] for i in range(len(modes.kind))
+                                if modes.kind[i] == "stator"} == {"seal/stator"}
+    assert found == pytest.approx([ring.natural_frequency] * 2, rel=1e-9)
+    rigid = modal_analysis(RotorSystem(model, faults=(Fault("seal", replace(rub, stator=None),
+                                                            step(0.0)),)), n_modes=20)
+    assert "stator" not in rigid.kind
+
+
+def test_stator_ring_stiffness_in_the_jacobian_equals_central_differences(jeffcott):
+    rub = Rub(node=4, clearance=5e-6, stiffness=1e7, damping=50.0, friction=0.0,
+              shaft_radius=0.02, stator=Stator(mass=1.5, stiffness=4e6, damping=20.0))
+    sys_ = RotorSystem(jeffcott, faults=(Fault("seal", rub, step(0.0)),))
+    om = 1e-9
+    ctrl = SpeedSegment(0.0, 0.0, om, 0.0, 0.0, om).array()
+    unb = np.zeros((len(sys_.unbalance_nodes), 2))
+    nu, ring = sys_.n_u, sys_.n_shaft
+    y = np.zeros(sys_.n_y)
+    y[16], y[17] = 8e-6, 3e-6              # the rub node pressed into its ring,
+    y[ring], y[ring + 1] = -1e-6, 2e-6     # the ring displaced on its mount, all at rest
+    # (the Jacobian leaves out the turning of the damping force's direction with position)
+    A = system_jacobian(sys_, y, om)
+    for col in (16, 17, ring, ring + 1, nu + 16, nu + ring, nu + ring + 1):
+        h = 1e-9 if col < nu else 1e-6
+        e = np.zeros_like(y)
+        e[col] = h
+        fd = (sys_.evaluate(0.0, y + e, ctrl, unb)[0]
+              - sys_.evaluate(0.0, y - e, ctrl, unb)[0]) / (2 * h)
+        rows = slice(nu, nu + sys_.n_q)
+        scale = np.abs(A[rows, col]).max()
+        assert np.allclose(A[rows, col], fd[rows], rtol=0, atol=2e-5 * scale), col

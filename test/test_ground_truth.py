@@ -51,7 +51,8 @@ def rub_truth(first_index=1205, n=1280, severity=1.0, contact=0.2):
                         "contact_fraction": contact, "min_gap": -8.5e-6,
                         "max_normal_force": 85.6, "whirl": "forward"}],
             "films": {"min_pad_film": 2.7e-5, "min_damper_film": None,
-                      "pad_contact_fraction": 0.0, "damper_contact_fraction": None}}
+                      "pad_contact_fraction": 0.0, "damper_contact_fraction": None,
+                      "contacts": []}}
 
 
 def fake_sim(faults=()):
@@ -119,6 +120,9 @@ def _broken(change):
     (_broken(lambda d: d.update(healthy="yes")), ["field healthy", "bool"]),
     (_broken(lambda d: d.update(sample_interval=0)), ["field sample_interval = 0", "> 0"]),
     (_broken(lambda d: d["films"].pop("min_pad_film")), ["films", "missing field min_pad_film"]),
+    (_broken(lambda d: d["films"]["contacts"].append({"film": "left/pad1", "fraction": 2.0,
+                                                      "first": 0.1, "min_film": 1e-6})),
+     ["films.contacts[0]", "fraction"]),
     (_broken(lambda d: d["faults"][0].update(severity=1.5)),
      ["faults[0]", "field severity = 1.5", "[0, 1]"]),
     (_broken(lambda d: d["faults"][0].pop("contact_fraction")),

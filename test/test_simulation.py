@@ -13,6 +13,7 @@ import pytest
 
 import rotor_sim_ros
 from rotor_sim_ros.core.failures import SimulationFailure
+from rotor_sim_ros.core.ground_truth import chunk_truth
 from rotor_sim_ros.core.linearize import bearing_coefficients, system_jacobian
 from rotor_sim_ros.core.model import LinearBearing, Support
 from rotor_sim_ros.core.modelfile import load_model
@@ -113,10 +114,11 @@ def test_contact_is_raised_with_location_and_valid_partial_data(method, dt):
     assert sim.advance(5).n == 5
 
 
-@pytest.mark.parametrize(("method", "dt"), [("rk4", 2e-6)])
+@pytest.mark.parametrize(("method", "dt"), [("rk4", 2e-6), ("rosw", 1.0 / 6400.0)])
 def test_contact_as_a_state_carries_the_run_on(method, dt):
     # the same impeller loss with contact as a state (the shipped default): the pad that
-    # closed rides on its lining, the run goes on and the films stay finite
+    # closed rides on its lining, the run goes on and the films stay finite; the ground
+    # truth says which films touched, for how long and from when
     model = load_model(resolve_model("jeffcott"))
     assert model.supports[0].tilting_pad.contact is not None
     sim = Simulation(model, impeller_loss(model), method=method, dt=dt)
@@ -128,6 +130,15 @@ def test_contact_as_a_state_carries_the_run_on(method, dt):
     assert 0 < np.mean(h < touch) < 0.5         # … not for the whole run
     assert np.all(h > -cp)
     assert all(np.all(np.isfinite(v)) for v in chunk.data.values())
+    films = chunk_truth(chunk, sim, 0, chunk.n)["films"]
+    names = [f"{s}/pad{k}" for s in ("left", "right") for k in (1, 2, 3, 4)]
+    touched = [i for i in range(h.shape[0]) if np.any(h[i] <= touch)]
+    assert [c["film"] for c in films["contacts"]] == [names[i] for i in touched]
+    for c, i in zip(films["contacts"], touched, strict=True):
+        assert c["fraction"] == pytest.approx(np.mean(h[i] <= touch))
+        assert c["first"] == chunk.times[np.argmax(h[i] <= touch)] > 0.01
+        assert c["min_film"] == h[i].min()
+    assert films["pad_contact_fraction"] == pytest.approx(np.mean(np.any(h <= touch, axis=0)))
 
 
 @pytest.mark.slow

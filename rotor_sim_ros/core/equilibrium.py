@@ -136,7 +136,7 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
     om = model.speed if speed is None else speed
     g = model.gravity if gravity is None else gravity
     K_f, F_f, offsets = static_fault_terms(model.rotor, [s.name for s in model.supports],
-                                           system.faults)
+                                           system.faults, n_dof=system.K.shape[0])
     K = system.K + K_f
     n = K.shape[0]
     sdofs = np.array([4 * nd + c for nd in system.support_nodes for c in (0, 1)])

@@ -51,15 +51,52 @@ def _rows(T: np.ndarray, dofs: list[int]) -> np.ndarray:
     return out
 
 
+def stator_dofs(rotor, faults: tuple[Fault, ...]) -> list[tuple[int, int] | None]:
+    """Structural DOFs ``(x, y)`` of each fault's flexible stator ring (``None``: none).
+
+    The rings' DOFs follow the shaft's ``4 n_nodes``, in the order of the faults.
+    """
+    out, n = [], rotor.n_dof
+    for f in faults:
+        if isinstance(f.model, Rub) and f.model.stator is not None:
+            out.append((n, n + 1))
+            n += 2
+        else:
+            out.append(None)
+    return out
+
+
+def stator_matrices(M: np.ndarray, K: np.ndarray, C: np.ndarray, G: np.ndarray,
+                    faults: tuple[Fault, ...]) -> tuple[np.ndarray, ...]:
+    """Return ``M, K, C, G`` with the flexible stator rings' DOFs appended.
+
+    Each ring adds ``m_s I``, ``k_s I`` and ``c_s I`` on its ``x, y`` (:mod:`.rub`); the rings
+    are not coupled to the shaft except through their contact.
+    """
+    rings = [f.model.stator for f in faults if isinstance(f.model, Rub) and f.model.stator]
+    if not rings:
+        return M, K, C, G
+    n, extra = M.shape[0], 2 * len(rings)
+    out = [np.zeros((n + extra, n + extra)) for _ in range(4)]
+    for big, small in zip(out, (M, K, C, G), strict=True):
+        big[:n, :n] = small
+    for j, ring in enumerate(rings):
+        for c in (0, 1):
+            i = n + 2 * j + c
+            out[0][i, i], out[1][i, i], out[2][i, i] = ring.mass, ring.stiffness, ring.damping
+    return tuple(out)
+
+
 def fault_loads(rotor, K: np.ndarray, faults: tuple[Fault, ...]) -> list[np.ndarray]:
     """Physical force vectors a reduced basis must represent exactly for ``faults``.
 
-    ``K`` is the rotor's stiffness matrix (a bow's forces are ``K W``).
+    ``K`` is the structural stiffness matrix (the shaft's and any stator rings', a bow's
+    forces are ``K W``).
     """
-    n = rotor.n_dof
+    n = K.shape[0]
     loads = []
-    for f in faults:
-        for dof in fault_dofs(rotor, f.model):
+    for f, ring in zip(faults, stator_dofs(rotor, faults), strict=True):
+        for dof in fault_dofs(rotor, f.model, ring):
             v = np.zeros(n)
             v[dof] = 1.0
             loads.append(v)
@@ -68,10 +105,13 @@ def fault_loads(rotor, K: np.ndarray, faults: tuple[Fault, ...]) -> list[np.ndar
     return loads
 
 
-def fault_dofs(rotor, m) -> list[int]:
-    """Physical DOFs a fault acts on (rub: x, y; coupling: x, y, θx, θy; crack: 8)."""
+def fault_dofs(rotor, m, ring: tuple[int, int] | None = None) -> list[int]:
+    """Structural DOFs a fault acts on.
+
+    Rub: x, y, then its stator ring's x, y if ``ring``; coupling: x, y, θx, θy; crack: 8.
+    """
     if isinstance(m, Rub):
-        return [4 * m.node, 4 * m.node + 1]
+        return [4 * m.node, 4 * m.node + 1] + (list(ring) if ring else [])
     if isinstance(m, CouplingMisalignment):
         return [4 * m.node + c for c in range(4)]
     if isinstance(m, Crack):
@@ -106,8 +146,11 @@ def bow_shape(rotor, bow: ThermalBow) -> tuple[np.ndarray, np.ndarray]:
 
 
 def bow_forces(rotor, K: np.ndarray, bow: ThermalBow) -> tuple[np.ndarray, np.ndarray]:
-    """Return the elastic forces ``K W_x``, ``K W_y`` of a unit bow (N per m of bow)."""
-    wx, wy = bow_shape(rotor, bow)
+    """Return the elastic forces ``K W_x``, ``K W_y`` of a unit bow (N per m of bow).
+
+    ``K`` may carry stator rings' DOFs after the shaft's; the bow does not move them.
+    """
+    wx, wy = (np.pad(w, (0, K.shape[0] - w.size)) for w in bow_shape(rotor, bow))
     return K @ wx, K @ wy
 
 
@@ -115,9 +158,9 @@ def fault_arrays(rotor, K: np.ndarray, supports, T: np.ndarray, Minv: np.ndarray
                  faults: tuple[Fault, ...]) -> dict[str, np.ndarray]:
     """Constant fault arrays of :class:`~.dynamics.SystemArrays` (module docstring).
 
-    ``K`` is the rotor's stiffness matrix, ``supports`` the model's supports (for a housing
-    offset's index), ``T`` the structural basis (physical DOFs × coordinates) and ``Minv``
-    the inverse reduced mass matrix.
+    ``K`` is the structural stiffness matrix, ``supports`` the model's supports (for a
+    housing offset's index), ``T`` the structural basis (physical DOFs, then any stator rings'
+    :func:`stator_dofs`, × coordinates) and ``Minv`` the inverse reduced mass matrix.
     """
     n_f = len(faults)
     nq = T.shape[1]
@@ -130,10 +173,11 @@ def fault_arrays(rotor, K: np.ndarray, supports, T: np.ndarray, Minv: np.ndarray
     G = np.zeros((n_f, 2, nq))
     sup = np.full(n_f, -1, dtype=np.int64)
     names = [s.name for s in supports]
+    rings = stator_dofs(rotor, faults)
     for i, f in enumerate(faults):
         m = f.model
         sev[i] = f.growth.table()
-        rows[i] = _rows(T, fault_dofs(rotor, m))
+        rows[i] = _rows(T, fault_dofs(rotor, m, rings[i]))
         B[i] = Minv @ rows[i].T
         if isinstance(m, Rub):
             kind[i] = FK_RUB
@@ -172,14 +216,16 @@ def fault_arrays(rotor, K: np.ndarray, supports, T: np.ndarray, Minv: np.ndarray
 
 
 def static_fault_terms(rotor, support_names: list[str], faults: tuple[Fault, ...],
-                       t: float = 0.0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+                       t: float = 0.0, n_dof: int = 0
+                       ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Return the faults' static part at time ``t``, for the static equilibrium.
 
     ``(K_f, F_f, offsets)``: the couplings' stiffness and the force of their offset on the
-    physical DOFs, and each support's housing offset ``(n_supports, 2)``, m.  Rubs (assumed
-    clear of their ring), cracks and bows (rotating) have no static part.
+    ``n_dof`` structural DOFs (default: the shaft's), and each support's housing offset
+    ``(n_supports, 2)``, m.  Rubs (assumed clear of their ring), cracks and bows (rotating)
+    have no static part.
     """
-    n = rotor.n_dof
+    n = n_dof or rotor.n_dof
     K = np.zeros((n, n))
     F = np.zeros(n)
     offsets = np.zeros((len(support_names), 2))
@@ -229,9 +275,12 @@ def _fault_dofs(f, y, nq, nu, S, u, v):
 
 @njit
 def _rub_frame(p, u):
-    """Distance ``r`` of a rub node from its ring centre and the unit vector ``e`` to it."""
-    rx = u[0] - p[FP_OX]
-    ry = u[1] - p[FP_OY]
+    """Distance ``r`` of a rub node from its ring centre and the unit vector ``e`` to it.
+
+    ``u[2:4]`` is the ring's own displacement (zero rows for a rigid ring).
+    """
+    rx = u[0] - u[2] - p[FP_OX]
+    ry = u[1] - u[3] - p[FP_OY]
     r = math.hypot(rx, ry)
     if r == 0.0:
         return 0.0, 1.0, 0.0
@@ -293,14 +342,18 @@ def fault_forces(t, phi, om, y, nq, nu, S, W):
             W.flt_res[f, FR_GAP] = p[FP_C] - r
             if s_f == 0.0 or r <= p[FP_C]:
                 continue
-            rdot = v[0] * ex + v[1] * ey
+            vx = v[0] - v[2]
+            vy = v[1] - v[3]
+            rdot = vx * ex + vy * ey
             fn = s_f * (p[FP_K] * (r - p[FP_C]) + p[FP_CD] * rdot)
             if fn <= 0.0:
                 continue
-            vt = -v[0] * ey + v[1] * ex + om * p[FP_RS]
+            vt = -vx * ey + vy * ex + om * p[FP_RS]
             ff = -p[FP_MU] * fn * math.tanh(vt / SLIP_VELOCITY)
             F[0] = -fn * ex - ff * ey
             F[1] = -fn * ey + ff * ex
+            F[2] = -F[0]     # the reaction on the ring (no input for a rigid one)
+            F[3] = -F[1]
             W.flt_res[f, FR_FORCE] = fn
         elif kind == FK_COUPLING:
             fx = -p[FP_KL] * (u[0] - s_f * p[FP_DX])
@@ -374,8 +427,13 @@ def fault_jacobian(t, phi, om, y, nq, nu, S, W, Jp, Jv):
             for a in range(2):
                 for b in range(2):
                     eab = e[a] * e[b]
-                    D[a, b] = -k * eab - geo * ((1.0 if a == b else 0.0) - eab)
-                    Dv[a, b] = -s_f * p[FP_CD] * eab
+                    dab = -k * eab - geo * ((1.0 if a == b else 0.0) - eab)
+                    dvab = -s_f * p[FP_CD] * eab
+                    # F(u_node − u_ring) on the node, −F on the ring
+                    for ra, sa in ((a, 1.0), (a + 2, -1.0)):
+                        for cb, sb in ((b, 1.0), (b + 2, -1.0)):
+                            D[ra, cb] = sa * sb * dab
+                            Dv[ra, cb] = sa * sb * dvab
         elif kind == FK_COUPLING:
             for a in range(2):
                 D[a, a] = -p[FP_KL]

@@ -14,7 +14,7 @@ from .crack import Crack
 from .fault_schedule import MAX_GROWTH_POINTS, Fault, Growth, ramp, step
 from .misalignment import CouplingMisalignment, HousingOffset
 from .model import Model
-from .rub import Rub
+from .rub import Rub, Stator
 from .schema import (
     ANY,
     NON_NEGATIVE,
@@ -32,7 +32,8 @@ FAULT_KINDS = ("rub", "misalignment", "crack", "thermal_bow")
 GROWTH_KINDS = ("step", "ramp", "table")
 _COMMON = ("name", "kind", "onset", "growth", "duration", "severity", "table")
 _KEYS = {
-    "rub": ("node", "clearance", "stiffness", "damping", "friction", "shaft_radius", "offset"),
+    "rub": ("node", "clearance", "stiffness", "damping", "friction", "shaft_radius", "offset",
+            "stator"),
     "misalignment": ("coupling_node", "support", "lateral_stiffness", "angular_stiffness",
                      "offset", "angle", "length", "fraction_1x", "fraction_2x"),
     "crack": ("element", "depth", "angle_deg", "angle"),
@@ -92,6 +93,16 @@ def _growth(sec: Section) -> Growth:
     return step(onset, severity)
 
 
+def _stator(sec: Section) -> Stator | None:
+    """Read a rub's flexible ``stator`` ring (``None`` when absent: a rigid ring)."""
+    if not sec.has("stator"):
+        return None
+    st = sec.section("stator", ("mass", "stiffness", "damping"))
+    return Stator(mass=st.number("mass", "kg", POSITIVE),
+                  stiffness=st.number("stiffness", "N/m, the ring's mount", POSITIVE),
+                  damping=st.number("damping", "N·s/m, the ring's mount", NON_NEGATIVE, 0.0))
+
+
 def _model(sec: Section, kind: str) -> Any:
     if kind == "rub":
         return Rub(node=sec.node("node", None),
@@ -101,7 +112,8 @@ def _model(sec: Section, kind: str) -> Any:
                    friction=sec.number("friction", "Coulomb coefficient", NON_NEGATIVE, 0.1),
                    shaft_radius=sec.number("shaft_radius", "m; default: the shaft's at the "
                                                            "node", POSITIVE, 0.0),
-                   offset=_pair(sec, "offset", "m", [0.0, 0.0]))
+                   offset=_pair(sec, "offset", "m", [0.0, 0.0]),
+                   stator=_stator(sec))
     if kind == "misalignment":
         where = sec.either("coupling_node", "support", True, "a coupling at a node, or a "
                                                               "bearing housing offset")

@@ -49,17 +49,26 @@ def whirl_direction(x: np.ndarray, y: np.ndarray, dt: float, speed: float) -> st
     return "forward" if h * speed > 0 else "backward"
 
 
-def _contact_fraction(h_min: np.ndarray, threshold: np.ndarray, clearance: np.ndarray,
-                      solid: np.ndarray) -> float | None:
-    """Fraction of the samples in which any film of a kind is in solid contact.
+def _touching(h_min: np.ndarray, threshold: np.ndarray, clearance: np.ndarray,
+              solid: np.ndarray) -> np.ndarray:
+    """``(films, samples)``: whether each film is in solid contact at each sample.
 
     ``h_min`` is ``(films, samples)``; a film touches at or below its contact threshold, or,
     where contact is a state, at :func:`.tilting_pad.solid_threshold` of its clearance.
     """
-    if not h_min.size:
-        return None
     touch = np.where(solid > 0.0, np.maximum(threshold, FILM_FLOOR * clearance), threshold)
-    return float(np.mean(np.any(h_min <= touch[:, None], axis=0)))
+    return h_min <= touch[:, None]
+
+
+def film_names(sim: Simulation) -> list[str]:
+    """Names of the films in the order of the records.
+
+    ``<support>/pad<k>`` for every pad, then ``<support>/damper`` for every damper.
+    """
+    model = sim.model
+    pads = [f"{s.name}/pad{k + 1}" for s in model.tilting_pad_supports
+            for k in range(len(s.tilting_pad.pads))]
+    return pads + [f"{s.name}/damper" for s in model.damper_supports]
 
 
 def chunk_truth(raw: Chunk, sim: Simulation, first_index: int, n: int) -> dict:
@@ -75,7 +84,9 @@ def chunk_truth(raw: Chunk, sim: Simulation, first_index: int, n: int) -> dict:
     its static ``force`` (N); a crack its ``stiffness_loss``.  Films: ``min_pad_film`` and
     ``min_damper_film`` (m), ``pad_contact_fraction`` and ``damper_contact_fraction`` (the
     fraction of samples with any film of that kind in contact; all ``None`` without such
-    films).
+    films), and ``contacts``: where and when, one entry per film that touched in the chunk
+    (``film``: :func:`film_names`, ``fraction`` of the samples, ``first``: the sim time of its
+    first sample in contact, s, ``min_film``: m).
     """
     speed = float(np.mean(raw.data["keyphasor"][1])) if raw.n else 0.0
     faults = []
@@ -100,13 +111,20 @@ def chunk_truth(raw: Chunk, sim: Simulation, first_index: int, n: int) -> dict:
     pads = raw.data["pads"][4::5]
     dmp = raw.data["dampers"][4::5]
     S = sim.system.arrays
+    pad_touch = _touching(pads, S.pad_params[:, P_CONTACT], S.pad_params[:, P_CP],
+                          S.pad_params[:, P_SOLID])
+    dmp_touch = _touching(dmp, S.dmp_params[:, D_CONTACT], S.dmp_params[:, D_CD],
+                          S.dmp_params[:, D_SOLID])
+    h_all = np.vstack([pads, dmp])
+    touch_all = np.vstack([pad_touch, dmp_touch])
+    any_of = lambda t: float(np.mean(np.any(t, axis=0))) if t.size else None  # noqa: E731
     films = {"min_pad_film": float(pads.min()) if pads.size else None,
              "min_damper_film": float(dmp.min()) if dmp.size else None,
-             "pad_contact_fraction": _contact_fraction(pads, S.pad_params[:, P_CONTACT],
-                                                       S.pad_params[:, P_CP],
-                                                       S.pad_params[:, P_SOLID]),
-             "damper_contact_fraction": _contact_fraction(dmp, S.dmp_params[:, D_CONTACT],
-                                                          S.dmp_params[:, D_CD],
-                                                          S.dmp_params[:, D_SOLID])}
+             "pad_contact_fraction": any_of(pad_touch),
+             "damper_contact_fraction": any_of(dmp_touch),
+             "contacts": [{"film": name, "fraction": float(np.mean(touch_all[i])),
+                           "first": float(raw.times[np.argmax(touch_all[i])]),
+                           "min_film": float(h_all[i].min())}
+                          for i, name in enumerate(film_names(sim)) if touch_all[i].any()]}
     return {"first_index": int(first_index), "n": int(n), "t0": float(raw.t0),
             "healthy": not any(e["active"] for e in faults), "faults": faults, "films": films}

@@ -373,11 +373,12 @@ def rosw_advance(n_steps, i0, t_origin, dt, y, S, W, ctrl, unb, o_ptr, o_idx, o_
     chunking does not change the refresh points; a new integrator also refreshes at once).  A
     step whose embedded error estimate exceeds 1 (in units of ``scale``) or whose stages meet a
     closed film is redone as 2, 4, … ``max_split`` sub-steps from the same state (each with a
-    fresh Jacobian); only the grid states are recorded, so the output stays uniform.  A film
-    that still closes at the finest sub-step is a contact; a step whose error is still above 1
-    is taken instead with :data:`RK4_FALLBACK_SUBSTEPS` explicit RK4 sub-steps (never accepted
-    beyond tolerance).  ``stats[0]`` counts split steps, ``stats[1]`` sub-steps taken,
-    ``stats[2]`` RK4 fallbacks.  Same returns and records as :func:`rk4_advance`.
+    fresh Jacobian); only the grid states are recorded, so the output stays uniform.  A step
+    whose error is still above 1, or whose stages still close a film, at the finest sub-step is
+    taken instead with :data:`RK4_FALLBACK_SUBSTEPS` explicit RK4 sub-steps (never accepted
+    beyond tolerance); a film that closes in those is a contact.  ``stats[0]`` counts split
+    steps, ``stats[1]`` sub-steps taken, ``stats[2]`` RK4 fallbacks.  Same returns and records
+    as :func:`rk4_advance`.
     """
     n_y = y.shape[0]
     for n in range(n_steps):
@@ -393,10 +394,9 @@ def rosw_advance(n_steps, i0, t_origin, dt, y, S, W, ctrl, unb, o_ptr, o_idx, o_
         while not ok or err > 1.0:
             m *= 2
             if m > max_split:
-                if not ok:
-                    return n, CONTACT, tf, hm
-                # the linearly implicit steps cannot meet the tolerance (a film at the edge of
-                # closing, a housing landing on its damper film): take this grid step with
+                # the linearly implicit steps cannot meet the tolerance or their stages
+                # overshoot through a film (a film at the edge of closing, a housing landing
+                # on its damper film, a lining taking a pad's load): take this grid step with
                 # explicit RK4 at a tiny step instead, which follows such transients
                 ok, tf, hm = _rk4_substeps(t, dt, RK4_FALLBACK_SUBSTEPS, y, ysub[1], S, W,
                                            ctrl, unb, stage)

@@ -38,7 +38,7 @@ import numpy as np
 
 from .dynamics import PD_CPIV, PD_CROT, PD_I, PD_KPIV, PD_KROT, PD_M
 from .equilibrium import EquilibriumError, static_equilibrium
-from .fault_kernels import static_fault_terms
+from .fault_kernels import static_fault_terms, stator_dofs
 from .jacobian import assemble_jacobian, make_jacobian_work
 from .speed import SpeedSegment
 from .system import RotorSystem
@@ -176,8 +176,9 @@ class Modes:
     ``frequency``: damped natural frequency ω_d (rad/s); ``log_decrement``; ``damping_ratio``;
     ``whirl``: ``"forward"``/``"backward"``, ``"none"`` for a pad or housing mode without
     shaft motion; ``shapes``: complex physical shaft DOFs (columns); ``kind``: ``"rotor"``,
-    ``"pad"`` or ``"housing"`` (:func:`energy_shares`); ``location``: ``""`` for a rotor mode,
-    else the pad (``left/pad1``) or damper (``left/damper``) holding most of its energy.
+    ``"pad"``, ``"housing"`` or ``"stator"`` (:func:`energy_shares`); ``location``: ``""`` for
+    a rotor mode, else the pad (``left/pad1``), damper (``left/damper``) or rub's stator ring
+    (``seal/stator``) holding most of its energy.
     """
 
     speed: float
@@ -238,9 +239,10 @@ def energy_shares(system: RotorSystem, u: np.ndarray) -> tuple[np.ndarray, list[
     """Kinetic-energy weights of the parts of mode displacements ``u`` (``n_u`` × modes).
 
     Returns ``shares[p, j]``, the share of part ``p`` in mode ``j`` (0: the
-    shaft, ``T q`` with the shaft mass matrix; then each pad, ``I |δ|² + m |γ|²``; then each
-    damper housing, ``m (|x|² + |y|²)``), normalised per mode, and the parts' names
-    (``shaft``, ``<support>/pad<k>``, ``<support>/damper``).
+    shaft, ``T q`` with the shaft mass matrix; then each flexible stator ring of a rub,
+    ``m_s (|x|² + |y|²)``; then each pad, ``I |δ|² + m |γ|²``; then each damper housing,
+    ``m (|x|² + |y|²)``), normalised per mode, and the parts' names (``shaft``,
+    ``<fault>/stator``, ``<support>/pad<k>``, ``<support>/damper``).
     """
     return _shares(_part_weights(system), u)
 
@@ -249,9 +251,16 @@ def _part_weights(system: RotorSystem) -> list[tuple[str, np.ndarray]]:
     """Each part's kinetic-energy matrix on ``u`` (as ``(name, W)``, ``E = u^H W u``)."""
     S, model, nq = system.arrays, system.model, system.n_q
     T = system.basis.T
+    ns = system.n_shaft
     shaft = np.zeros((system.n_u, system.n_u))
-    shaft[:nq, :nq] = T.T @ system.M @ T
+    shaft[:nq, :nq] = T[:ns].T @ system.M[:ns, :ns] @ T[:ns]
     parts = [("shaft", shaft)]
+    for f, ring in zip(system.faults, stator_dofs(model.rotor, system.faults), strict=True):
+        if ring:
+            w = np.zeros((system.n_u, system.n_u))
+            Tr = T[list(ring)]
+            w[:nq, :nq] = Tr.T @ system.M[np.ix_(ring, ring)] @ Tr
+            parts.append((f"{f.name}/stator", w))
     bearings = model.tilting_pad_supports
     first: dict[int, int] = {}
     for k in range(system.n_pads):
@@ -325,14 +334,15 @@ def modal_analysis(system: RotorSystem, speed: float | None = None, n_modes: int
     lam, vec = lam[keep], vec[:, keep]
     order = np.argsort(lam.imag)[:n_modes]
     lam, u = lam[order], vec[:system.n_u, order]
-    shaft_rows = np.zeros((system.basis.T.shape[0], system.n_u))
-    shaft_rows[:, :system.n_q] = system.basis.T
+    shaft_rows = np.zeros((system.n_shaft, system.n_u))
+    shaft_rows[:, :system.n_q] = system.basis.T[:system.n_shaft]
     parts = _part_weights(system)
     _rotate_degenerate_pairs(lam, u, shaft_rows, parts)
     shapes = shaft_rows @ u
     shares, names = _shares(parts, u)
     whirl, kind, location = [], [], []
-    housings = np.array([n.endswith("/damper") for n in names])
+    part_kind = ["housing" if n.endswith("/damper") else "stator" if n.endswith("/stator")
+                 else "pad" for n in names]
     for j in range(shapes.shape[1]):
         fwd, bwd = _whirl_energy(shapes[:, j])
         shaft = shares[0, j]
@@ -341,7 +351,7 @@ def modal_analysis(system: RotorSystem, speed: float | None = None, n_modes: int
             location.append("")
         else:
             p = 1 + int(np.argmax(shares[1:, j]))
-            kind.append("housing" if housings[p] else "pad")
+            kind.append(part_kind[p])
             location.append(names[p])
         if kind[-1] != "rotor" and shaft < SHAFT_MOTION:
             whirl.append("none")

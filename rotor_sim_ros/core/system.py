@@ -12,7 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .dynamics import N_DAMPER_DYN, N_PAD_DYN, SystemArrays, Workspace, make_workspace, rhs
-from .fault_kernels import fault_arrays, fault_loads
+from .fault_kernels import fault_arrays, fault_loads, stator_dofs, stator_matrices
 from .fault_schedule import Fault
 from .model import Model
 from .reduction import Basis, craig_bampton, full_basis
@@ -55,13 +55,15 @@ class RotorSystem:
         self.model = model
         self.faults = tuple(faults)
         rotor = model.rotor
-        self.M, self.K, self.C, self.G = rotor.matrices()
-        n_dof = rotor.n_dof
+        M, K, C, G = rotor.matrices()
+        self.n_shaft = rotor.n_dof
+        self.Fg = np.pad(rotor.gravity_force(1.0, M), (0, self._n_ring_dofs()))
+        self.M, self.K, self.C, self.G = stator_matrices(M, K, C, G, self.faults)
+        n_dof = self.M.shape[0]
         self.support_nodes = tuple(s.node for s in model.supports)
         self.unbalance_nodes = tuple(dict.fromkeys(
             [u.node for u in model.unbalance] + list(unbalance_nodes)))
         self.record_nodes = tuple(dict.fromkeys(record_nodes))
-        self.Fg = rotor.gravity_force(1.0, self.M)
         if isinstance(basis, Basis):
             self.basis = basis
         elif basis == "full":
@@ -69,7 +71,8 @@ class RotorSystem:
         elif basis == "craig_bampton":
             loads = [self.Fg] + [self._unit_force(n, c) for n in self.unbalance_nodes
                                  for c in (0, 1)] + fault_loads(rotor, self.K, self.faults)
-            boundary = [4 * n + c for n in self.support_nodes for c in (0, 1)]
+            boundary = [4 * n + c for n in self.support_nodes for c in (0, 1)] + \
+                list(range(self.n_shaft, n_dof))  # stator rings stay physical
             self.basis = craig_bampton(self.M, self.K, boundary, max_frequency, loads)
         else:
             raise ValueError(f"basis {basis!r}: allowed 'full', 'craig_bampton' or a Basis")
@@ -84,8 +87,11 @@ class RotorSystem:
         self.arrays = self._arrays()
 
     # -- assembly -----------------------------------------------------------------------------
+    def _n_ring_dofs(self) -> int:
+        return sum(2 for ring in stator_dofs(self.model.rotor, self.faults) if ring)
+
     def _unit_force(self, node: int, comp: int) -> np.ndarray:
-        f = np.zeros(self.model.rotor.n_dof)
+        f = np.zeros(self.M.shape[0])
         f[4 * node + comp] = 1.0
         return f
 
@@ -160,7 +166,10 @@ class RotorSystem:
         return self.n_q + 2 * self.n_pads + 2 * d
 
     def shaft_displacement(self, y: np.ndarray) -> np.ndarray:
-        """Physical shaft DOFs ``u_s = T q`` of state(s) ``y`` (last axis)."""
+        """Physical structural DOFs ``u_s = T q`` of state(s) ``y`` (last axis).
+
+        The shaft's ``4 n_nodes``, then any flexible stator rings' ``x, y``.
+        """
         return y[..., :self.n_q] @ self.basis.T.T
 
     def state_from_physical(self, us: np.ndarray, pads: np.ndarray, housings: np.ndarray,

@@ -30,7 +30,10 @@ key                    unit        content
 ``films``              –           ``min_pad_film``, ``min_damper_film`` (m; ``null``
                                    without such films): the chunk's thinnest films, and
                                    ``pad_contact_fraction``, ``damper_contact_fraction``
-                                   (–): the fraction of its samples in solid contact
+                                   (–): the fraction of its samples in solid contact, and
+                                   ``contacts``: per film that touched, ``film``
+                                   (``left/pad2``), ``fraction``, ``first`` (s, its first
+                                   sample in contact) and ``min_film`` (m)
 =====================  ==========  ======================================================
 
 A fault's object: ``name``, ``kind``, ``location`` (as in the schedule), ``severity`` (0–1,
@@ -182,6 +185,14 @@ def unpack_truth(msg: String | str) -> dict[str, Any]:
     for key in ("min_pad_film", "min_damper_film", "pad_contact_fraction",
                 "damper_contact_fraction"):
         _field(films, key, _NUMBER, f"{where}: films", nullable=True)
+    for i, c in enumerate(films.get("contacts", [])):
+        at = f"{where}: films.contacts[{i}]"
+        if not isinstance(c, dict):
+            raise GroundTruthError(f"{at}: must be an object")
+        _field(c, "film", str, at)
+        _unit(c, "fraction", at)
+        _field(c, "first", _NUMBER, at)
+        _field(c, "min_film", _NUMBER, at)
     for i, f in enumerate(_field(d, "faults", list, where)):
         at = f"{where}: faults[{i}]"
         if not isinstance(f, dict):

@@ -85,7 +85,9 @@ def truth_table(truths: list[dict]) -> Table:
     chunk's first and last output sample), ``t0_s`` (its integration start), ``healthy``,
     ``fault``, ``kind``, ``location`` (``node=4``), ``active``, ``whirl``, then
     :data:`TRUTH_FLOATS` and :data:`TRUTH_FILMS` with their units (``min_gap_m``,
-    ``max_normal_force_N``).  A value a fault's kind does not have is NaN (``whirl``: empty).
+    ``max_normal_force_N``), and ``film_contacts`` (the films that touched, each as
+    ``left/pad2=0.19``: its fraction of the chunk's samples).  A value a fault's kind does not
+    have is NaN (``whirl``: empty).
     A chunk without faults (a healthy run) has one row with empty ``fault`` and ``kind``.
     """
     rows = []
@@ -95,6 +97,8 @@ def truth_table(truths: list[dict]) -> Table:
                  "t_start_s": start, "t_end_s": end, "t0_s": t["t0"], "healthy": t["healthy"]}
         films = {name + unit_suffix(unit): _float(t["films"].get(name))
                  for name, unit in TRUTH_FILMS}
+        films["film_contacts"] = " ".join(f"{c['film']}={c['fraction']:.4g}"
+                                          for c in t["films"].get("contacts", []))
         for f in t["faults"] or [None]:
             f = f or {}
             row = {**chunk, "fault": f.get("name", ""), "kind": f.get("kind", ""),
@@ -105,10 +109,10 @@ def truth_table(truths: list[dict]) -> Table:
             rows.append({**row, **films})
     names = ["sequence", "first_index", "n_samples", "t_start_s", "t_end_s", "t0_s", "healthy",
              "fault", "kind", "location", "active", "whirl",
-             *(n + unit_suffix(u) for n, u in TRUTH_FLOATS + TRUTH_FILMS)]
+             *(n + unit_suffix(u) for n, u in TRUTH_FLOATS + TRUTH_FILMS), "film_contacts"]
     kinds = {"sequence": np.int64, "first_index": np.int64, "n_samples": np.int64,
              "healthy": bool, "active": bool, "fault": str, "kind": str, "location": str,
-             "whirl": str}
+             "whirl": str, "film_contacts": str}
     return {n: np.array([r[n] for r in rows], dtype=kinds.get(n, float)) for n in names}
 
 
