@@ -134,9 +134,9 @@ def test_pad_film_eq7(case1):
 
 
 def test_short_runs_contact_and_window(case1):
-    jeffcott = load_model(resolve_model("jeffcott"))
+    jeffcott = variants.stop_on_contact(load_model(resolve_model("jeffcott")))
     severe = Scenario("loss", "", None, 1.0, None,
-                      (Event(0.01, "blade_loss", unbalance_scaled(jeffcott.unbalance, 400.0)),))
+                      (Event(0.01, "blade_loss", unbalance_scaled(jeffcott.unbalance, 1000.0)),))
     r = runs.run(jeffcott, severe, "rosw", t_end=0.5, tail=0.01)
     assert not r.through and r.failure.element == "pad"
     c = contact.contact_location(r)
