@@ -410,11 +410,15 @@ def rosw_advance(n_steps, i0, t_origin, dt, y, S, W, ctrl, unb, o_ptr, o_idx, o_
             h = dt / m
             ok = True
             err = 0.0
+            # typed, not literal, arguments: one compiled _rosw_step serves both calls
+            unrecorded = np.int64(-1)
+            fresh = m > 1
             for sub in range(m):
                 ts = t + sub * h
                 ok, e, tf, hm = _rosw_step(ts, h, ysub[1], ysub[0], S, W, ctrl, unb,
-                                           J, alpha, gam, b, bhat, g, stage, scale, -1, o_ptr,
-                                           o_idx, o_val, rec_lin, rec_pad, rec_dmp, rec_flt, True)
+                                           J, alpha, gam, b, bhat, g, stage, scale, unrecorded,
+                                           o_ptr, o_idx, o_val, rec_lin, rec_pad, rec_dmp,
+                                           rec_flt, fresh)
                 if not ok:
                     break
                 err = max(err, e)

@@ -248,7 +248,10 @@ def assemble_jacobian(t, y, S, W, J, ctrl, hg):
         for c in range(nu):
             Sm[r, c] = -hg * Jv[r, c] - hg * hg * Jp[r, c]
         Sm[r, r] += 1.0
-    J.Sinv[:, :] = np.linalg.inv(Sm)
+    inv = np.linalg.inv(Sm)
+    for r in range(nu):  # element-wise: no broadcasting code (and its messages) to compile
+        for c in range(nu):
+            J.Sinv[r, c] = inv[r, c]
 
 
 @njit
