@@ -1,6 +1,8 @@
 """Right-hand side of the system equations of motion, eq (23), as one compiled kernel.
 
-State ``y = [u, u̇]`` with ``u = [q, (δ, γ) per pad, (x_sd, y_sd) per damper]``.  ``q`` are the
+State ``y = [u, u̇]`` with ``u = [q, (δ, γ) per pad, (x_sd, y_sd) per damper]``.  The pad film
+kernel also holds the fixed lobes of the journal bearings (:mod:`.journal_bearing`) after the
+pads: films without degrees of freedom, their ``(δ, γ)`` held at zero.  ``q`` are the
 structural coordinates of the linear rotor: its physical DOFs (``q = u_s``) or the coordinates
 of a reduced basis ``u_s = T q`` (:mod:`.reduction`); the kernel only sees the matrices
 
@@ -88,9 +90,9 @@ class SystemArrays(NamedTuple):
     Tj: np.ndarray
     Bu: np.ndarray
     gravity: float
-    brg_support: np.ndarray      # support index of each tilting-pad bearing
+    brg_support: np.ndarray      # support index of each film bearing (pads, then journals)
     brg_damper: np.ndarray       # damper index of each bearing, −1 if its housing is fixed
-    pad_dyn: np.ndarray          # (n_pads, N_PAD_DYN)
+    pad_dyn: np.ndarray          # (n_pads, N_PAD_DYN), the films with DOFs come first
     damper_dyn: np.ndarray       # (n_dampers, N_DAMPER_DYN)
     lin_support: np.ndarray      # support index of each linear bearing
     lin_kc: np.ndarray           # (n_lin, 8): kxx kxy kyx kyy cxx cxy cyx cyy
@@ -173,6 +175,7 @@ def rhs(t, y, dy, S, W, ctrl, unb):
     """
     nq = S.n_q
     n_pads = S.pad_dyn.shape[0]
+    n_films = S.pad_params.shape[0]
     n_dmp = S.damper_dyn.shape[0]
     nu = nq + 2 * n_pads + 2 * n_dmp
     phi, om, omd = speed_at(t, ctrl)
@@ -217,10 +220,10 @@ def rhs(t, y, dy, S, W, ctrl, unb):
         W.housing[d, 2] = y[nu + h0 + 2 * d]
         W.housing[d, 3] = y[nu + h0 + 2 * d + 1]
     hmin = 1e300
-    if n_pads > 0:
+    if n_films > 0:
         pad_films(W.journal, W.pads, om, S.pad_params, S.pad_bearing, S.pad_node_off, S.pad_trig,
                   S.pad_weights, W.pad_res, W.pad_pressure, W.pad_work, W.pad_fixed)
-        for k in range(n_pads):
+        for k in range(n_films):
             rel = contact_margin(W.pad_res[k, PAD_HMIN], S.pad_params[k, P_CONTACT],
                                  S.pad_params[k, P_CP], S.pad_params[k, P_SOLID])
             if rel < hmin:
@@ -233,8 +236,8 @@ def rhs(t, y, dy, S, W, ctrl, unb):
                                  S.dmp_params[d, D_CD], S.dmp_params[d, D_SOLID])
             if rel < hmin:
                 hmin = rel
-    # support forces: pad films on the journal, linear bearings
-    for k in range(n_pads):
+    # support forces: pad and lobe films on the journal, linear bearings
+    for k in range(n_films):
         s = S.brg_support[S.pad_bearing[k]]
         W.fj[2 * s] += W.pad_res[k, PAD_FX]
         W.fj[2 * s + 1] += W.pad_res[k, PAD_FY]
@@ -320,13 +323,13 @@ def pad_weight_loads(S: SystemArrays, gravity: float
 
 def make_workspace(S: SystemArrays, n_unbalance: int) -> Workspace:
     """Allocate the scratch arrays for system ``S``."""
-    n_pads = S.pad_dyn.shape[0]
+    n_films = S.pad_params.shape[0]
     n_dmp = S.damper_dyn.shape[0]
     pad_work, pad_fixed = scratch(S.pad_node_off, N_WORK_ROWS)
     dmp_work, dmp_fixed = scratch(S.dmp_node_off, N_WORK_ROWS)
     return Workspace(
-        journal=np.zeros((S.brg_support.shape[0], 4)), pads=np.zeros((n_pads, 4)),
-        housing=np.zeros((n_dmp, 4)), pad_res=np.zeros((n_pads, N_PAD_RESULTS)),
+        journal=np.zeros((S.brg_support.shape[0], 4)), pads=np.zeros((n_films, 4)),
+        housing=np.zeros((n_dmp, 4)), pad_res=np.zeros((n_films, N_PAD_RESULTS)),
         dmp_res=np.zeros((n_dmp, N_DAMPER_RESULTS)),
         pad_pressure=np.zeros(max(int(S.pad_node_off[-1]), 1)),
         dmp_pressure=np.zeros(max(int(S.dmp_node_off[-1]), 1)),

@@ -4,9 +4,10 @@ The shaft is condensed onto the ``x, y`` DOFs of its support nodes (``s``):
 
     K_c u_s = F_c + f_s(u_s, pads),   K_c = K_ss − K_so K_oo⁻¹ K_os,   F_c = F_s − K_so K_oo⁻¹ F_o
 
-and solved together with each pad's balance ``M_p + Q_δ = k_rot δ``, ``F_p + Q_γ = k_piv γ``
-(``Q``: the pad's weight, :func:`.dynamics.pad_weight_loads`) and, for a damper with a
-centering spring, the housing balance ``k_c x_sd = Σ pivot forces − m_h g ŷ``.
+(``f_s``: the film forces of the pads and of the journal bearings' fixed lobes, the linear
+bearings) and solved together with each pad's balance ``M_p + Q_δ = k_rot δ``,
+``F_p + Q_γ = k_piv γ`` (``Q``: the pad's weight, :func:`.dynamics.pad_weight_loads`) and,
+for a damper with a centering spring, the housing balance ``k_c x_sd = Σ pivot forces − m_h g ŷ``.
 A damper without a centering spring has no static load capacity (the squeeze film carries load
 only while the housing moves, eq (A4) with ``∂h/∂t = 0`` gives ``p = 0``): its housing is held
 at the damper centre for the equilibrium and released at ``t = 0``.  The film model is only
@@ -65,12 +66,13 @@ def _pads_in_equilibrium(pk, S, journal: np.ndarray, om: float, q_delta: np.ndar
     n = S.pad_dyn.shape[0]
     kpiv = S.pad_dyn[:, PD_KPIV]
     krot = S.pad_dyn[:, PD_KROT]
-    step = 0.05 * S.pad_params[:, P_CP] / S.pad_params[:, P_ARM]
+    step = 0.05 * S.pad_params[:n, P_CP] / S.pad_params[:n, P_ARM]
     gm = np.zeros(n)
 
     def tilt_moment(dl):
         nonlocal gm
-        res = pk.evaluate(journal, np.column_stack([dl, gm, 0 * dl, 0 * gm]), om)
+        res = pk.evaluate(journal, film_states(S, dl, gm), om)
+        res = replace(res, fp=res.fp[:n], mp=res.mp[:n], h_min=res.h_min[:n])
         closed = res.h_min <= 0.0
         gm = np.where(closed, gm, (res.fp + q_gamma) / kpiv)
         return res.mp - krot * dl + q_delta, closed
@@ -94,6 +96,17 @@ def _pads_in_equilibrium(pk, S, journal: np.ndarray, om: float, q_delta: np.ndar
         lo = np.where(beyond, lo, mid)
         hi = np.where(beyond, mid, hi)
     return np.where(sign == 0, 0.0, 0.5 * (lo + hi)), gm
+
+
+def film_states(S, dl: np.ndarray, gm: np.ndarray) -> np.ndarray:
+    """Return the states ``(δ, γ, δ̇, γ̇)`` of every film of the pad kernel at rest.
+
+    The pads' tilt and pivot displacement, then the fixed lobes of the journal bearings at zero.
+    """
+    out = np.zeros((S.pad_params.shape[0], 4))
+    out[:len(dl), 0] = dl
+    out[:len(gm), 1] = gm
+    return out
 
 
 DISCONTINUOUS_RESIDUAL = 1e-3
@@ -157,9 +170,10 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
     n_d = system.n_dampers
     spring = [d for d in range(n_d) if S.damper_dyn[d, DD_K] > 0.0]
     weight = max(abs(g) * model.rotor.mass, 1.0)
-    cp = S.pad_params[:, P_CP] if n_p else np.zeros(0)
-    radius = S.pad_params[:, P_ARM] if n_p else np.zeros(0)
-    c_ref = float(cp.min()) if n_p else 1e-4
+    n_f = S.pad_params.shape[0]
+    cp = S.pad_params[:n_p, P_CP]
+    radius = S.pad_params[:n_p, P_ARM]
+    c_ref = float(S.pad_params[:, P_CP].min()) if n_f else 1e-4
     dmp_cd = S.dmp_params[:, D_CD] if n_d else np.zeros(0)
     pk = system.pad_kernel
     q_delta, q_gamma, f_weight = pad_weight_loads(S, g)
@@ -185,17 +199,17 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
         f = np.zeros(2 * n_s)
         r_pad = np.zeros(2 * n_p)
         r_h = []
-        if n_p:
-            res = pk.evaluate(journals(us, hs), np.column_stack([dl, gm, 0 * dl, 0 * gm]), om,
-                              cavitation)
+        if n_f:
+            res = pk.evaluate(journals(us, hs), film_states(S, dl, gm), om, cavitation)
             if np.any(res.h_min <= 0):
                 return np.full_like(z, 1e3)
-            for k in range(n_p):
+            for k in range(n_f):
                 s = S.brg_support[S.pad_bearing[k]]
                 f[2 * s] += res.fx[k]
                 f[2 * s + 1] += res.fy[k]
-            r_pad[:n_p] = (res.mp - S.pad_dyn[:, PD_KROT] * dl + q_delta) / (weight * radius)
-            r_pad[n_p:] = (res.fp - S.pad_dyn[:, PD_KPIV] * gm + q_gamma) / weight
+            r_pad[:n_p] = (res.mp[:n_p] - S.pad_dyn[:, PD_KROT] * dl + q_delta) / \
+                (weight * radius)
+            r_pad[n_p:] = (res.fp[:n_p] - S.pad_dyn[:, PD_KPIV] * gm + q_gamma) / weight
             for d in spring:
                 fx, fy = 0.0, -S.damper_dyn[d, DD_MASS] * g
                 for k in range(n_p):
@@ -258,8 +272,8 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
         return z
 
     z0 = np.zeros(2 * n_s + 2 * n_p + 2 * len(spring))
-    discontinuous = any(s.tilting_pad.cavitation == "reynolds_no_reformation"
-                        for s in model.tilting_pad_supports)
+    discontinuous = any(s.film_bearing.cavitation == "reynolds_no_reformation"
+                        for s in model.film_supports)
     accept = DISCONTINUOUS_RESIDUAL if discontinuous else 1e-6
     best = None
     for start in starts():

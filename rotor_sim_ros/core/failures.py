@@ -31,7 +31,8 @@ class FailureEvent:
     one step: the integration is unstable), ``"non_finite"`` or ``"diverged"``; ``time`` the
     sim time of the offending state or stage (s); ``support`` and ``pad`` (1-based, ``None``
     for a damper film or a non-film failure) locate the thinnest film; ``element`` is
-    ``"pad"`` or ``"damper"``; ``min_film`` its minimum film thickness (m, ``≤ 0`` when the
+    ``"pad"``, ``"lobe"`` (of a journal bearing) or ``"damper"``;
+    ``min_film`` its minimum film thickness (m, ``≤ 0`` when the
     surfaces touch); ``film_before`` the same film one step earlier (m) and ``dt`` the step (s).
     """
 
@@ -54,8 +55,8 @@ class FailureEvent:
         """Human-readable location, e.g. ``left/pad4`` or ``right/damper``."""
         if self.support is None:
             return "system"
-        if self.element == "pad":
-            return f"{self.support}/pad{self.pad}"
+        if self.element in ("pad", "lobe"):
+            return f"{self.support}/{self.element}{self.pad}"
         return f"{self.support}/{self.element}"
 
     def describe(self) -> str:

@@ -100,11 +100,12 @@ def chunk_truth(raw: Chunk, sim: Simulation, first_index: int, n: int) -> dict:
     pads = raw.data["pads"][4::5]
     dmp = raw.data["dampers"][4::5]
     S = sim.system.arrays
+    n_pads = sim.system.n_pads
     films = {"min_pad_film": float(pads.min()) if pads.size else None,
              "min_damper_film": float(dmp.min()) if dmp.size else None,
-             "pad_contact_fraction": _contact_fraction(pads, S.pad_params[:, P_CONTACT],
-                                                       S.pad_params[:, P_CP],
-                                                       S.pad_params[:, P_SOLID]),
+             "pad_contact_fraction": _contact_fraction(pads, S.pad_params[:n_pads, P_CONTACT],
+                                                       S.pad_params[:n_pads, P_CP],
+                                                       S.pad_params[:n_pads, P_SOLID]),
              "damper_contact_fraction": _contact_fraction(dmp, S.dmp_params[:, D_CONTACT],
                                                           S.dmp_params[:, D_CD],
                                                           S.dmp_params[:, D_SOLID])}

@@ -76,7 +76,7 @@ class JacobianWork(NamedTuple):
     Sinv: np.ndarray
     Fp: np.ndarray        # (2 n_supports, n_u) support-force derivatives w.r.t. u
     Fv: np.ndarray        # … and w.r.t. v
-    Dv: np.ndarray        # (n_pads, 5, 8) vs (X, Y, δ, γ, Ẋ, Ẏ, δ̇, γ̇)
+    Dv: np.ndarray        # (n_films, 5, 8) vs (X, Y, δ, γ, Ẋ, Ẏ, δ̇, γ̇)
     Dd: np.ndarray        # (n_dampers, 2, 4) damper force vs housing (x, y, ẋ, ẏ)
     pressure: np.ndarray
     dmp_pressure: np.ndarray
@@ -87,13 +87,14 @@ class JacobianWork(NamedTuple):
 def make_jacobian_work(S: SystemArrays, W: Workspace) -> JacobianWork:
     """Allocate the Jacobian arrays for system ``S``."""
     n_pads = S.pad_dyn.shape[0]
+    n_films = S.pad_params.shape[0]
     n_dmp = S.damper_dyn.shape[0]
     nu = S.n_q + 2 * n_pads + 2 * n_dmp
     ns2 = S.Tj.shape[0]
     return JacobianWork(
         Jp=np.zeros((nu, nu)), Jv=np.zeros((nu, nu)), Sm=np.zeros((nu, nu)),
         Sinv=np.zeros((nu, nu)), Fp=np.zeros((ns2, nu)), Fv=np.zeros((ns2, nu)),
-        Dv=np.zeros((n_pads, N_PAD_OUTPUTS, N_PAD_INPUTS)),
+        Dv=np.zeros((n_films, N_PAD_OUTPUTS, N_PAD_INPUTS)),
         Dd=np.zeros((n_dmp, N_DAMPER_OUTPUTS, N_DAMPER_INPUTS)),
         pressure=np.zeros_like(W.pad_pressure),
         dmp_pressure=np.zeros_like(W.dmp_pressure), row=np.zeros(nu),
@@ -107,9 +108,9 @@ def system_film_derivatives(om, S, W, J):
     Exact film derivatives (for the cavitated sets) at the film inputs left in ``W`` by the
     last :func:`.dynamics.rhs` call.
     """
-    n_pads = S.pad_dyn.shape[0]
+    n_films = S.pad_params.shape[0]
     n_dmp = S.damper_dyn.shape[0]
-    if n_pads > 0:
+    if n_films > 0:
         pad_film_derivatives(W.journal, W.pads, om, S.pad_params, S.pad_bearing,
                              S.pad_node_off, S.pad_trig, S.pad_weights, W.pad_fixed, J.Dv,
                              J.pressure, W.pad_work)
@@ -152,10 +153,20 @@ def assemble_jacobian(t, y, S, W, J, ctrl, hg):
                 Fp[2 * s + a, c] -= kc[2 * a] * S.Tj[2 * s, c] + kc[2 * a + 1] * S.Tj[2 * s + 1, c]
                 Fv[2 * s + a, c] -= kc[4 + 2 * a] * S.Tj[2 * s, c] \
                     + kc[5 + 2 * a] * S.Tj[2 * s + 1, c]
-    for k in range(n_pads):
+    for k in range(S.pad_params.shape[0]):
         b = S.pad_bearing[k]
         s = S.brg_support[b]
         d = S.brg_damper[b]
+        if k >= n_pads:
+            # a fixed lobe of a journal bearing: its force on the journal only
+            for o in (PAD_FX, PAD_FY):
+                for c in range(nq):
+                    tx = S.Tj[2 * s, c]
+                    ty = S.Tj[2 * s + 1, c]
+                    Fp[2 * s + o - PAD_FX, c] += J.Dv[k, o, PAD_X] * tx + J.Dv[k, o, PAD_Y] * ty
+                    Fv[2 * s + o - PAD_FX, c] += J.Dv[k, o, PAD_RATE + PAD_X] * tx \
+                        + J.Dv[k, o, PAD_RATE + PAD_Y] * ty
+            continue
         pd = S.pad_dyn[k]
         ip = nq + 2 * k
         for o in range(N_PAD_OUTPUTS):

@@ -1,6 +1,7 @@
 """Linearisation about the static equilibrium: bearing coefficients and system modes.
 
-Bearing coefficients (per tilting-pad bearing, 8 per bearing).  The film forces are
+Bearing coefficients (per film bearing, 8 per bearing: tilting-pad bearings and fixed-geometry
+journal bearings, whose lobes have no degrees of freedom to condense).  The film forces are
 differentiated at the static equilibrium by central differences of the nonlinear film model
 (:class:`.tilting_pad.PadFilmKernel`): journal ``(X, Y, Ẋ, Ẏ)`` and each pad's
 ``(δ, γ, δ̇, γ̇)``.  With ``x_j = (X, Y)`` and ``q = (δ, γ)`` of all pads,
@@ -37,7 +38,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .dynamics import PD_CPIV, PD_CROT, PD_I, PD_KPIV, PD_KROT, PD_M
-from .equilibrium import EquilibriumError, static_equilibrium
+from .equilibrium import EquilibriumError, film_states, static_equilibrium
 from .fault_kernels import static_fault_terms
 from .jacobian import assemble_jacobian, make_jacobian_work
 from .speed import SpeedSegment
@@ -84,10 +85,11 @@ def bearing_film_derivatives(system: RotorSystem, journal: np.ndarray, pads: np.
     """
     pk = system.pad_kernel
     S = system.arrays
-    pads_of = np.flatnonzero(S.pad_bearing == bearing)
+    films_of = np.flatnonzero(S.pad_bearing == bearing)
+    pads_of = films_of[films_of < system.n_pads]    # a journal bearing's lobes do not move
     n = len(pads_of)
-    cp = S.pad_params[pads_of[0], P_CP]
-    radius = S.pad_params[pads_of[0], P_ARM]
+    cp = S.pad_params[films_of[0], P_CP]
+    radius = S.pad_params[films_of[0], P_ARM]
 
     def forces(jr: np.ndarray, pd: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         jarr = np.array(journal, dtype=float).reshape(-1, 4).copy()
@@ -95,7 +97,7 @@ def bearing_film_derivatives(system: RotorSystem, journal: np.ndarray, pads: np.
         parr = np.array(pads, dtype=float).reshape(-1, 4).copy()
         parr[pads_of] = pd
         res = pk.evaluate(jarr, parr, speed)
-        fj = np.array([res.fx[pads_of].sum(), res.fy[pads_of].sum()])
+        fj = np.array([res.fx[films_of].sum(), res.fy[films_of].sum()])
         g = np.column_stack([res.mp[pads_of], res.fp[pads_of]]).ravel()
         return fj, g
 
@@ -132,10 +134,12 @@ def bearing_film_derivatives(system: RotorSystem, journal: np.ndarray, pads: np.
 
 def bearing_coefficients(system: RotorSystem, speed: float | None = None,
                          whirl_ratio: float = 1.0) -> list[BearingCoefficients]:
-    """Frequency-reduced coefficients of every tilting-pad bearing.
+    """Frequency-reduced coefficients of every film bearing.
 
-    Frequency-reduced coefficients of every tilting-pad bearing at the static equilibrium,
-    pad DOFs condensed at the whirl frequency ``whirl_ratio · Ω``.
+    Frequency-reduced coefficients of every film bearing (:attr:`.model.Model.film_supports`:
+    the tilting-pad bearings, then the journal bearings) at the static equilibrium, pad DOFs
+    condensed at the whirl frequency ``whirl_ratio · Ω`` (a journal bearing has none: its
+    coefficients do not depend on the whirl).
     """
     model = system.model
     om = model.speed if speed is None else float(speed)
@@ -149,13 +153,18 @@ def bearing_coefficients(system: RotorSystem, speed: float | None = None,
         d = S.brg_damper[b]
         journal[b, :2] = eq.shaft[4 * node:4 * node + 2] - (eq.housings[d] if d >= 0 else 0.0) \
             - offsets[s]
-    pads = np.column_stack([eq.pads, np.zeros_like(eq.pads)])
+    pads = film_states(S, eq.pads[:, 0], eq.pads[:, 1])
     base = system.pad_kernel.evaluate(journal, pads, om)
     w = whirl_ratio * om
     result = []
-    for b, sup in enumerate(model.tilting_pad_supports):
+    for b, sup in enumerate(model.film_supports):
         D = bearing_film_derivatives(system, journal, pads, om, b)
-        pads_of = np.flatnonzero(S.pad_bearing == b)
+        films_of = np.flatnonzero(S.pad_bearing == b)
+        load = np.array([base.fx[films_of].sum(), base.fy[films_of].sum()])
+        if sup.journal is not None:
+            result.append(BearingCoefficients(sup.name, om, w, -D["Fj_x"], -D["Fj_v"], load))
+            continue
+        pads_of = films_of
         pdyn = S.pad_dyn[pads_of]
         Mq = np.diag(np.column_stack([pdyn[:, PD_I], pdyn[:, PD_M]]).ravel())
         Kq = np.diag(np.column_stack([pdyn[:, PD_KROT], pdyn[:, PD_KPIV]]).ravel())
@@ -164,7 +173,6 @@ def bearing_coefficients(system: RotorSystem, speed: float | None = None,
         q_per_x = np.linalg.solve(A, D["G_x"] + 1j * w * D["G_v"])
         Z = -(D["Fj_x"] + 1j * w * D["Fj_v"]) - (D["Fj_q"] + 1j * w * D["Fj_qd"]) @ q_per_x
         C = Z.imag / w if w != 0 else -D["Fj_v"]
-        load = np.array([base.fx[pads_of].sum(), base.fy[pads_of].sum()])
         result.append(BearingCoefficients(sup.name, om, w, Z.real.copy(), C, load))
     return result
 

@@ -10,6 +10,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .journal_bearing import JournalBearing
 from .rotor import Rotor
 from .squeeze_film import SqueezeFilmDamper
 from .tilting_pad import TiltingPadBearing
@@ -51,18 +52,29 @@ class Support:
     """A named support at a shaft node.
 
     A named support at a shaft node: a tilting-pad bearing (optionally inside a
-    squeeze-film damper) or a linear bearing.
+    squeeze-film damper), a fixed-geometry journal bearing or a linear bearing.
     """
 
     name: str
     tilting_pad: TiltingPadBearing | None = None
     damper: SqueezeFilmDamper | None = None
     linear: LinearBearing | None = None
+    journal: JournalBearing | None = None
 
     @property
     def node(self) -> int:
         """Shaft node of the support."""
-        return self.tilting_pad.node if self.tilting_pad is not None else self.linear.node
+        for part in (self.tilting_pad, self.journal, self.linear):
+            if part is not None:
+                return part.node
+        raise ValueError(f"support {self.name!r} has no bearing")
+
+    @property
+    def film_bearing(self) -> TiltingPadBearing | None:
+        """The support's films as a pad bearing: its tilting pads or its fixed lobes."""
+        if self.tilting_pad is not None:
+            return self.tilting_pad
+        return self.journal.film_bearing() if self.journal is not None else None
 
 
 @dataclass(frozen=True)
@@ -127,6 +139,20 @@ class Model:
     def tilting_pad_supports(self) -> tuple[Support, ...]:
         """Supports with a tilting-pad bearing, in file order."""
         return tuple(s for s in self.supports if s.tilting_pad is not None)
+
+    @property
+    def journal_supports(self) -> tuple[Support, ...]:
+        """Supports with a fixed-geometry journal bearing, in file order."""
+        return tuple(s for s in self.supports if s.journal is not None)
+
+    @property
+    def film_supports(self) -> tuple[Support, ...]:
+        """Supports with a film bearing: the tilting-pad ones, then the journal bearings.
+
+        The order of the bearings in the pad film kernel (:class:`.system.RotorSystem`): the
+        tilting pads, which have degrees of freedom, come first, then the fixed lobes.
+        """
+        return self.tilting_pad_supports + self.journal_supports
 
     @property
     def damper_supports(self) -> tuple[Support, ...]:

@@ -254,9 +254,10 @@ def _contact_thresholds(integ: Section, supports: tuple[Support, ...]) -> tuple[
     goes on; with ``stop`` it stops the run (the paper's).
 
     A number sets the same thickness for both film kinds; a mapping ``{pads, dampers}`` sets
-    each (absent: 0).  Each must stay below the smallest clearance of its film kind.
+    each (absent: 0; ``pads`` also sets the lobes of the journal bearings).  Each must stay
+    below the smallest clearance of its film kind.
     """
-    tpb = [s for s in supports if s.tilting_pad is not None]
+    tpb = [s for s in supports if s.film_bearing is not None]
     dmp = [s for s in supports if s.damper is not None]
     mapping = isinstance(integ.raw("contact_threshold", 0.0, "a thickness, m"), dict)
     sec = integ.section("contact_threshold", ("pads", "dampers")) if mapping else integ
@@ -271,7 +272,7 @@ def _contact_thresholds(integ: Section, supports: tuple[Support, ...]) -> tuple[
             return sec.number(key, f"m; 0 for a model without {what}s", Range(0.0, 0.0), 0.0)
         return 0.0
 
-    h_pad = read("pads", [(s.name, s.tilting_pad.pad_clearance) for s in tpb], "pad")
+    h_pad = read("pads", [(s.name, s.film_bearing.pad_clearance) for s in tpb], "pad")
     h_dmp = read("dampers", [(s.name, s.damper.clearance) for s in dmp], "damper")
     solid = None
     if integ.choice("on_contact", ON_CONTACT, "continue") == "continue":
@@ -289,7 +290,9 @@ def _contact_thresholds(integ: Section, supports: tuple[Support, ...]) -> tuple[
                                                 contact=solid)
                          if s.tilting_pad is not None else None,
                          damper=replace(s.damper, contact_threshold=h_dmp, contact=solid)
-                         if s.damper is not None else None) for s in supports)
+                         if s.damper is not None else None,
+                         journal=replace(s.journal, contact_threshold=h_pad, contact=solid)
+                         if s.journal is not None else None) for s in supports)
 
 
 def _build_model(d: Any, source: str, origin: str) -> Model:

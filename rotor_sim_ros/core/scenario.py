@@ -127,6 +127,6 @@ def check_speed(model: Model, speed: float, source: str, path: str) -> None:
     Raises :class:`ModelFileError` naming ``source`` and ``path`` when the film Reynolds number
     ``ρ R Ω h / μ`` at ``h = 2 Cp`` exceeds the turbulence model's range at ``speed``.
     """
-    for s in model.tilting_pad_supports:
-        check_reynolds(source, path, s.tilting_pad, speed,
+    for s in model.film_supports:
+        check_reynolds(source, path, s.film_bearing, speed,
                        f"support {s.name!r} at the target speed")

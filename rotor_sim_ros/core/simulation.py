@@ -161,11 +161,12 @@ class Simulation:
         ch: dict[str, list[Channel]] = {g: [] for g in GROUPS}
         for p in m.probes:
             ch["probes"].append(Channel(p.name, "m", "probes"))
-        for s in m.tilting_pad_supports:
+        for s in m.film_supports:
             ch["journal"] += [Channel(f"{s.name}_x", "m", "journal"),
                               Channel(f"{s.name}_y", "m", "journal")]
             ch["bearing"] += [Channel(f"{s.name}_fx", "N", "bearing"),
                               Channel(f"{s.name}_fy", "N", "bearing")]
+        for s in m.tilting_pad_supports:
             for k in range(len(s.tilting_pad.pads)):
                 base = f"{s.name}_pad{k + 1}_"
                 ch["pads"] += [Channel(base + "tilt", "rad", "pads"),
@@ -211,7 +212,7 @@ class Simulation:
                     math.sin(p.angle) * housing_row(p.support, 1)
             rows.append(r)
         self._n_probe = len(m.probes)
-        for s in m.tilting_pad_supports:
+        for s in m.film_supports:
             for c in (0, 1):
                 rows.append(node_row(s.node, c) - housing_row(s.name, c))
         for k in range(sys_.n_pads):
@@ -248,7 +249,7 @@ class Simulation:
             self._ctrl, self._unb, self._obs)
         self.failure: FailureEvent | None = None
         self._rng = np.random.Generator(np.random.PCG64(self.seed))
-        self._last_films = np.full(self.system.n_pads + self.system.n_dampers, np.nan)
+        self._last_films = np.full(self.system.n_films + self.system.n_dampers, np.nan)
 
     @property
     def step_index(self) -> int:
@@ -408,7 +409,7 @@ class Simulation:
             probes += self.model.probe_noise * self._rng.standard_normal((n, npr)).T
         data["probes"] = probes
         i += npr
-        ntpb = len(self.model.tilting_pad_supports)
+        ntpb = len(self.model.film_supports)
         data["journal"] = lin[:, i:i + 2 * ntpb].T.copy()
         i += 2 * ntpb
         tiltpiv = lin[:, i:i + 2 * sys_.n_pads]
@@ -418,10 +419,11 @@ class Simulation:
         data["nodes"] = lin[:, i:].T.copy()
         brg = np.zeros((2 * ntpb, n))
         pads = np.zeros((5 * sys_.n_pads, n))
-        for k in range(sys_.n_pads):
+        for k in range(sys_.n_films):
             b = sys_.arrays.pad_bearing[k]
             brg[2 * b] += pad[:, k, PAD_FX]
             brg[2 * b + 1] += pad[:, k, PAD_FY]
+        for k in range(sys_.n_pads):
             pads[5 * k] = tiltpiv[:, 2 * k]
             pads[5 * k + 1] = tiltpiv[:, 2 * k + 1]
             pads[5 * k + 2] = pad[:, k, PAD_FP]
@@ -444,7 +446,7 @@ class Simulation:
         return Chunk(first, self.dt, data, events, np.ascontiguousarray(flt.transpose(1, 2, 0)))
 
     def _relative_films(self, pad_res: np.ndarray, dmp_res: np.ndarray) -> np.ndarray:
-        """Minimum film of every pad, then every damper, over its clearance."""
+        """Minimum film of every pad and lobe, then every damper, over its clearance."""
         S = self.system.arrays
         return np.concatenate([pad_res[:, PAD_HMIN] / S.pad_params[:, P_CP],
                                dmp_res[:, DAMPER_HMIN] / S.dmp_params[:, D_CD]])
@@ -461,7 +463,7 @@ class Simulation:
                 integrators.DIVERGED: DIVERGED}[f.code]
         W, S = self.integrator.W, self.system.arrays
         films = self._relative_films(W.pad_res, W.dmp_res)
-        names_tpb = [s.name for s in self.model.tilting_pad_supports]
+        names_tpb = [s.name for s in self.model.film_supports]
         names_dmp = [s.name for s in self.model.damper_supports]
         solid = np.concatenate([S.pad_params[:, P_SOLID], S.dmp_params[:, D_SOLID]]) > 0.0
         margins = np.where(solid, films + 1.0, films - np.concatenate(
@@ -470,13 +472,14 @@ class Simulation:
         i = int(np.argmin(margins)) if films.size else -1
         where: tuple[str | None, str | None, int | None] = (None, None, None)
         clearance = math.nan
-        if 0 <= i < self.system.n_pads:
+        if 0 <= i < self.system.n_films:
             b = int(S.pad_bearing[i])
             first_pad = int(np.flatnonzero(S.pad_bearing == b)[0])
-            where = (names_tpb[b], "pad", i - first_pad + 1)
+            where = (names_tpb[b], "pad" if i < self.system.n_pads else "lobe",
+                     i - first_pad + 1)
             clearance = S.pad_params[i, P_CP]
         elif i >= 0:
-            d = i - self.system.n_pads
+            d = i - self.system.n_films
             where = (names_dmp[d], "damper", None)
             clearance = S.dmp_params[d, D_CD]
         min_film = float(films[i] * clearance) if i >= 0 else math.nan

@@ -1,4 +1,7 @@
-"""The ``supports`` of a model file: tilting-pad bearings, their pads, dampers, linear bearings.
+"""The ``supports`` of a model file: tilting-pad bearings, dampers, journal and linear bearings.
+
+Tilting-pad bearings with their pads, squeeze-film dampers, fixed-geometry journal bearings
+(plain, two-lobe) and linear bearings.
 
 Read by :func:`read_supports` for :mod:`.modelfile`; :func:`check_reynolds` is also the check of
 a scenario's or the live node's target speed (:func:`.scenario.check_speed`).  The fields are
@@ -11,6 +14,7 @@ import math
 from typing import Any
 
 from .film import CAVITATION_MODELS
+from .journal_bearing import JOURNAL_TYPES, JournalBearing
 from .model import LinearBearing, Support
 from .schema import (
     ANY,
@@ -36,10 +40,11 @@ from .tilting_pad import (
 )
 from .turbulence import RE_MAX
 
-SUPPORT_TYPES = ("tilting_pad", "linear")
+SUPPORT_TYPES = ("tilting_pad", "linear") + JOURNAL_TYPES
 PAD_MASS_TOLERANCE = 1.0e-3
 MIN_PAD_ELEMENTS = 4
 MIN_DAMPER_ELEMENTS = 8
+MIN_LOBE_ELEMENTS = 8
 
 UNIT_OPEN = Range(0.0, 1.0, True, True)
 DEG_ANGLE = Range(0.0, 360.0, hi_open=True)
@@ -58,6 +63,9 @@ _PAD_KEYS = ("pivot_angles_deg", "pivot_angles", "arc_deg", "arc", "offset", "ma
 _GEOMETRY_KEYS = ("thickness", "density")
 _DAMPER_KEYS = ("diameter", "length", "clearance", "viscosity", "housing_mass", "n_elements",
                 "axial_exponent", "cavitation", "centering_stiffness", "centering_damping")
+_JOURNAL_KEYS = ("diameter", "length", "clearance", "preload", "grooves_deg", "groove_width_deg",
+                 "viscosity", "density", "n_elements", "axial_exponent", "turbulence",
+                 "cavitation")
 _COEFF_KEYS = ("kxx", "kxy", "kyx", "kyy", "cxx", "cxy", "cyx", "cyy")
 
 
@@ -243,6 +251,63 @@ def _damper(sec: Section, node: int, bearing: TiltingPadBearing) -> SqueezeFilmD
         centering_damping=d.number("centering_damping", "N·s/m", NON_NEGATIVE, 0.0))
 
 
+def _grooves(b: Section, kind: str) -> tuple[tuple[float, ...], float]:
+    """Read the axial supply grooves: centre angles (rad, increasing) and their width (rad)."""
+    src = b.src
+    if kind == "two_lobe":
+        items = b.items("grooves_deg", [0.0, 180.0], what="groove angles, deg")
+        if len(items) != 2:
+            raise bad(src, b.sub("grooves_deg"), [v for _, v in items],
+                      "a two-lobe bearing has exactly two grooves, one between its lobes at "
+                      "each end (default [0, 180]: the horizontal split)")
+    else:
+        items = b.items("grooves_deg", [], what="groove angles, deg")
+    angles = [check_number(src, p, v, "deg", DEG_ANGLE) for p, v in items]
+    for i in range(1, len(angles)):
+        if angles[i] <= angles[i - 1]:
+            raise bad(src, items[i][0], items[i][1],
+                      f"must be > grooves_deg[{i - 1}] = {fmt(angles[i - 1])} (deg): the list "
+                      f"is strictly increasing, each {DEG_ANGLE}")
+    if not angles:
+        if b.has("groove_width_deg"):
+            raise fail(src, b.sub("groove_width_deg"), "only allowed with grooves_deg (a "
+                                                       "bearing without grooves has none)")
+        return (), 0.0
+    gaps = [(angles[(i + 1) % len(angles)] - a) % 360.0 or 360.0 for i, a in enumerate(angles)]
+    width = b.number("groove_width_deg", f"deg, below the smallest spacing of the grooves "
+                                         f"{fmt(min(gaps))} deg",
+                     Range(0.0, min(gaps), True, True), min(20.0, 0.5 * min(gaps)))
+    return tuple(math.radians(a) for a in angles), math.radians(width)
+
+
+def _journal(sec: Section, node: int, speed: float, kind: str) -> JournalBearing:
+    b = sec.section("bearing", _JOURNAL_KEYS)
+    if kind == "two_lobe":
+        preload = b.number("preload", "m = 1 − Cb/Cp of each lobe", Range(0.0, 1.0, False, True))
+    elif b.has("preload"):
+        raise fail(b.src, b.sub("preload"), "only allowed on a two_lobe bearing (a plain "
+                                            "bearing's bore is cylindrical)")
+    else:
+        preload = 0.0
+    grooves, width = _grooves(b, kind)
+    brg = JournalBearing(
+        node=node, kind=kind,
+        diameter=b.number("diameter", "m", POSITIVE),
+        length=b.number("length", "m", POSITIVE),
+        clearance=b.number("clearance", "radial clearance of the bore (a two-lobe bearing: "
+                                        "of each lobe, Cp), m", POSITIVE),
+        viscosity=b.number("viscosity", "Pa·s", POSITIVE),
+        density=b.number("density", "kg/m³", POSITIVE),
+        grooves=grooves, groove_width=width, preload=preload,
+        n_elements=b.integer("n_elements", MIN_LOBE_ELEMENTS, "finite elements per lobe (the "
+                                                              "whole ring without grooves)", 60),
+        axial_exponent=b.number("axial_exponent", "n of eq (4)", POSITIVE, 2.0),
+        turbulence=b.flag("turbulence", False),
+        cavitation=b.choice("cavitation", tuple(CAVITATION_MODELS), "reynolds"))
+    check_reynolds(b.src, b.path, brg.film_bearing(), speed, "the operating speed")
+    return brg
+
+
 def _linear(sec: Section, node: int) -> LinearBearing:
     c = sec.section("coefficients", _COEFF_KEYS)
     values = {}
@@ -274,13 +339,22 @@ def read_supports(top: Section, n_nodes: int, speed: float) -> tuple[Support, ..
             brg = _tilting_pad(sec, node, speed)
             damper = _damper(sec, node, brg) if sec.has("damper") else None
             supports.append(Support(name, tilting_pad=brg, damper=damper))
-        else:
-            for key, what in (("bearing", "a tilting-pad bearing"),
-                              ("damper", "a squeeze-film damper (it carries the housing of a "
-                                         "tilting-pad bearing)")):
+        elif kind in JOURNAL_TYPES:
+            for key, what in (("coefficients", "linear coefficients are only allowed on a "
+                                               "support of type linear"),
+                              ("damper", "a squeeze-film damper is only allowed on a support "
+                                         "of type tilting_pad")):
                 if sec.has(key):
-                    raise fail(src, sec.sub(key), f"{what} is only allowed on a support of "
-                                                  "type tilting_pad (this support is linear)")
+                    raise fail(src, sec.sub(key), f"{what} (this support is {kind})")
+            supports.append(Support(name, journal=_journal(sec, node, speed, kind)))
+        else:
+            for key, what in (("bearing", "a film bearing is only allowed on a support of "
+                                          f"type {', '.join(SUPPORT_TYPES[:1] + JOURNAL_TYPES)}"),
+                              ("damper", "a squeeze-film damper (it carries the housing of a "
+                                         "tilting-pad bearing) is only allowed on a support of "
+                                         "type tilting_pad")):
+                if sec.has(key):
+                    raise fail(src, sec.sub(key), f"{what} (this support is linear)")
             supports.append(Support(name, linear=_linear(sec, node)))
     unique(src, names, "support name")
     unique(src, nodes, "support node")

@@ -74,10 +74,13 @@ class RotorSystem:
         else:
             raise ValueError(f"basis {basis!r}: allowed 'full', 'craig_bampton' or a Basis")
         T = self.basis.T
-        self.pad_kernel = PadFilmKernel(tuple(s.tilting_pad for s in model.tilting_pad_supports))
+        # the films of the tilting pads (with their degrees of freedom) first, then the fixed
+        # lobes of the journal bearings (without)
+        self.pad_kernel = PadFilmKernel(tuple(s.film_bearing for s in model.film_supports))
         self.damper_kernel = DamperFilmKernel(tuple(s.damper for s in model.damper_supports))
         self.n_q = T.shape[1]
-        self.n_pads = self.pad_kernel.n_pads
+        self.n_pads = sum(len(s.tilting_pad.pads) for s in model.tilting_pad_supports)
+        self.n_films = self.pad_kernel.n_pads
         self.n_dampers = self.damper_kernel.n_dampers
         self.n_u = self.n_q + 2 * self.n_pads + 2 * self.n_dampers
         self.n_y = 2 * self.n_u
@@ -102,6 +105,7 @@ class RotorSystem:
         Tu = self.node_rows(self.unbalance_nodes)
         supports = self.model.supports
         tpb = [i for i, s in enumerate(supports) if s.tilting_pad is not None]
+        films = tpb + [i for i, s in enumerate(supports) if s.journal is not None]
         dmp = [i for i, s in enumerate(supports) if s.damper is not None]
         lin = [i for i, s in enumerate(supports) if s.linear is not None]
         pad_dyn = []
@@ -133,8 +137,8 @@ class RotorSystem:
             AG=c(Minv @ (T.T @ self.G @ T)), ag=c(Minv @ (T.T @ self.Fg)), Bj=c(Minv @ Tj.T),
             Tj=c(Tj), Bu=c(Minv @ Tu.T).reshape(self.n_q, 2 * len(self.unbalance_nodes)),
             gravity=float(self.model.gravity),
-            brg_support=np.array(tpb, dtype=np.int64),
-            brg_damper=np.array([dmp.index(i) if i in dmp else -1 for i in tpb],
+            brg_support=np.array(films, dtype=np.int64),
+            brg_damper=np.array([dmp.index(i) if i in dmp else -1 for i in films],
                                 dtype=np.int64),
             pad_dyn=c(np.array(pad_dyn).reshape(-1, N_PAD_DYN)),
             damper_dyn=c(np.array(damper_dyn, dtype=float).reshape(-1, N_DAMPER_DYN)),

@@ -242,7 +242,14 @@ class TiltingPadBearing:
         return self.pad_clearance * (1.0 - self.pads[0].preload)
 
     def node_angles(self, pad: Pad) -> np.ndarray:
-        """Return the ``n_elements + 1`` node angles of a pad, leading to trailing edge."""
+        """Return the ``n_elements + 1`` node angles of a pad, leading to trailing edge.
+
+        A film round the whole journal (:func:`periodic_film`, the fixed lobe of a grooveless
+        journal bearing) has ``n_elements`` nodes, the trailing edge being the leading one.
+        """
+        if periodic_film(pad):
+            return pad.leading_edge + np.arange(self.n_elements) * (2.0 * np.pi /
+                                                                     self.n_elements)
         return np.linspace(pad.leading_edge, pad.trailing_edge, self.n_elements + 1)
 
     def forces(self, journal: np.ndarray, pads: np.ndarray, speed: float) -> BearingForces:
@@ -254,6 +261,14 @@ class TiltingPadBearing:
         kern = PadFilmKernel((self,))
         return kern.evaluate(np.asarray(journal, float).reshape(1, 4),
                              np.asarray(pads, float).reshape(-1, 4), speed)
+
+
+def periodic_film(pad: Pad) -> bool:
+    """Tell whether a film spans the whole journal (an arc of 2π): periodic, without edges.
+
+    Only a fixed lobe (:mod:`.journal_bearing`) can: a tilting pad's arc is below 360°.
+    """
+    return pad.arc >= 2.0 * np.pi * (1.0 - 1e-12)
 
 
 def solid_params(contact: SolidContact | None, clearance: float, unit: float,
@@ -315,10 +330,11 @@ class BearingForces:
 # columns of the per-pad parameter table
 # (P_ARM: the tilt's lever arm a; P_CONTACT: the contact threshold, m)
 # (P_KC, P_CC: the solid contact's stiffness and damping in p̃ per unit of −h̄ and −∂h̄/∂t,
-# P_MU its friction, P_SOLID 1 when contact is a state, 0 when it stops the run)
+# P_MU its friction, P_SOLID 1 when contact is a state, 0 when it stops the run;
+# P_PERIODIC 1 for a film round the whole journal, :func:`periodic_film`)
 (P_PRELOAD, P_CP, P_ARM, P_DTH, P_B1, P_B2, P_AXIAL, P_RE, P_SCALE, P_TURB, P_CAV, P_MMATRIX,
- P_CONTACT, P_KC, P_CC, P_MU, P_SOLID) = range(17)
-N_PAD_PARAMS = 17
+ P_CONTACT, P_KC, P_CC, P_MU, P_SOLID, P_PERIODIC) = range(18)
+N_PAD_PARAMS = 18
 # rows of the nodal tables after film's (cos θ, sin θ): trig (cos, sin of θ − θp), weights
 T_COS_PIVOT, T_SIN_PIVOT = 2, 3
 W_FP, W_MP, W_FT = 2, 3, 4
@@ -359,12 +375,13 @@ class PadFilmKernel(FilmKernel):
                              1.0 if m_matrix(axial, dth, b1, brg.turbulence) else 0.0,
                              brg.contact_threshold] + solid_params(
                                  brg.contact, cp, brg.viscosity * r * r / (cp * cp),
-                                 brg.axial_exponent))
+                                 brg.axial_exponent) + [float(periodic_film(pad))])
                 fp = (lambda t: np.ones_like(t)) if brg.pivot_force == "printed" else \
                     (lambda t, tp=tp: np.cos(t - tp))
                 w = element_weights(th, [np.cos, np.sin, fp,
                                          lambda t, tp=tp, a=arm: -a * np.sin(t - tp),
-                                         lambda t, tp=tp: np.sin(t - tp)], periodic=False)
+                                         lambda t, tp=tp: np.sin(t - tp)],
+                                    periodic=periodic_film(pad))
                 weights.append(w * scale)
                 trig.append(np.stack([np.cos(th), np.sin(th), np.cos(th - tp), np.sin(th - tp)]))
                 theta.append(np.arctan2(trig[-1][T_SIN], trig[-1][T_COS]) % (2 * np.pi))
@@ -527,7 +544,7 @@ def _pad_load(k, omega, params, work, nn, rhs):
     f = work[WORK_RATE, :nn]
     for i in range(nn):
         f[i] = 0.5 * omega * work[WORK_DH, i] + work[WORK_HT, i]
-    assemble_load(f, params[k, P_DTH], params[k, P_B2], False, rhs)
+    assemble_load(f, params[k, P_DTH], params[k, P_B2], params[k, P_PERIODIC] > 0.0, rhs)
 
 
 @njit
@@ -551,6 +568,7 @@ def pad_films(journal, pads, omega, params, pad_bearing, node_off, trig, weights
         sup = work[WORK_SUP, :nn]
         rhs = work[WORK_RHS, :nn]
         cav = int(params[k, P_CAV])
+        periodic = params[k, P_PERIODIC] > 0.0
         touch = solid_threshold(params[k, P_CONTACT] / params[k, P_CP])
         solid = params[k, P_SOLID] > 0.0 and hmin <= touch
         if solid:
@@ -561,10 +579,10 @@ def pad_films(journal, pads, omega, params, pad_bearing, node_off, trig, weights
                 p[i] = 0.0
         else:
             _pad_load(k, omega, params, work, nn, rhs)
-            if cav != CAV_NONE and params[k, P_MMATRIX] > 0.0 and no_positive_load(rhs, False):
+            if cav != CAV_NONE and params[k, P_MMATRIX] > 0.0 and no_positive_load(rhs, periodic):
                 # a film without positive load carries no pressure (M-matrix): no need for the
                 # turbulence factors, the matrix or a solve
-                set_unloaded(rhs, False, p, fixed[o0:o0 + nn])
+                set_unloaded(rhs, periodic, p, fixed[o0:o0 + nn])
                 unloaded = True
         if unloaded:
             for o in (PAD_FX, PAD_FY, PAD_FP, PAD_MP, PAD_FT, PAD_ITER):
@@ -574,9 +592,9 @@ def pad_films(journal, pads, omega, params, pad_bearing, node_off, trig, weights
         else:
             pad_film_turbulence(k, omega, params, node_off, work)
             assemble_matrix(work[WORK_H, :nn], work[WORK_IKX, :nn], work[WORK_IKZ, :nn],
-                            params[k, P_DTH], params[k, P_B1], params[k, P_AXIAL], False, sub,
-                            dia, sup)
-            it = solve_film(sub, dia, sup, rhs, False, cav, p, fixed[o0:o0 + nn],
+                            params[k, P_DTH], params[k, P_B1], params[k, P_AXIAL], periodic,
+                            sub, dia, sup)
+            it = solve_film(sub, dia, sup, rhs, periodic, cav, p, fixed[o0:o0 + nn],
                             work[:N_SOLVER_ROWS, :nn])
             pad_outputs(weights, o0, nn, p, out[k, :N_PAD_OUTPUTS])
             out[k, PAD_ITER] = it
@@ -786,11 +804,12 @@ def _pad_film_columns(k, omega, params, node_off, trig, weights, fixed, out, pre
         du[i] = 3.0 * h2 * ikx[i] + h2 * h[i] * sx * re_fac
         dv[i] = 3.0 * h2 * ikz[i] + h2 * h[i] * sz * re_fac
     _pad_load(k, omega, params, work, nn, rhs)
-    assemble_matrix(h, ikx, ikz, dth, b1, axial, False, sub, dia, sup)
+    periodic = params[k, P_PERIODIC] > 0.0
+    assemble_matrix(h, ikx, ikz, dth, b1, axial, periodic, sub, dia, sup)
     fac = work[:N_FACTOR_ROWS, :nn]
-    factor_fixed_set(sub, dia, sup, fx_set, False, fac)
+    factor_fixed_set(sub, dia, sup, fx_set, periodic, fac)
     p0 = pressure[o0:o0 + nn]
-    solve_factored(fac, rhs, fx_set, False, p0)
+    solve_factored(fac, rhs, fx_set, periodic, p0)
     dp = work[WORK_DH, :nn]     # ∂h̄/∂θ is not needed any more: reuse as the column
     s_h = work[WORK_HT, :nn]    # sensitivity of h̄ (positions) or of ∂h̄/∂t (rates)
     tmp = work[WORK_RATE, :nn]  # sensitivity of ∂h̄/∂θ (positions)
@@ -804,16 +823,17 @@ def _pad_film_columns(k, omega, params, node_off, trig, weights, fixed, out, pre
             # load of ½ ω δ(∂h̄/∂θ), minus the matrix change times the pressure
             for i in range(nn):
                 tmp[i] *= 0.5 * omega
-            assemble_load(tmp, dth, b2, False, rhs)
-            subtract_matrix_change(du, dv, s_h, p0, dth, b1, axial, False, rhs)
+            assemble_load(tmp, dth, b2, periodic, rhs)
+            subtract_matrix_change(du, dv, s_h, p0, dth, b1, axial, periodic, rhs)
         else:
-            assemble_load(s_h, dth, b2, False, rhs)
-        solve_factored(fac, rhs, fx_set, False, dp)
+            assemble_load(s_h, dth, b2, periodic, rhs)
+        solve_factored(fac, rhs, fx_set, periodic, dp)
         pad_outputs(weights, o0, nn, dp, out[k, :, c])
 
 
 __all__ = ["Pad", "TiltingPadBearing", "SolidContact", "FILM_FLOOR", "BearingForces",
            "PadFilmKernel", "pad_films",
            "pad_film_state", "pad_film_derivatives",
-           "pad_mass_properties", "pad_centroid", "pivot_radius", "PIVOT_FORCE_MODELS",
+           "pad_mass_properties", "pad_centroid", "pivot_radius", "periodic_film",
+           "PIVOT_FORCE_MODELS",
            "PIVOT_LOCATIONS"]
