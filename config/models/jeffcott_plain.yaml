@@ -1,30 +1,31 @@
-# jeffcott: a small Jeffcott-type rotor on two tilting-pad bearings, for quick runs and tests.
-# All SI; node indices are 0-based. Schema: docs/model_files.md.
+# jeffcott_plain: a flexible Jeffcott-type rotor on two plain journal bearings, for oil whirl
+# and whip (fault_oil_whip). All SI; node indices are 0-based. Schema: docs/model_files.md.
 format: rotor_sim_ros/model/1
 name: jeffcott_plain
 description: >-
-  Uniform steel shaft 0.8 m long, 40 mm diameter, 8 elements, with a central thin disk
-  (15 kg, radius 0.115 m: Ip = m r²/2, Id = m r²/4) at node 4, on two small four-pad
-  tilting-pad bearings (load between pads, preload 0.2, laminar) at the end nodes 0 and 8.
-  Running speed 3000 rpm (314.16 rad/s). The first bending critical speed of the shaft and
-  disk on pinned supports is approximately 362 rad/s (57.7 Hz, 3460 rpm; rotor FE model,
-  non-rotating); the Jeffcott formula sqrt(48 EI/L³ / (m + 17/35 m_shaft)) gives 363 rad/s.
-  The oil films are much softer than the shaft, so the critical speeds on these bearings
-  are lower than that. Pad mass and inertia are derived from an 8 mm thick steel pad.
-  Not a model of a real machine.
+  Uniform steel shaft 0.8 m long, 30 mm diameter, 8 elements, with a central thin disk
+  (15 kg, radius 0.115 m: Ip = m r²/2, Id = m r²/4) at node 4, on two plain cylindrical
+  journal bearings (D = 40 mm, L = 12 mm, radial clearance 50 µm, one axial supply groove of
+  20° at the top, oil of 0.012 Pa·s, laminar, Reynolds cavitation) at the end nodes 0 and 8.
+  Running speed 3000 rpm. The first bending critical speed on pinned supports is 34.0 Hz
+  (the Jeffcott formula sqrt(48 EI/L³ / (m + 17/35 m_shaft)) gives 34.1 Hz); the shaft is
+  soft against the films (about 0.8 against 4–8 MN/m), so the first forward critical on these
+  bearings is near it, 31.5 Hz (1890 rpm). Each bearing carries 95 N: at 4233 rpm
+  (Sommerfeld number 0.68, eccentricity 0.62) the first forward mode's log decrement crosses
+  zero and the rotor whips at that mode's 32 Hz. Not a model of a real machine.
 rotor:
   material: {E: 2.11e+11, G: 8.12e+10, rho: 7810.0}  # Pa, Pa, kg/m³
   shear_coefficient: cowper
   nodes_z: [0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8]
   elements:
-    - {od: 0.04, id: 0.0}
-    - {od: 0.04, id: 0.0}
-    - {od: 0.04, id: 0.0}
-    - {od: 0.04, id: 0.0}
-    - {od: 0.04, id: 0.0}
-    - {od: 0.04, id: 0.0}
-    - {od: 0.04, id: 0.0}
-    - {od: 0.04, id: 0.0}
+    - {od: 0.03, id: 0.0}
+    - {od: 0.03, id: 0.0}
+    - {od: 0.03, id: 0.0}
+    - {od: 0.03, id: 0.0}
+    - {od: 0.03, id: 0.0}
+    - {od: 0.03, id: 0.0}
+    - {od: 0.03, id: 0.0}
+    - {od: 0.03, id: 0.0}
   disks:
     - {name: disk, node: 4, m: 15.0, Id: 0.04959375, Ip: 0.0991875}
   damping: {kind: none}

@@ -4,8 +4,9 @@ What a labeller needs and a monitoring algorithm must infer, taken from the simu
 state, never from its output signals: the fault schedule (:func:`schedule_description`,
 latched) and per chunk (:func:`chunk_truth`) every fault's severity and the derived truths of
 its kind (for a rub: the fraction of samples in contact, the smallest clearance left, the
-largest normal force and the whirl direction of the rubbing node), and the films' minimum
-thickness and contact fraction.  Healthy runs report it too (no faults).
+largest normal force and the whirl direction of the rubbing node), the films' minimum
+thickness and contact fraction, and on journal bearings the linear stability at the current
+speed (oil whirl and whip).  Healthy runs report it too (no faults).
 """
 
 from __future__ import annotations
@@ -75,7 +76,10 @@ def chunk_truth(raw: Chunk, sim: Simulation, first_index: int, n: int) -> dict:
     its static ``force`` (N); a crack its ``stiffness_loss``.  Films: ``min_pad_film`` and
     ``min_damper_film`` (m), ``pad_contact_fraction`` and ``damper_contact_fraction`` (the
     fraction of samples with any film of that kind in contact; all ``None`` without such
-    films).
+    films).  Stability (a model on journal bearings, ``None`` otherwise): the least stable
+    mode of the linearisation at the chunk's mean speed (:class:`.stability.StabilityTable`):
+    ``log_decrement``, ``frequency`` (Hz), ``whirl_ratio``, ``whirl``, ``unstable`` — oil
+    whirl and whip are an instability of a healthy machine, so ``healthy`` stays true.
     """
     speed = float(np.mean(raw.data["keyphasor"][1])) if raw.n else 0.0
     faults = []
@@ -109,5 +113,7 @@ def chunk_truth(raw: Chunk, sim: Simulation, first_index: int, n: int) -> dict:
              "damper_contact_fraction": _contact_fraction(dmp, S.dmp_params[:, D_CONTACT],
                                                           S.dmp_params[:, D_CD],
                                                           S.dmp_params[:, D_SOLID])}
+    stability = sim.stability.at(speed) if sim.stability is not None else None
     return {"first_index": int(first_index), "n": int(n), "t0": float(raw.t0),
-            "healthy": not any(e["active"] for e in faults), "faults": faults, "films": films}
+            "healthy": not any(e["active"] for e in faults), "faults": faults, "films": films,
+            "stability": stability}

@@ -42,6 +42,7 @@ from .failures import (
 from .model import Model, Unbalance
 from .speed import SpeedSegment
 from .squeeze_film import D_CD, D_CONTACT, D_SOLID, DAMPER_FX, DAMPER_FY, DAMPER_HMIN
+from .stability import StabilityTable
 from .system import Channel, RotorSystem
 from .tilting_pad import P_CONTACT, P_CP, P_SOLID, PAD_FP, PAD_FX, PAD_FY, PAD_HMIN, PAD_MP
 
@@ -150,6 +151,8 @@ class Simulation:
         self.initial_speed = float(scenario.start_speed if scenario is not None and
                                    scenario.start_speed is not None else model.speed)
         self.equilibrium = static_equilibrium(self.system, speed=self.initial_speed)
+        # the linear stability for the ground truth, where oil whirl and whip can happen
+        self.stability = StabilityTable(self.system) if model.journal_supports else None
         self._events_all = tuple(sorted(events, key=lambda e: e.time))
         self.channels = self._channels()
         self._obs = self._observation()

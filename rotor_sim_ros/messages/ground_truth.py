@@ -31,6 +31,11 @@ key                    unit        content
                                    without such films): the chunk's thinnest films, and
                                    ``pad_contact_fraction``, ``damper_contact_fraction``
                                    (–): the fraction of its samples in solid contact
+``stability``          –           ``null``, or on journal bearings the least stable mode
+                                   of the linearisation at the chunk's mean speed:
+                                   ``log_decrement`` (–, < 0: unstable), ``frequency``
+                                   (Hz), ``whirl_ratio`` (–, over the running speed),
+                                   ``whirl`` and ``unstable`` (oil whirl and whip)
 =====================  ==========  ======================================================
 
 A fault's object: ``name``, ``kind``, ``location`` (as in the schedule), ``severity`` (0–1,
@@ -182,6 +187,16 @@ def unpack_truth(msg: String | str) -> dict[str, Any]:
     for key in ("min_pad_film", "min_damper_film", "pad_contact_fraction",
                 "damper_contact_fraction"):
         _field(films, key, _NUMBER, f"{where}: films", nullable=True)
+    # absent in the truths of models without journal bearings recorded before it existed
+    stability = _field(d, "stability", dict, where, nullable=True) if "stability" in d else None
+    if stability is not None:
+        at = f"{where}: stability"
+        for key in ("log_decrement", "frequency", "whirl_ratio"):
+            _field(stability, key, _NUMBER, at)
+        _field(stability, "unstable", bool, at)
+        if _field(stability, "whirl", str, at) not in ("forward", "backward", "none"):
+            raise GroundTruthError(f"{at}: field whirl = {stability['whirl']!r}: must be "
+                                   "forward, backward or none")
     for i, f in enumerate(_field(d, "faults", list, where)):
         at = f"{where}: faults[{i}]"
         if not isinstance(f, dict):
