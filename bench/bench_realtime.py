@@ -4,7 +4,8 @@ Prints, side by side,
 
 * the real-time factor (simulated s per wall-clock s, one core) of (a) the Jeffcott rotor,
   (b) the compressor on tilting-pad bearings, (c) the compressor on tilting-pad bearings in
-  squeeze-film dampers, for the paper's RK4 on the full model and for the fast method
+  squeeze-film dampers, (d) the flexible Jeffcott rotor on plain journal bearings of the oil
+  whip scenario, for the paper's RK4 on the full model and for the fast method
   (Craig–Bampton + Rosenbrock-W), for the integration alone and for the node's pipeline
   (integration + anti-alias resampling to 25.6 kHz + message packing);
 * the time of one force evaluation (all pads and dampers) and of one full right-hand side;
@@ -42,7 +43,7 @@ from rotor_sim_ros.messages.streams import OutputStreams
 from rotor_sim_ros.paths import resolve_model, resolve_scenario
 
 MODELS = (("a) jeffcott", "jeffcott"), ("b) compressor TPB", "compressor8_tpb"),
-          ("c) compressor TPB+SFD", "compressor8_tpb_sfd"))
+          ("c) compressor TPB+SFD", "compressor8_tpb_sfd"), ("d) jeffcott plain", "jeffcott_plain"))
 
 
 def rtf(model, method, sim_seconds, pipeline, chunk=0.05, repeats=3):
@@ -77,7 +78,7 @@ def _loop_rhs(n, y, dy, S, W, ctrl, unb):
 @numba.njit(nogil=True)
 def _loop_films(n, S, W, om):
     for _ in range(n):
-        if S.pad_dyn.shape[0]:
+        if S.pad_params.shape[0]:
             pad_films(W.journal, W.pads, om, S.pad_params, S.pad_bearing, S.pad_node_off,
                       S.pad_trig, S.pad_weights, W.pad_res, W.pad_pressure, W.pad_work,
                       W.pad_fixed)
@@ -136,7 +137,29 @@ def accuracy(model, t_event=0.05, window=0.2, ref_dt=1e-6):
 
 FAULTS = ("fault_rub_partial", "fault_misalignment", "fault_crack_growth", "fault_thermal_bow")
 """The shipped fault scenarios timed against their healthy runs (the full rub is a contact
-study: its steps are set by the contacts, not by the fault's cost)."""
+study: its steps are set by the contacts, not by the fault's cost; oil whip has no fault to
+add: its model's rows are (d), against the Jeffcott rotor's (a), and :func:`whip_rtf` times
+its run-up through the instability)."""
+
+
+def whip_rtf(repeats: int = 3) -> tuple[float, float]:
+    """Core real-time factor of the fast method over ``fault_oil_whip``: (stable, whipping).
+
+    The best of ``repeats`` runs of its first 1.5 s (below the threshold) and of 1.5 s from
+    4 s (the whip growing); the films' cost rises with the orbit.
+    """
+    sc = load_scenario(resolve_scenario("fault_oil_whip"), resolve_model)
+    model = load_model(sc.model)
+    best = [0.0, 0.0]
+    for _ in range(repeats):
+        sim = Simulation(model, sc, method="rosw")
+        n = int(round(1.5 / sim.dt))
+        for k, skip in enumerate((0, int(round(2.5 / sim.dt)))):
+            sim.advance(skip)
+            t0 = time.perf_counter()
+            sim.advance(n)
+            best[k] = max(best[k], 1.5 / (time.perf_counter() - t0))
+    return best[0], best[1]
 
 
 def fault_rtf(name: str, faulty: bool, seconds: float = 0.3, repeats: int = 3) -> float:
@@ -183,6 +206,9 @@ def main() -> None:
     for name in FAULTS:
         healthy, faulty = fault_rtf(name, False), fault_rtf(name, True)
         print(f"{name:24s} {healthy:8.3f} {faulty:8.3f} {faulty / healthy:6.2f}", flush=True)
+    stable, whipping = whip_rtf()
+    print(f"{'fault_oil_whip':24s} {stable:8.3f} {whipping:8.3f} {whipping / stable:6.2f}"
+          "   (below the threshold / whipping)", flush=True)
     err_line = ""
     if not args.quick:
         print("\naccuracy: 0.2 s after a 4x API unbalance step, vs RK4 full model at 1 µs")

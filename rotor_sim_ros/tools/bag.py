@@ -599,12 +599,13 @@ def model_summary(model) -> dict:
     """Plain-data facts about a model that plots need and the streams do not carry.
 
     Keys: ``model`` (name), ``source`` (file), ``bearings`` (support → ``node``,
-    ``bearing_clearance``, ``pad_clearance`` (m), ``pivot_angles_deg``), ``dampers`` (support →
-    ``node``, ``clearance`` (m)), ``disks`` (name → node), ``record_nodes``.
+    ``bearing_clearance``, ``pad_clearance`` (m), ``pivot_angles_deg``; a journal bearing's
+    lobes as its pads), ``dampers`` (support → ``node``, ``clearance`` (m)), ``disks`` (name →
+    node), ``record_nodes``.
     """
     bearings = {}
-    for s in model.tilting_pad_supports:
-        tp = s.tilting_pad
+    for s in model.film_supports:
+        tp = s.film_bearing
         bearings[s.name] = {"node": tp.node, "bearing_clearance": tp.bearing_clearance,
                             "pad_clearance": tp.pad_clearance,
                             "pivot_angles_deg": [round(math.degrees(p.pivot_angle), 9)
