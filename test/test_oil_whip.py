@@ -17,7 +17,8 @@ frequency interpolated between bins), never from the ground truth's labels:
   within 1 % (measured 0.4 %) while the speed rises by 12 %: it is locked (whip) on the first
   forward critical, between its value on the films' linearisation (31.5 Hz) and on rigid
   supports (34.0 Hz); after the trip it dies out;
-* the ground truth reports the least stable mode at the current speed, as the modal analysis.
+* the ground truth reports the least stable mode at the current speed, as the modal analysis;
+* a two-lobe bearing preloaded 0.5 is stable 5 % above the plain bearing's threshold.
 """
 
 from __future__ import annotations
@@ -27,10 +28,11 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+from test_modelfile import model_path, raw
 
 from rotor_sim_ros.core.ground_truth import chunk_truth
 from rotor_sim_ros.core.linearize import campbell, modal_analysis
-from rotor_sim_ros.core.modelfile import load_model
+from rotor_sim_ros.core.modelfile import load_model, model_from_dict
 from rotor_sim_ros.core.rotor import Rotor
 from rotor_sim_ros.core.scenariofile import load_scenario
 from rotor_sim_ros.core.simulation import Simulation
@@ -192,3 +194,19 @@ def test_ground_truth_reports_the_stability_at_the_current_speed(linear):
     sim = Simulation(load_model(resolve_model("jeffcott_linear")), method="rosw")
     c = sim.advance(10)
     assert chunk_truth(c, sim, 0, c.n)["stability"] is None
+
+
+def test_a_preloaded_two_lobe_bearing_is_stable_where_the_plain_one_whips(linear):
+    """The remedy of the textbook (Childs 1993; Someya 1989's tables): lobes preloaded towards
+    the journal stiffen the film at its centre and raise the threshold."""
+    model, w_th, _, _, _ = linear
+    d = raw(model_path(MODEL))
+    bearing = {k: v for k, v in d["supports"][0]["bearing"].items()
+               if k not in ("grooves_deg", "groove_width_deg")}
+    for s in d["supports"]:
+        s["type"], s["bearing"] = "two_lobe", dict(bearing, preload=0.5)   # grooves at 0°, 180°
+    lobed = model_from_dict(d, "two_lobe")
+    speed = 1.05 * w_th
+    plain = RotorSystem(model, basis="craig_bampton", max_frequency=2 * math.pi * 2000)
+    two_lobe = RotorSystem(lobed, basis="craig_bampton", max_frequency=2 * math.pi * 2000)
+    assert least_stable(plain, speed)[0] < 0.0 < least_stable(two_lobe, speed)[0]
