@@ -39,6 +39,7 @@ from rotor_sim_ros.core.simulation import Simulation
 from rotor_sim_ros.core.system import RotorSystem
 from rotor_sim_ros.messages.ground_truth import truth_text, unpack_truth
 from rotor_sim_ros.paths import resolve_model, resolve_scenario
+from rotor_sim_ros.tools.export import truth_table
 
 MODEL = "jeffcott_plain"
 
@@ -190,7 +191,11 @@ def test_ground_truth_reports_the_stability_at_the_current_speed(linear):
         delta, w = least_stable(sim.system, factor * w_th)
         assert st["frequency"] == pytest.approx(w / (2 * math.pi), rel=0.01)
         assert st["log_decrement"] == pytest.approx(delta, abs=0.01)
-        assert unpack_truth(truth_text(truth, 0, sim.dt))["stability"] == st
+        message = unpack_truth(truth_text(truth, 0, sim.dt))
+        assert message["stability"] == st
+        table = truth_table([message])
+        assert table["stability_log_decrement"][0] == st["log_decrement"]
+        assert table["stability_frequency_Hz"][0] == st["frequency"]
     sim = Simulation(load_model(resolve_model("jeffcott_linear")), method="rosw")
     c = sim.advance(10)
     assert chunk_truth(c, sim, 0, c.n)["stability"] is None

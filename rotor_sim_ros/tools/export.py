@@ -72,6 +72,8 @@ TRUTH_FLOATS = (("severity", "1"), ("contact_fraction", "1"), ("min_gap", "m"),
 """Per-fault values of the ground truth (``docs/topics.md``) and their units."""
 TRUTH_FILMS = (("min_pad_film", "m"), ("min_damper_film", "m"), ("pad_contact_fraction", ""),
                ("damper_contact_fraction", ""))
+TRUTH_STABILITY = (("log_decrement", ""), ("frequency", "Hz"), ("whirl_ratio", ""))
+"""The truth's ``stability`` (journal bearings), as columns ``stability_<name>``."""
 
 
 def _location(location: dict) -> str:
@@ -84,8 +86,10 @@ def truth_table(truths: list[dict]) -> Table:
     Columns ``sequence``, ``first_index``, ``n_samples``, ``t_start_s``, ``t_end_s`` (the
     chunk's first and last output sample), ``t0_s`` (its integration start), ``healthy``,
     ``fault``, ``kind``, ``location`` (``node=4``), ``active``, ``whirl``, then
-    :data:`TRUTH_FLOATS` and :data:`TRUTH_FILMS` with their units (``min_gap_m``,
-    ``max_normal_force_N``).  A value a fault's kind does not have is NaN (``whirl``: empty).
+    :data:`TRUTH_FLOATS`, :data:`TRUTH_FILMS` and :data:`TRUTH_STABILITY` with their units
+    (``min_gap_m``, ``max_normal_force_N``, ``stability_frequency_Hz``).  A value a fault's
+    kind does not have is NaN (``whirl``: empty), and so is the stability of a model without
+    journal bearings.
     A chunk without faults (a healthy run) has one row with empty ``fault`` and ``kind``.
     """
     rows = []
@@ -95,6 +99,9 @@ def truth_table(truths: list[dict]) -> Table:
                  "t_start_s": start, "t_end_s": end, "t0_s": t["t0"], "healthy": t["healthy"]}
         films = {name + unit_suffix(unit): _float(t["films"].get(name))
                  for name, unit in TRUTH_FILMS}
+        stability = t.get("stability") or {}
+        films.update({"stability_" + name + unit_suffix(unit): _float(stability.get(name))
+                      for name, unit in TRUTH_STABILITY})
         for f in t["faults"] or [None]:
             f = f or {}
             row = {**chunk, "fault": f.get("name", ""), "kind": f.get("kind", ""),
@@ -105,7 +112,8 @@ def truth_table(truths: list[dict]) -> Table:
             rows.append({**row, **films})
     names = ["sequence", "first_index", "n_samples", "t_start_s", "t_end_s", "t0_s", "healthy",
              "fault", "kind", "location", "active", "whirl",
-             *(n + unit_suffix(u) for n, u in TRUTH_FLOATS + TRUTH_FILMS)]
+             *(n + unit_suffix(u) for n, u in TRUTH_FLOATS + TRUTH_FILMS),
+             *("stability_" + n + unit_suffix(u) for n, u in TRUTH_STABILITY)]
     kinds = {"sequence": np.int64, "first_index": np.int64, "n_samples": np.int64,
              "healthy": bool, "active": bool, "fault": str, "kind": str, "location": str,
              "whirl": str}
