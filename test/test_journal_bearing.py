@@ -342,3 +342,17 @@ def test_system_jacobian_of_a_rotor_on_plain_bearings_equals_central_differences
         ref[:, c] = (fp - fm) / (2 * h)
     rows = slice(system.n_u, None)
     assert np.abs(A[rows] - ref[rows]).max() <= 1e-5 * np.abs(ref[rows]).max()
+
+
+def test_turbulence_on_a_lobe_as_on_a_pad():
+    """The Ng–Pan–Elrod factors: laminar below ``Re_h = 100``, a stiffer film above."""
+    journal = [0.0, -0.5 * C, 0.0, 0.0]
+    slow = OMEGA                 # Re_h = ρ R Ω h/μ ≤ 22 at h = 2 C: laminar
+    fast = 100.0 * OMEGA         # Re_h up to 2200
+    for speed, same in ((slow, True), (fast, False)):
+        lam = plain(0.02, turbulence=False).forces(journal, speed).total
+        turb = plain(0.02, turbulence=True).forces(journal, speed).total
+        if same:
+            assert np.array_equal(lam, turb)
+        else:
+            assert np.hypot(*turb) > 1.2 * np.hypot(*lam)
