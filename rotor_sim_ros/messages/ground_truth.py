@@ -30,7 +30,10 @@ key                    unit        content
 ``films``              –           ``min_pad_film``, ``min_damper_film`` (m; ``null``
                                    without such films): the chunk's thinnest films, and
                                    ``pad_contact_fraction``, ``damper_contact_fraction``
-                                   (–): the fraction of its samples in solid contact
+                                   (–): the fraction of its samples in solid contact, and
+                                   ``contacts``: per film that touched, ``film``
+                                   (``left/pad2``), ``fraction``, ``first`` (s, its first
+                                   sample in contact) and ``min_film`` (m)
 ``stability``          –           ``null``, or on journal bearings the least stable mode
                                    of the linearisation at the chunk's mean speed:
                                    ``log_decrement`` (–, < 0: unstable), ``frequency``
@@ -187,6 +190,14 @@ def unpack_truth(msg: String | str) -> dict[str, Any]:
     for key in ("min_pad_film", "min_damper_film", "pad_contact_fraction",
                 "damper_contact_fraction"):
         _field(films, key, _NUMBER, f"{where}: films", nullable=True)
+    for i, c in enumerate(films.get("contacts", [])):
+        at = f"{where}: films.contacts[{i}]"
+        if not isinstance(c, dict):
+            raise GroundTruthError(f"{at}: must be an object")
+        _field(c, "film", str, at)
+        _unit(c, "fraction", at)
+        _field(c, "first", _NUMBER, at)
+        _field(c, "min_film", _NUMBER, at)
     # absent in the truths of models without journal bearings recorded before it existed
     stability = _field(d, "stability", dict, where, nullable=True) if "stability" in d else None
     if stability is not None:

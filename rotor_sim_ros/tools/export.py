@@ -87,9 +87,10 @@ def truth_table(truths: list[dict]) -> Table:
     chunk's first and last output sample), ``t0_s`` (its integration start), ``healthy``,
     ``fault``, ``kind``, ``location`` (``node=4``), ``active``, ``whirl``, then
     :data:`TRUTH_FLOATS`, :data:`TRUTH_FILMS` and :data:`TRUTH_STABILITY` with their units
-    (``min_gap_m``, ``max_normal_force_N``, ``stability_frequency_Hz``).  A value a fault's
-    kind does not have is NaN (``whirl``: empty), and so is the stability of a model without
-    journal bearings.
+    (``min_gap_m``, ``max_normal_force_N``, ``stability_frequency_Hz``), and ``film_contacts``
+    (the films that touched, each as ``left/pad2=0.19``: its fraction of the chunk's samples).
+    A value a fault's kind does not have is NaN (``whirl``: empty), and so is the stability of
+    a model without journal bearings.
     A chunk without faults (a healthy run) has one row with empty ``fault`` and ``kind``.
     """
     rows = []
@@ -99,6 +100,8 @@ def truth_table(truths: list[dict]) -> Table:
                  "t_start_s": start, "t_end_s": end, "t0_s": t["t0"], "healthy": t["healthy"]}
         films = {name + unit_suffix(unit): _float(t["films"].get(name))
                  for name, unit in TRUTH_FILMS}
+        films["film_contacts"] = " ".join(f"{c['film']}={c['fraction']:.4g}"
+                                          for c in t["films"].get("contacts", []))
         stability = t.get("stability") or {}
         films.update({"stability_" + name + unit_suffix(unit): _float(stability.get(name))
                       for name, unit in TRUTH_STABILITY})
@@ -112,11 +115,11 @@ def truth_table(truths: list[dict]) -> Table:
             rows.append({**row, **films})
     names = ["sequence", "first_index", "n_samples", "t_start_s", "t_end_s", "t0_s", "healthy",
              "fault", "kind", "location", "active", "whirl",
-             *(n + unit_suffix(u) for n, u in TRUTH_FLOATS + TRUTH_FILMS),
+             *(n + unit_suffix(u) for n, u in TRUTH_FLOATS + TRUTH_FILMS), "film_contacts",
              *("stability_" + n + unit_suffix(u) for n, u in TRUTH_STABILITY)]
     kinds = {"sequence": np.int64, "first_index": np.int64, "n_samples": np.int64,
              "healthy": bool, "active": bool, "fault": str, "kind": str, "location": str,
-             "whirl": str}
+             "whirl": str, "film_contacts": str}
     return {n: np.array([r[n] for r in rows], dtype=kinds.get(n, float)) for n in names}
 
 
