@@ -4,8 +4,9 @@ What a labeller needs and a monitoring algorithm must infer, taken from the simu
 state, never from its output signals: the fault schedule (:func:`schedule_description`,
 latched) and per chunk (:func:`chunk_truth`) every fault's severity and the derived truths of
 its kind (for a rub: the fraction of samples in contact, the smallest clearance left, the
-largest normal force and the whirl direction of the rubbing node), and the films' minimum
-thickness and contact fraction.  Healthy runs report it too (no faults).
+largest normal force and the whirl direction of the rubbing node), the films' minimum
+thickness and contact fraction, and on journal bearings the linear stability at the current
+speed (oil whirl and whip).  Healthy runs report it too (no faults).
 """
 
 from __future__ import annotations
@@ -86,7 +87,11 @@ def chunk_truth(raw: Chunk, sim: Simulation, first_index: int, n: int) -> dict:
     fraction of samples with any film of that kind in contact; all ``None`` without such
     films), and ``contacts``: where and when, one entry per film that touched in the chunk
     (``film``: :func:`film_names`, ``fraction`` of the samples, ``first``: the sim time of its
-    first sample in contact, s, ``min_film``: m).
+    first sample in contact, s, ``min_film``: m).  Stability (a model on journal bearings,
+    ``None`` otherwise): the least stable mode of the linearisation at the chunk's mean speed
+    (:class:`.stability.StabilityTable`): ``log_decrement``, ``frequency`` (Hz),
+    ``whirl_ratio``, ``whirl``, ``unstable`` — oil whirl and whip are an instability of a
+    healthy machine, so ``healthy`` stays true.
     """
     speed = float(np.mean(raw.data["keyphasor"][1])) if raw.n else 0.0
     faults = []
@@ -111,8 +116,9 @@ def chunk_truth(raw: Chunk, sim: Simulation, first_index: int, n: int) -> dict:
     pads = raw.data["pads"][4::5]
     dmp = raw.data["dampers"][4::5]
     S = sim.system.arrays
-    pad_touch = _touching(pads, S.pad_params[:, P_CONTACT], S.pad_params[:, P_CP],
-                          S.pad_params[:, P_SOLID])
+    n_pads = sim.system.n_pads      # the pads' films; a journal bearing's lobes are not recorded
+    pad_touch = _touching(pads, S.pad_params[:n_pads, P_CONTACT], S.pad_params[:n_pads, P_CP],
+                          S.pad_params[:n_pads, P_SOLID])
     dmp_touch = _touching(dmp, S.dmp_params[:, D_CONTACT], S.dmp_params[:, D_CD],
                           S.dmp_params[:, D_SOLID])
     h_all = np.vstack([pads, dmp])
@@ -126,5 +132,7 @@ def chunk_truth(raw: Chunk, sim: Simulation, first_index: int, n: int) -> dict:
                            "first": float(raw.times[np.argmax(touch_all[i])]),
                            "min_film": float(h_all[i].min())}
                           for i, name in enumerate(film_names(sim)) if touch_all[i].any()]}
+    stability = sim.stability.at(speed) if sim.stability is not None else None
     return {"first_index": int(first_index), "n": int(n), "t0": float(raw.t0),
-            "healthy": not any(e["active"] for e in faults), "faults": faults, "films": films}
+            "healthy": not any(e["active"] for e in faults), "faults": faults, "films": films,
+            "stability": stability}

@@ -34,6 +34,11 @@ key                    unit        content
                                    ``contacts``: per film that touched, ``film``
                                    (``left/pad2``), ``fraction``, ``first`` (s, its first
                                    sample in contact) and ``min_film`` (m)
+``stability``          –           ``null``, or on journal bearings the least stable mode
+                                   of the linearisation at the chunk's mean speed:
+                                   ``log_decrement`` (–, < 0: unstable), ``frequency``
+                                   (Hz), ``whirl_ratio`` (–, over the running speed),
+                                   ``whirl`` and ``unstable`` (oil whirl and whip)
 =====================  ==========  ======================================================
 
 A fault's object: ``name``, ``kind``, ``location`` (as in the schedule), ``severity`` (0–1,
@@ -193,6 +198,16 @@ def unpack_truth(msg: String | str) -> dict[str, Any]:
         _unit(c, "fraction", at)
         _field(c, "first", _NUMBER, at)
         _field(c, "min_film", _NUMBER, at)
+    # absent in the truths of models without journal bearings recorded before it existed
+    stability = _field(d, "stability", dict, where, nullable=True) if "stability" in d else None
+    if stability is not None:
+        at = f"{where}: stability"
+        for key in ("log_decrement", "frequency", "whirl_ratio"):
+            _field(stability, key, _NUMBER, at)
+        _field(stability, "unstable", bool, at)
+        if _field(stability, "whirl", str, at) not in ("forward", "backward", "none"):
+            raise GroundTruthError(f"{at}: field whirl = {stability['whirl']!r}: must be "
+                                   "forward, backward or none")
     for i, f in enumerate(_field(d, "faults", list, where)):
         at = f"{where}: faults[{i}]"
         if not isinstance(f, dict):
