@@ -79,8 +79,8 @@ def _loop_films(n, S, W, om):
     for _ in range(n):
         if S.pad_dyn.shape[0]:
             pad_films(W.journal, W.pads, om, S.pad_params, S.pad_bearing, S.pad_node_off,
-                      S.pad_trig, S.pad_weights, W.pad_res, W.pad_pressure, W.pad_work,
-                      W.pad_fixed)
+                      S.pad_trig, S.pad_weights, W.pad_dmg, W.pad_res, W.pad_pressure,
+                      W.pad_work, W.pad_fixed)
         if S.damper_dyn.shape[0]:
             damper_films(W.housing, S.dmp_params, S.dmp_node_off, S.dmp_trig, S.dmp_weights,
                          W.dmp_res, W.dmp_pressure, W.dmp_work, W.dmp_fixed)

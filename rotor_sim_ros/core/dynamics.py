@@ -9,7 +9,9 @@ of a reduced basis ``u_s = T q`` (:mod:`.reduction`); the kernel only sees the m
 with ``A_K = M⁻¹K``, ``A_C = M⁻¹C``, ``A_G = M⁻¹G``, ``a_g`` the acceleration of a unit-gravity
 load, ``B_j`` the inputs of the support-node forces ``f_j`` (film bearings and linear bearings)
 and ``B_u`` of the unbalance forces.  ``T_j`` gives the support-node displacements ``T_j q``.
-Faults (:mod:`.fault_kernels`) add their forces to ``q̈`` and offset bearing housings.
+Faults (:mod:`.fault_kernels`) add their forces to ``q̈``, offset bearing housings and damage
+pads (:mod:`.pad_damage`: a pad's wear and film share in its film, ``k_piv`` times the damaged
+pivot's factor wherever it appears below).
 
 Pads (eq (24)) with their body forces: ``I_pad δ̈ = M_p − c_rot δ̇ − k_rot δ + m_pad (d × b)``
 and ``m_pad γ̈ = F_p − c_piv γ̇ − k_piv γ + m_pad b·e_r``, where ``d`` is the pad's centre of
@@ -39,6 +41,7 @@ import numpy as np
 from ._jit import njit
 from .fault_kernels import N_FAULT_DOFS, N_FAULT_RESULTS, fault_forces, fault_offsets
 from .film import N_WORK_ROWS, scratch
+from .pad_damage import DMG_KPIV, DMG_SHARE, healthy_damage
 from .speed import speed_at
 from .squeeze_film import (
     D_CD,
@@ -114,6 +117,7 @@ class SystemArrays(NamedTuple):
     flt_K: np.ndarray
     flt_G: np.ndarray
     flt_sup: np.ndarray
+    flt_pad: np.ndarray
 
 
 class Workspace(NamedTuple):
@@ -144,6 +148,7 @@ class Workspace(NamedTuple):
     flt_dv: np.ndarray
     flt_bd: np.ndarray      # (n_q, 8) scratch of the faults' Jacobian
     flt_bdv: np.ndarray
+    pad_dmg: np.ndarray     # (n_pads, N_PAD_DAMAGE) the pads' damage state (:mod:`.pad_damage`)
 
 
 @njit
@@ -219,8 +224,10 @@ def rhs(t, y, dy, S, W, ctrl, unb):
     hmin = 1e300
     if n_pads > 0:
         pad_films(W.journal, W.pads, om, S.pad_params, S.pad_bearing, S.pad_node_off, S.pad_trig,
-                  S.pad_weights, W.pad_res, W.pad_pressure, W.pad_work, W.pad_fixed)
+                  S.pad_weights, W.pad_dmg, W.pad_res, W.pad_pressure, W.pad_work, W.pad_fixed)
         for k in range(n_pads):
+            if W.pad_dmg[k, DMG_SHARE] == 0.0:
+                continue  # a missing pad: no film to close
             rel = contact_margin(W.pad_res[k, PAD_HMIN], S.pad_params[k, P_CONTACT],
                                  S.pad_params[k, P_CP], S.pad_params[k, P_SOLID])
             if rel < hmin:
@@ -280,7 +287,7 @@ def rhs(t, y, dy, S, W, ctrl, unb):
                 continue
             pd = S.pad_dyn[k]
             j = nq + 2 * k
-            fr = pd[PD_KPIV] * y[j + 1] + pd[PD_CPIV] * y[nu + j + 1]
+            fr = pd[PD_KPIV] * W.pad_dmg[k, DMG_KPIV] * y[j + 1] + pd[PD_CPIV] * y[nu + j + 1]
             ft = W.pad_res[k, PAD_FT] - pd[PD_WEIGHT] * pd[PD_M] * S.gravity * pd[PD_COS]
             fx += fr * pd[PD_COS] - ft * pd[PD_SIN]
             fy += fr * pd[PD_SIN] + ft * pd[PD_COS]
@@ -302,7 +309,8 @@ def rhs(t, y, dy, S, W, ctrl, unb):
         dy[nu + i] = (W.pad_res[k, PAD_MP] - pd[PD_CROT] * y[nu + i] - pd[PD_KROT] * y[i]
                       + m * (pd[PD_DX] * by - pd[PD_DY] * bx)) / pd[PD_I]
         dy[nu + i + 1] = (W.pad_res[k, PAD_FP] - pd[PD_CPIV] * y[nu + i + 1]
-                          - pd[PD_KPIV] * y[i + 1] + m * (bx * pd[PD_COS] + by * pd[PD_SIN])) / m
+                          - pd[PD_KPIV] * W.pad_dmg[k, DMG_KPIV] * y[i + 1]
+                          + m * (bx * pd[PD_COS] + by * pd[PD_SIN])) / m
     return hmin
 
 
@@ -337,4 +345,4 @@ def make_workspace(S: SystemArrays, n_unbalance: int) -> Workspace:
         flt_v=np.zeros(N_FAULT_DOFS), flt_f=np.zeros(N_FAULT_DOFS),
         flt_d=np.zeros((N_FAULT_DOFS, N_FAULT_DOFS)),
         flt_dv=np.zeros((N_FAULT_DOFS, N_FAULT_DOFS)), flt_bd=np.zeros((S.n_q, N_FAULT_DOFS)),
-        flt_bdv=np.zeros((S.n_q, N_FAULT_DOFS)))
+        flt_bdv=np.zeros((S.n_q, N_FAULT_DOFS)), pad_dmg=healthy_damage(n_pads))

@@ -26,6 +26,7 @@ import scipy.optimize
 from .dynamics import DD_K, DD_MASS, PD_COS, PD_KPIV, PD_KROT, PD_SIN, pad_weight_loads
 from .fault_kernels import static_fault_terms
 from .integrators import ROSW
+from .pad_damage import DMG_KPIV, DMG_SHARE
 from .speed import SpeedSegment
 from .squeeze_film import D_CD
 from .system import RotorSystem
@@ -63,7 +64,7 @@ def _pads_in_equilibrium(pk, S, journal: np.ndarray, om: float, q_delta: np.ndar
     a closed film counts as too far).
     """
     n = S.pad_dyn.shape[0]
-    kpiv = S.pad_dyn[:, PD_KPIV]
+    kpiv = S.pad_dyn[:, PD_KPIV] * pk.damage[:, DMG_KPIV]
     krot = S.pad_dyn[:, PD_KROT]
     step = 0.05 * S.pad_params[:, P_CP] / S.pad_params[:, P_ARM]
     gm = np.zeros(n)
@@ -71,7 +72,7 @@ def _pads_in_equilibrium(pk, S, journal: np.ndarray, om: float, q_delta: np.ndar
     def tilt_moment(dl):
         nonlocal gm
         res = pk.evaluate(journal, np.column_stack([dl, gm, 0 * dl, 0 * gm]), om)
-        closed = res.h_min <= 0.0
+        closed = (res.h_min <= 0.0) & (pk.damage[:, DMG_SHARE] > 0.0)
         gm = np.where(closed, gm, (res.fp + q_gamma) / kpiv)
         return res.mp - krot * dl + q_delta, closed
 
@@ -163,6 +164,8 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
     dmp_cd = S.dmp_params[:, D_CD] if n_d else np.zeros(0)
     pk = system.pad_kernel
     q_delta, q_gamma, f_weight = pad_weight_loads(S, g)
+    kpiv = S.pad_dyn[:, PD_KPIV] * pk.damage[:, DMG_KPIV]
+    present = pk.damage[:, DMG_SHARE] > 0.0   # a missing pad's film cannot close
 
     def unpack(z):
         us = z[:2 * n_s] * c_ref
@@ -188,19 +191,19 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
         if n_p:
             res = pk.evaluate(journals(us, hs), np.column_stack([dl, gm, 0 * dl, 0 * gm]), om,
                               cavitation)
-            if np.any(res.h_min <= 0):
+            if np.any((res.h_min <= 0) & present):
                 return np.full_like(z, 1e3)
             for k in range(n_p):
                 s = S.brg_support[S.pad_bearing[k]]
                 f[2 * s] += res.fx[k]
                 f[2 * s + 1] += res.fy[k]
             r_pad[:n_p] = (res.mp - S.pad_dyn[:, PD_KROT] * dl + q_delta) / (weight * radius)
-            r_pad[n_p:] = (res.fp - S.pad_dyn[:, PD_KPIV] * gm + q_gamma) / weight
+            r_pad[n_p:] = (res.fp - kpiv * gm + q_gamma) / weight
             for d in spring:
                 fx, fy = 0.0, -S.damper_dyn[d, DD_MASS] * g
                 for k in range(n_p):
                     if S.brg_damper[S.pad_bearing[k]] == d:
-                        fr = S.pad_dyn[k, PD_KPIV] * gm[k]
+                        fr = kpiv[k] * gm[k]
                         ft = res.ft[k] + f_weight[k]
                         fx += fr * S.pad_dyn[k, PD_COS] - ft * S.pad_dyn[k, PD_SIN]
                         fy += fr * S.pad_dyn[k, PD_SIN] + ft * S.pad_dyn[k, PD_COS]

@@ -2,19 +2,21 @@
 
 :func:`fault_arrays` turns a scenario's :class:`~.fault_schedule.Fault` list into the constant
 arrays of :class:`~.dynamics.SystemArrays` (``flt_*``), :func:`fault_forces` evaluates them in
-:func:`.dynamics.rhs` (the equations are in :mod:`.rub`, :mod:`.misalignment`, :mod:`.crack`
-and :mod:`.thermal_bow`) and :func:`fault_jacobian` adds their stiffness and damping to the
-fast method's Jacobian (friction and the rotating forces are left out: the Rosenbrock-W method
-keeps its order with any Jacobian).
+:func:`.dynamics.rhs` (the equations are in :mod:`.rub`, :mod:`.misalignment`, :mod:`.crack`,
+:mod:`.thermal_bow` and :mod:`.pad_damage`) and :func:`fault_jacobian` adds their stiffness and
+damping to the fast method's Jacobian (friction and the rotating forces are left out: the
+Rosenbrock-W method keeps its order with any Jacobian).
 
 Per fault ``f``: ``flt_kind[f]``; ``flt_par[f]`` (columns ``FP_*`` of its kind); the growth
 table ``flt_sev[f]``; ``flt_T[f]`` the rows of up to 8 physical DOFs in the structural
 coordinates and ``flt_B[f] = M⁻¹ T_fᵀ`` their force inputs; ``flt_K[f]`` a crack's planar
 element stiffness; ``flt_G[f]`` a bow's two force vectors (as accelerations); ``flt_sup[f]`` a
-housing offset's support.  Results per fault in ``Workspace.flt_res`` (``FR_*``): severity,
-gap (m: rub clearance left, negative when in contact), force (N: the rub's normal force, the
-coupling's static force, a crack's stiffness loss f s α) and the ``x, y`` of the fault's node
-(m; a crack's first node; 0 for a bow or a housing offset).
+housing offset's support; ``flt_pad[f]`` a pad fault's pad (its index over all pads), whose
+damage state :func:`fault_offsets` writes to ``Workspace.pad_dmg``. Results per fault in
+``Workspace.flt_res`` (``FR_*``): severity, gap (m: rub clearance left, negative when in
+contact), force (N: the rub's normal force, the coupling's static force, a crack's stiffness
+loss f s α) and the ``x, y`` of the fault's node (m; a crack's first node; 0 for a bow or a
+housing offset).
 """
 
 from __future__ import annotations
@@ -27,10 +29,11 @@ from ._jit import njit
 from .crack import Crack, cracked_inertia
 from .fault_schedule import MAX_GROWTH_POINTS, Fault, severity_at
 from .misalignment import CouplingMisalignment, HousingOffset
+from .pad_damage import DMG_KPIV, DMG_SHARE, DMG_TAPER, DMG_WEAR, MissingPad, PadWear, PivotDamage
 from .rub import SLIP_VELOCITY, Rub
 from .thermal_bow import ThermalBow
 
-FK_RUB, FK_COUPLING, FK_HOUSING, FK_CRACK, FK_BOW = range(5)
+FK_RUB, FK_COUPLING, FK_HOUSING, FK_CRACK, FK_BOW, FK_WEAR, FK_PIVOT, FK_MISSING = range(8)
 N_FAULT_PARAMS = 10
 # rub: clearance, stiffness, damping, friction, shaft radius, ring offset x, y
 FP_C, FP_K, FP_CD, FP_MU, FP_RS, FP_OX, FP_OY = range(7)
@@ -40,6 +43,9 @@ FP_KL, FP_KA, FP_DX, FP_DY, FP_AX, FP_AY, FP_F1, FP_F2, FP_PSI = range(9)
 FP_ALPHA, FP_THC = range(2)
 # bow: angle, time constant, drift, onset
 FP_THB, FP_TAU, FP_DRIFT, FP_T0 = range(4)
+# pad wear: depth in the pad's clearances, taper 1/e; pivot damage: the stiffness loss λ
+FP_WEAR, FP_TAPER = range(2)
+FP_LOSS = 0
 FR_SEV, FR_GAP, FR_FORCE, FR_X, FR_Y = range(5)
 N_FAULT_RESULTS = 5
 N_FAULT_DOFS = 8
@@ -111,13 +117,25 @@ def bow_forces(rotor, K: np.ndarray, bow: ThermalBow) -> tuple[np.ndarray, np.nd
     return K @ wx, K @ wy
 
 
+def pad_index(supports, support: str, pad: int) -> int:
+    """Index over all pads (the pad kernel's order) of pad ``pad`` (1-based) at ``support``."""
+    first = 0
+    for s in supports:
+        if s.tilting_pad is None:
+            continue
+        if s.name == support:
+            return first + pad - 1
+        first += len(s.tilting_pad.pads)
+    raise ValueError(f"support {support!r} has no tilting-pad bearing")
+
+
 def fault_arrays(rotor, K: np.ndarray, supports, T: np.ndarray, Minv: np.ndarray,
                  faults: tuple[Fault, ...]) -> dict[str, np.ndarray]:
     """Constant fault arrays of :class:`~.dynamics.SystemArrays` (module docstring).
 
     ``K`` is the rotor's stiffness matrix, ``supports`` the model's supports (for a housing
-    offset's index), ``T`` the structural basis (physical DOFs × coordinates) and ``Minv``
-    the inverse reduced mass matrix.
+    offset's index and a pad fault's pad), ``T`` the structural basis (physical DOFs ×
+    coordinates) and ``Minv`` the inverse reduced mass matrix.
     """
     n_f = len(faults)
     nq = T.shape[1]
@@ -129,6 +147,7 @@ def fault_arrays(rotor, K: np.ndarray, supports, T: np.ndarray, Minv: np.ndarray
     kp = np.zeros((n_f, 4, 4))
     G = np.zeros((n_f, 2, nq))
     sup = np.full(n_f, -1, dtype=np.int64)
+    pad = np.full(n_f, -1, dtype=np.int64)
     names = [s.name for s in supports]
     for i, f in enumerate(faults):
         m = f.model
@@ -165,10 +184,21 @@ def fault_arrays(rotor, K: np.ndarray, supports, T: np.ndarray, Minv: np.ndarray
             G[i, 0] = m.amplitude * (Minv @ (T.T @ fx))
             G[i, 1] = m.amplitude * (Minv @ (T.T @ fy))
             par[i, :4] = [m.angle, m.time_constant, m.drift, f.growth.onset]
+        elif isinstance(m, (PadWear, PivotDamage, MissingPad)):
+            pad[i] = pad_index(supports, m.support, m.pad)
+            if isinstance(m, PadWear):
+                kind[i] = FK_WEAR
+                cp = supports[names.index(m.support)].tilting_pad.pad_clearance
+                par[i, :2] = [m.depth / cp, m.taper]
+            elif isinstance(m, PivotDamage):
+                kind[i] = FK_PIVOT
+                par[i, FP_LOSS] = m.stiffness_loss
+            else:
+                kind[i] = FK_MISSING
         else:
             raise ValueError(f"fault {f.name!r}: unknown model {type(m).__name__}")
     return {"flt_kind": kind, "flt_par": par, "flt_sev": sev, "flt_T": rows, "flt_B": B,
-            "flt_K": kp, "flt_G": G, "flt_sup": sup}
+            "flt_K": kp, "flt_G": G, "flt_sup": sup, "flt_pad": pad}
 
 
 def static_fault_terms(rotor, support_names: list[str], faults: tuple[Fault, ...],
@@ -201,18 +231,36 @@ def static_fault_terms(rotor, support_names: list[str], faults: tuple[Fault, ...
 
 @njit
 def fault_offsets(t, S, W):
-    """Housing offsets ``W.offs[support] = s d`` at time ``t`` (and every fault's severity)."""
+    """Set the faults' state at time ``t``.
+
+    Every fault's severity, the housing offsets ``W.offs[support] = s d`` and the pads' damage
+    ``W.pad_dmg`` (:mod:`.pad_damage`).
+    """
     for s in range(W.offs.shape[0]):
         W.offs[s, 0] = 0.0
         W.offs[s, 1] = 0.0
+    for k in range(W.pad_dmg.shape[0]):
+        W.pad_dmg[k, DMG_WEAR] = 0.0
+        W.pad_dmg[k, DMG_TAPER] = 0.0
+        W.pad_dmg[k, DMG_SHARE] = 1.0
+        W.pad_dmg[k, DMG_KPIV] = 1.0
     for f in range(S.flt_kind.shape[0]):
         s_f = severity_at(t, S.flt_sev[f])
         W.flt_res[f, FR_SEV] = s_f
         for c in range(1, N_FAULT_RESULTS):
             W.flt_res[f, c] = 0.0
-        if S.flt_kind[f] == FK_HOUSING:
+        kind = S.flt_kind[f]
+        k = S.flt_pad[f]
+        if kind == FK_HOUSING:
             W.offs[S.flt_sup[f], 0] += s_f * S.flt_par[f, FP_DX]
             W.offs[S.flt_sup[f], 1] += s_f * S.flt_par[f, FP_DY]
+        elif kind == FK_WEAR:
+            W.pad_dmg[k, DMG_WEAR] = s_f * S.flt_par[f, FP_WEAR]
+            W.pad_dmg[k, DMG_TAPER] = S.flt_par[f, FP_TAPER]
+        elif kind == FK_PIVOT:
+            W.pad_dmg[k, DMG_KPIV] *= 1.0 - s_f * S.flt_par[f, FP_LOSS]
+        elif kind == FK_MISSING:
+            W.pad_dmg[k, DMG_SHARE] *= 1.0 - s_f
 
 
 @njit
@@ -268,7 +316,7 @@ def fault_forces(t, phi, om, y, nq, nu, S, W):
     for f in range(S.flt_kind.shape[0]):
         kind = S.flt_kind[f]
         s_f = W.flt_res[f, FR_SEV]
-        if kind == FK_HOUSING:
+        if kind == FK_HOUSING or kind >= FK_WEAR:   # the pads' damage acts in the films
             continue
         for c in range(N_FAULT_DOFS):
             F[c] = 0.0
@@ -355,7 +403,7 @@ def fault_jacobian(t, phi, om, y, nq, nu, S, W, Jp, Jv):
     Dv = W.flt_dv
     for f in range(S.flt_kind.shape[0]):
         kind = S.flt_kind[f]
-        if kind == FK_HOUSING or kind == FK_BOW:
+        if kind == FK_HOUSING or kind == FK_BOW or kind >= FK_WEAR:
             continue
         s_f = W.flt_res[f, FR_SEV]   # of the rhs call at the Jacobian's state
         p = S.flt_par[f]

@@ -14,6 +14,7 @@ from .crack import Crack
 from .fault_schedule import MAX_GROWTH_POINTS, Fault, Growth, ramp, step
 from .misalignment import CouplingMisalignment, HousingOffset
 from .model import Model
+from .pad_damage import PAD_FAULTS, WEAR_PROFILES, MissingPad, PadWear, PivotDamage
 from .rub import Rub
 from .schema import (
     ANY,
@@ -28,7 +29,8 @@ from .schema import (
 )
 from .thermal_bow import ThermalBow
 
-FAULT_KINDS = ("rub", "misalignment", "crack", "thermal_bow")
+FAULT_KINDS = ("rub", "misalignment", "crack", "thermal_bow", "pad_wear", "pivot_damage",
+               "missing_pad")
 GROWTH_KINDS = ("step", "ramp", "table")
 _COMMON = ("name", "kind", "onset", "growth", "duration", "severity", "table")
 _KEYS = {
@@ -37,8 +39,13 @@ _KEYS = {
                      "offset", "angle", "length", "fraction_1x", "fraction_2x"),
     "crack": ("element", "depth", "angle_deg", "angle"),
     "thermal_bow": ("span", "amplitude", "angle_deg", "angle", "time_constant", "drift"),
+    "pad_wear": ("support", "pad", "depth", "profile", "extent"),
+    "pivot_damage": ("support", "pad", "stiffness_loss"),
+    "missing_pad": ("support", "pad"),
 }
 UNIT = Range(0.0, 1.0)
+UNIT_LOSS = Range(0.0, 1.0, lo_open=True)
+DEFAULT_WIPED_EXTENT = 0.3
 
 
 def _pair(sec: Section, key: str, unit: str, default: Any = None) -> tuple[float, float]:
@@ -121,6 +128,8 @@ def _model(sec: Section, kind: str) -> Any:
             length=sec.number("length", "m", POSITIVE, 0.1),
             fraction_1x=sec.number("fraction_1x", "of k_l δ", NON_NEGATIVE, 0.1),
             fraction_2x=sec.number("fraction_2x", "of k_l δ", NON_NEGATIVE, 0.5))
+    if kind in ("pad_wear", "pivot_damage", "missing_pad"):
+        return _pad_fault(sec, kind)
     if kind == "crack":
         return Crack(element=sec.integer("element", 0, "shaft element index"),
                      depth=sec.number("depth", "m, full depth", POSITIVE), angle=_angle(sec))
@@ -137,6 +146,23 @@ def _model(sec: Section, kind: str) -> Any:
                       angle=_angle(sec),
                       time_constant=sec.number("time_constant", "s", POSITIVE, 1.0),
                       drift=sec.number("drift", "rad/s", ANY, 0.0))
+
+
+def _pad_fault(sec: Section, kind: str) -> Any:
+    support = sec.token("support")
+    pad = sec.integer("pad", 1, "pad number, 1 = the first pad by pivot angle")
+    if kind == "pivot_damage":
+        return PivotDamage(support, pad, sec.number("stiffness_loss", "fraction of the pivot "
+                                                                      "stiffness", UNIT_LOSS))
+    if kind == "missing_pad":
+        return MissingPad(support, pad)
+    profile = sec.choice("profile", WEAR_PROFILES, "uniform")
+    if profile == "uniform" and sec.has("extent"):
+        raise fail(sec.src, sec.sub("extent"), "only used with profile: leading_edge")
+    extent = sec.number("extent", "fraction of the pad arc from the leading edge", UNIT_LOSS,
+                        DEFAULT_WIPED_EXTENT) if profile == "leading_edge" else 1.0
+    return PadWear(support, pad, sec.number("depth", "m, at the leading edge", POSITIVE),
+                   profile, extent)
 
 
 def read_faults(top: Section) -> tuple[Fault, ...]:
@@ -179,6 +205,33 @@ def check_faults(faults: tuple[Fault, ...], model: Model, source: str) -> None:
             if m.depth >= od:
                 raise bad(source, f"{path}.depth", m.depth,
                           f"must be below the element's diameter {od:g} m")
+        if isinstance(m, PAD_FAULTS):
+            _check_pad_fault(faults, i, model, source)
         if isinstance(m, ThermalBow) and m.span[1] >= n_nodes:
             raise bad(source, f"{path}.span", list(m.span),
                       f"nodes must be in 0..{n_nodes - 1} of model {model.name!r}")
+
+
+def _check_pad_fault(faults: tuple[Fault, ...], i: int, model: Model, source: str) -> None:
+    """Check that a pad fault names a tilting-pad support, one of its pads, a wear < Cp."""
+    m = faults[i].model
+    path = f"faults[{i}]"
+    bearings = {s.name: s.tilting_pad for s in model.supports if s.tilting_pad is not None}
+    if m.support not in bearings:
+        raise bad(source, f"{path}.support", m.support,
+                  f"must be a tilting-pad support of model {model.name!r}: "
+                  f"{', '.join(bearings) or '(none)'}")
+    brg = bearings[m.support]
+    if not 1 <= m.pad <= len(brg.pads):
+        raise bad(source, f"{path}.pad", m.pad,
+                  f"must be a pad number in 1..{len(brg.pads)} of support {m.support!r}")
+    if isinstance(m, PadWear):
+        if m.depth > brg.pad_clearance:
+            raise bad(source, f"{path}.depth", m.depth,
+                      f"must be <= the pad clearance {brg.pad_clearance:g} m of support "
+                      f"{m.support!r} (the film stays within the turbulence check's 2 Cp)")
+        for j, other in enumerate(faults[:i]):
+            o = other.model
+            if isinstance(o, PadWear) and (o.support, o.pad) == (m.support, m.pad):
+                raise fail(source, path, f"pad {m.pad} of support {m.support!r} already has "
+                                         f"a wear fault (faults[{j}]): one per pad")

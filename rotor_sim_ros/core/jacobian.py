@@ -42,6 +42,7 @@ from .dynamics import (
     Workspace,
 )
 from .fault_kernels import fault_jacobian
+from .pad_damage import DMG_KPIV
 from .speed import speed_at
 from .squeeze_film import (
     DAMPER_FX,
@@ -111,7 +112,8 @@ def system_film_derivatives(om, S, W, J):
     n_dmp = S.damper_dyn.shape[0]
     if n_pads > 0:
         pad_film_derivatives(W.journal, W.pads, om, S.pad_params, S.pad_bearing,
-                             S.pad_node_off, S.pad_trig, S.pad_weights, W.pad_fixed, J.Dv,
+                             S.pad_node_off, S.pad_trig, S.pad_weights, W.pad_dmg, W.pad_fixed,
+                             J.Dv,
                              J.pressure, W.pad_work)
     if n_dmp > 0:
         damper_film_derivatives(W.housing, S.dmp_params, S.dmp_node_off, S.dmp_trig,
@@ -192,12 +194,13 @@ def assemble_jacobian(t, y, S, W, J, ctrl, hg):
                         target[ih + 1, c] += pd[PD_COS] * row[c]
         Jp[ip, ip] -= pd[PD_KROT] / pd[PD_I]
         Jv[ip, ip] -= pd[PD_CROT] / pd[PD_I]
-        Jp[ip + 1, ip + 1] -= pd[PD_KPIV] / pd[PD_M]
+        kpiv = pd[PD_KPIV] * W.pad_dmg[k, DMG_KPIV]
+        Jp[ip + 1, ip + 1] -= kpiv / pd[PD_M]
         Jv[ip + 1, ip + 1] -= pd[PD_CPIV] / pd[PD_M]
         if d >= 0:
             ih = h0 + 2 * d
-            Jp[ih, ip + 1] += pd[PD_KPIV] * pd[PD_COS]
-            Jp[ih + 1, ip + 1] += pd[PD_KPIV] * pd[PD_SIN]
+            Jp[ih, ip + 1] += kpiv * pd[PD_COS]
+            Jp[ih + 1, ip + 1] += kpiv * pd[PD_SIN]
             Jv[ih, ip + 1] += pd[PD_CPIV] * pd[PD_COS]
             Jv[ih + 1, ip + 1] += pd[PD_CPIV] * pd[PD_SIN]
     # structural rows: B_j times the support-force derivatives

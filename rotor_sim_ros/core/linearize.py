@@ -40,6 +40,7 @@ from .dynamics import PD_CPIV, PD_CROT, PD_I, PD_KPIV, PD_KROT, PD_M
 from .equilibrium import EquilibriumError, static_equilibrium
 from .fault_kernels import static_fault_terms
 from .jacobian import assemble_jacobian, make_jacobian_work
+from .pad_damage import DMG_KPIV
 from .speed import SpeedSegment
 from .system import RotorSystem
 from .tilting_pad import P_ARM, P_CP
@@ -158,7 +159,8 @@ def bearing_coefficients(system: RotorSystem, speed: float | None = None,
         pads_of = np.flatnonzero(S.pad_bearing == b)
         pdyn = S.pad_dyn[pads_of]
         Mq = np.diag(np.column_stack([pdyn[:, PD_I], pdyn[:, PD_M]]).ravel())
-        Kq = np.diag(np.column_stack([pdyn[:, PD_KROT], pdyn[:, PD_KPIV]]).ravel())
+        kpiv = pdyn[:, PD_KPIV] * system.pad_kernel.damage[pads_of, DMG_KPIV]
+        Kq = np.diag(np.column_stack([pdyn[:, PD_KROT], kpiv]).ravel())
         Cq = np.diag(np.column_stack([pdyn[:, PD_CROT], pdyn[:, PD_CPIV]]).ravel())
         A = Kq - D["G_q"] - w * w * Mq + 1j * w * (Cq - D["G_qd"])
         q_per_x = np.linalg.solve(A, D["G_x"] + 1j * w * D["G_v"])

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .dynamics import N_DAMPER_DYN, N_PAD_DYN, SystemArrays, Workspace, make_workspace, rhs
-from .fault_kernels import fault_arrays, fault_loads
+from .fault_kernels import fault_arrays, fault_loads, fault_offsets
 from .fault_schedule import Fault
 from .model import Model
 from .reduction import Basis, craig_bampton, full_basis
@@ -82,6 +82,7 @@ class RotorSystem:
         self.n_u = self.n_q + 2 * self.n_pads + 2 * self.n_dampers
         self.n_y = 2 * self.n_u
         self.arrays = self._arrays()
+        self.pad_kernel.damage = self.pad_damage(0.0)
 
     # -- assembly -----------------------------------------------------------------------------
     def _unit_force(self, node: int, comp: int) -> np.ndarray:
@@ -144,7 +145,17 @@ class RotorSystem:
             dmp_node_off=dk.node_off, dmp_trig=dk.trig, dmp_weights=dk.weights,
             flt_kind=flt["flt_kind"], flt_par=c(flt["flt_par"]), flt_sev=c(flt["flt_sev"]),
             flt_T=c(flt["flt_T"]), flt_B=c(flt["flt_B"]), flt_K=c(flt["flt_K"]),
-            flt_G=c(flt["flt_G"]), flt_sup=flt["flt_sup"])
+            flt_G=c(flt["flt_G"]), flt_sup=flt["flt_sup"], flt_pad=flt["flt_pad"])
+
+    def pad_damage(self, t: float) -> np.ndarray:
+        """Return the pads' damage state at time ``t`` (:mod:`.pad_damage`, ``(n_pads, 4)``).
+
+        The static equilibrium and the bearing coefficients use that at ``t = 0`` (the pad
+        kernel's :attr:`~.tilting_pad.PadFilmKernel.damage`), as the other faults' static part.
+        """
+        w = self.workspace()
+        fault_offsets(float(t), self.arrays, w)
+        return w.pad_dmg.copy()
 
     def workspace(self) -> Workspace:
         """Fresh scratch arrays for one integrator."""

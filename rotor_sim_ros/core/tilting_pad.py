@@ -70,6 +70,7 @@ from .film import (
     solve_film,
     subtract_matrix_change,
 )
+from .pad_damage import DMG_SHARE, healthy_damage, wear_profile
 from .turbulence import RE_MAX, inverse_kx_kz, inverse_kx_kz_slope
 
 PIVOT_FORCE_MODELS = ("printed", "projected")
@@ -373,6 +374,9 @@ class PadFilmKernel(FilmKernel):
         super().__init__(rows, N_PAD_PARAMS, trig, weights, theta, unit)
         self.bearings = bearings
         self.pad_bearing = np.array(bearing_of, dtype=np.int64)
+        self.damage = healthy_damage(len(rows))
+        """The pads' damage state (:mod:`.pad_damage`) of the evaluations: healthy unless a
+        system with pad faults sets its static state."""
 
     @property
     def n_pads(self) -> int:
@@ -381,7 +385,8 @@ class PadFilmKernel(FilmKernel):
 
     def args(self) -> tuple:
         """Return the constant arguments of :func:`pad_films`, in order."""
-        return (self.params, self.pad_bearing, self.node_off, self.trig, self.weights)
+        return (self.params, self.pad_bearing, self.node_off, self.trig, self.weights,
+                self.damage)
 
     def evaluate(self, journal: np.ndarray, pads: np.ndarray, speed: float,
                  cavitation: str | None = None) -> BearingForces:
@@ -417,7 +422,7 @@ class PadFilmKernel(FilmKernel):
         out = []
         for k, s in enumerate(self.slices):
             pad_film_geometry(k, journal, pads, self.params, self.pad_bearing, self.node_off,
-                              self.trig, self.work)
+                              self.trig, self.damage, self.work)
             nn = s.stop - s.start
             h, dh, ht = (self.work[row, :nn].copy() for row in (WORK_H, WORK_DH, WORK_HT))
             out.append((self.theta[k], h * self.params[k, P_CP], dh, ht))
@@ -425,11 +430,12 @@ class PadFilmKernel(FilmKernel):
 
 
 @njit
-def pad_film_geometry(k, journal, pads, params, pad_bearing, node_off, trig, work):
+def pad_film_geometry(k, journal, pads, params, pad_bearing, node_off, trig, damage, work):
     """Film thickness and its derivatives on pad ``k``.
 
     Film of pad ``k``: ``h̄``, ``∂h̄/∂θ``, ``∂h̄/∂t`` (eqs (7)–(9)) at its nodes, in the
-    ``work`` rows ``WORK_H``, ``WORK_DH``, ``WORK_HT``; returns the smallest ``h̄``.
+    ``work`` rows ``WORK_H``, ``WORK_DH``, ``WORK_HT``, with the pad's wear
+    (:func:`.pad_damage.wear_profile` of ``damage``); returns the smallest ``h̄``.
     """
     b = pad_bearing[k]
     m = params[k, P_PRELOAD]
@@ -454,8 +460,9 @@ def pad_film_geometry(k, journal, pads, params, pad_bearing, node_off, trig, wor
         s = trig[T_SIN, o0 + i]
         cpv = trig[T_COS_PIVOT, o0 + i]
         spv = trig[T_SIN_PIVOT, o0 + i]
-        h[i] = 1.0 - x * c - y * s - (m - gm) * cpv - dl * spv
-        dh[i] = x * s - y * c + (m - gm) * spv - dl * cpv
+        w, dw = wear_profile(damage, k, i, nn, params[k, P_DTH])
+        h[i] = 1.0 - x * c - y * s - (m - gm) * cpv - dl * spv + w
+        dh[i] = x * s - y * c + (m - gm) * spv - dl * cpv + dw
         ht[i] = -xd * c - yd * s + gmd * cpv - dld * spv
         hmin = min(hmin, h[i])
     return hmin
@@ -483,13 +490,14 @@ def pad_film_turbulence(k, omega, params, node_off, work):
 
 
 @njit
-def pad_film_state(k, journal, pads, omega, params, pad_bearing, node_off, trig, work):
+def pad_film_state(k, journal, pads, omega, params, pad_bearing, node_off, trig, damage, work):
     """Film state of pad ``k``: geometry and turbulence.
 
     :func:`pad_film_geometry` and, for an open film, :func:`pad_film_turbulence`; returns
     the smallest ``h̄``.
     """
-    hmin = pad_film_geometry(k, journal, pads, params, pad_bearing, node_off, trig, work)
+    hmin = pad_film_geometry(k, journal, pads, params, pad_bearing, node_off, trig, damage,
+                             work)
     if hmin > 0.0:
         pad_film_turbulence(k, omega, params, node_off, work)
     return hmin
@@ -531,20 +539,29 @@ def _pad_load(k, omega, params, work, nn, rhs):
 
 
 @njit
-def pad_films(journal, pads, omega, params, pad_bearing, node_off, trig, weights, out,
+def pad_films(journal, pads, omega, params, pad_bearing, node_off, trig, weights, damage, out,
               pressure, work, fixed):
     """Batched pad films: pressure and forces of every pad (eqs (5), (7)–(13)).
 
     ``journal[b] = (X, Y, Ẋ, Ẏ)`` of bearing ``b`` relative to its housing; ``pads[k] =
-    (δ, γ, δ̇, γ̇)``.  Writes ``out[k] = (Fx, Fy, Fp, Mp, Ft, h_min, iterations)`` and the nodal
-    ``p̃`` into ``pressure``.  A pad whose film closes (``h̄ ≤ 0`` at a node) gets zero forces
-    and its (non-positive) ``h_min``; the caller turns that into a contact event.
+    (δ, γ, δ̇, γ̇)``; ``damage[k]`` the pad's damage (:mod:`.pad_damage`: its wear, and the
+    share of its forces its film carries).  Writes ``out[k] = (Fx, Fy, Fp, Mp, Ft, h_min,
+    iterations)`` and the nodal ``p̃`` into ``pressure``.  A pad whose film closes (``h̄ ≤ 0``
+    at a node) gets zero forces and its (non-positive) ``h_min``; the caller turns that into a
+    contact event.  A missing pad (share 0) gets zero forces and the film thickness to where
+    its face would be.
     """
     for k in range(params.shape[0]):
         o0 = node_off[k]
         nn = node_off[k + 1] - o0
-        hmin = pad_film_geometry(k, journal, pads, params, pad_bearing, node_off, trig, work)
+        hmin = pad_film_geometry(k, journal, pads, params, pad_bearing, node_off, trig, damage,
+                                 work)
         out[k, PAD_HMIN] = hmin * params[k, P_CP]
+        share = damage[k, DMG_SHARE]
+        if share == 0.0:
+            for o in (PAD_FX, PAD_FY, PAD_FP, PAD_MP, PAD_FT, PAD_ITER):
+                out[k, o] = 0.0
+            continue
         p = pressure[o0:o0 + nn]
         sub = work[WORK_SUB, :nn]
         dia = work[WORK_DIA, :nn]
@@ -582,7 +599,10 @@ def pad_films(journal, pads, omega, params, pad_bearing, node_off, trig, weights
             out[k, PAD_ITER] = it
         if solid:
             _pad_contact(k, omega, journal, pads, params, pad_bearing, node_off, trig, weights,
-                         work, out)
+                         damage, work, out)
+        if share != 1.0:
+            for o in range(N_PAD_OUTPUTS):
+                out[k, o] *= share
 
 
 @njit
@@ -600,8 +620,8 @@ def floor_film(h, touch):
 
 
 @njit
-def _pad_contact(k, omega, journal, pads, params, pad_bearing, node_off, trig, weights, work,
-                 out):
+def _pad_contact(k, omega, journal, pads, params, pad_bearing, node_off, trig, weights, damage,
+                 work, out):
     """Add the solid contact of pad ``k`` (:class:`SolidContact`) to its outputs.
 
     The contact pressure at the nodes whose film (recomputed, unfloored) is at or below the
@@ -610,7 +630,7 @@ def _pad_contact(k, omega, journal, pads, params, pad_bearing, node_off, trig, w
     """
     o0 = node_off[k]
     nn = node_off[k + 1] - o0
-    pad_film_geometry(k, journal, pads, params, pad_bearing, node_off, trig, work)
+    pad_film_geometry(k, journal, pads, params, pad_bearing, node_off, trig, damage, work)
     thr = solid_threshold(params[k, P_CONTACT] / params[k, P_CP])
     pc = work[WORK_RATE, :nn]
     for i in range(nn):
@@ -703,7 +723,7 @@ def _unit_sensitivity(c, trig, o0, nn, cp, r, s_h, s_dh):
 
 @njit
 def pad_film_derivatives(journal, pads, omega, params, pad_bearing, node_off, trig, weights,
-                         fixed, out, pressure, work):
+                         damage, fixed, out, pressure, work):
     """Exact derivatives of the pad outputs for the cavitated set.
 
     Derivatives of ``(F_x, F_y, F_p, M_p, F_t)`` for the cavitated set ``fixed`` of the last
@@ -714,15 +734,19 @@ def pad_film_derivatives(journal, pads, omega, params, pad_bearing, node_off, tr
     ``∂p/∂x = A⁻¹ (∂b/∂x − (∂A/∂x) p)``: a position changes ``h̄`` and ``∂h̄/∂θ`` by the nodal
     sensitivities of eqs (7), (9) (``∂A/∂x`` through ``d(h̄³/k)/dh̄``, Ng–Pan–Elrod factors
     included), a rate only the load through eq (8).  Each column is one solve with the factors
-    of the free set.
+    of the free set; the pad's share (``damage``) scales them.
     """
     for k in range(params.shape[0]):
         o0 = node_off[k]
         nn = node_off[k + 1] - o0
-        hmin = pad_film_state(k, journal, pads, omega, params, pad_bearing, node_off, trig, work)
         for o in range(N_PAD_OUTPUTS):
             for c in range(N_PAD_INPUTS):
                 out[k, o, c] = 0.0
+        share = damage[k, DMG_SHARE]
+        if share == 0.0:
+            continue
+        hmin = pad_film_state(k, journal, pads, omega, params, pad_bearing, node_off, trig,
+                              damage, work)
         fx_set = fixed[o0:o0 + nn]
         wetted = False
         for i in range(nn):
@@ -745,8 +769,13 @@ def pad_film_derivatives(journal, pads, omega, params, pad_bearing, node_off, tr
             _pad_film_columns(k, omega, params, node_off, trig, weights, fixed, out, pressure,
                               work, solid, floored)
         if solid:
-            pad_film_geometry(k, journal, pads, params, pad_bearing, node_off, trig, work)
+            pad_film_geometry(k, journal, pads, params, pad_bearing, node_off, trig, damage,
+                              work)
             _pad_contact_derivatives(k, omega, params, node_off, trig, weights, work, out)
+        if share != 1.0:
+            for o in range(N_PAD_OUTPUTS):
+                for c in range(N_PAD_INPUTS):
+                    out[k, o, c] *= share
 
 
 @njit
