@@ -4,8 +4,9 @@ What a labeller needs and a monitoring algorithm must infer, taken from the simu
 state, never from its output signals: the fault schedule (:func:`schedule_description`,
 latched) and per chunk (:func:`chunk_truth`) every fault's severity and the derived truths of
 its kind (for a rub: the fraction of samples in contact, the smallest clearance left, the
-largest normal force and the whirl direction of the rubbing node), and the films' minimum
-thickness and contact fraction.  Healthy runs report it too (no faults).
+largest normal force and the whirl direction of the rubbing node; for a damaged pad its tilt
+and pivot motion and thinnest film), and the films' minimum thickness and contact fraction
+and every pad's tilt motion (an unloaded pad's flutter).  Healthy runs report it too (no faults).
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ import numpy as np
 from .fault_kernels import FR_FORCE, FR_GAP, FR_SEV, FR_X, FR_Y
 from .fault_schedule import Fault
 from .misalignment import CouplingMisalignment
+from .pad_damage import PAD_FAULTS
 from .rub import Rub
 from .simulation import Chunk, Simulation
 from .squeeze_film import D_CD, D_CONTACT, D_SOLID
@@ -72,12 +74,17 @@ def chunk_truth(raw: Chunk, sim: Simulation, first_index: int, n: int) -> dict:
     ``contact_fraction`` (of the samples inside the ring's clearance while the ring is engaged,
     severity > 0), ``min_gap`` (m, geometric: negative where the orbit crosses the ring's
     circle), ``max_normal_force`` (N) and ``whirl``; a coupling
-    its static ``force`` (N); a crack its ``stiffness_loss``.  Films: ``min_pad_film`` and
-    ``min_damper_film`` (m), ``pad_contact_fraction`` and ``damper_contact_fraction`` (the
-    fraction of samples with any film of that kind in contact; all ``None`` without such
-    films).
+    its static ``force`` (N); a crack its ``stiffness_loss``; a pad fault its pad's
+    ``tilt_pk_pk`` (rad) and ``pivot_pk_pk`` (m), the peak-to-peak tilt and pivot motion over
+    the chunk, and ``min_film`` (m).  Films: ``min_pad_film`` and ``min_damper_film`` (m),
+    ``pad_contact_fraction`` and ``damper_contact_fraction`` (the fraction of samples with any
+    film of that kind in contact; all ``None`` without such films), ``pad_tilt_pk_pk`` (rad,
+    per pad ``<support>_pad<k>``: an unloaded pad's flutter shows here) and its largest value
+    ``max_pad_tilt_pk_pk`` (``None`` without pads).
     """
     speed = float(np.mean(raw.data["keyphasor"][1])) if raw.n else 0.0
+    pad_rows = raw.data["pads"]
+    names = pad_names(sim)
     faults = []
     for i, f in enumerate(sim.faults):
         r = raw.faults[i]
@@ -96,6 +103,11 @@ def chunk_truth(raw: Chunk, sim: Simulation, first_index: int, n: int) -> dict:
             entry["force"] = float(r[FR_FORCE][-1])
         elif f.kind == "crack":
             entry["stiffness_loss"] = float(r[FR_FORCE].mean())
+        elif isinstance(f.model, PAD_FAULTS):
+            k = names.index(f"{f.model.support}_pad{f.model.pad}")
+            entry.update(tilt_pk_pk=_pk_pk(pad_rows[5 * k]),
+                         pivot_pk_pk=_pk_pk(pad_rows[5 * k + 1]),
+                         min_film=float(pad_rows[5 * k + 4].min()))
         faults.append(entry)
     pads = raw.data["pads"][4::5]
     dmp = raw.data["dampers"][4::5]
@@ -107,6 +119,19 @@ def chunk_truth(raw: Chunk, sim: Simulation, first_index: int, n: int) -> dict:
                                                        S.pad_params[:, P_SOLID]),
              "damper_contact_fraction": _contact_fraction(dmp, S.dmp_params[:, D_CONTACT],
                                                           S.dmp_params[:, D_CD],
-                                                          S.dmp_params[:, D_SOLID])}
+                                                          S.dmp_params[:, D_SOLID]),
+             "pad_tilt_pk_pk": {n: _pk_pk(pad_rows[5 * k]) for k, n in enumerate(names)}}
+    films["max_pad_tilt_pk_pk"] = max(films["pad_tilt_pk_pk"].values(), default=None)
     return {"first_index": int(first_index), "n": int(n), "t0": float(raw.t0),
             "healthy": not any(e["active"] for e in faults), "faults": faults, "films": films}
+
+
+def pad_names(sim: Simulation) -> list[str]:
+    """Names ``<support>_pad<k>`` of the pads, in the kernel's order (the ``pads`` channels)."""
+    return [f"{s.name}_pad{k + 1}" for s in sim.system.model.tilting_pad_supports
+            for k in range(len(s.tilting_pad.pads))]
+
+
+def _pk_pk(x: np.ndarray) -> float:
+    """Peak-to-peak of a chunk's samples (0 for an empty chunk)."""
+    return float(x.max() - x.min()) if x.size else 0.0

@@ -30,7 +30,11 @@ key                    unit        content
 ``films``              –           ``min_pad_film``, ``min_damper_film`` (m; ``null``
                                    without such films): the chunk's thinnest films, and
                                    ``pad_contact_fraction``, ``damper_contact_fraction``
-                                   (–): the fraction of its samples in solid contact
+                                   (–): the fraction of its samples in solid contact;
+                                   ``pad_tilt_pk_pk`` (rad, per pad ``<support>_pad<k>``,
+                                   peak-to-peak over the chunk: an unloaded pad's flutter)
+                                   and its largest ``max_pad_tilt_pk_pk`` (``null`` without
+                                   pads)
 =====================  ==========  ======================================================
 
 A fault's object: ``name``, ``kind``, ``location`` (as in the schedule), ``severity`` (0–1,
@@ -40,7 +44,8 @@ in the chunk); a ``rub`` adds ``contact_fraction`` (0–1, of the samples in con
 crosses the ring's circle), ``max_normal_force`` (N) and ``whirl`` (``forward``,
 ``backward``, ``none``: the rubbing node's orbit relative to the rotation); a coupling
 misalignment adds ``force`` (N, its static force at the chunk's end); a crack
-``stiffness_loss`` (0–1, mean over the chunk).
+``stiffness_loss`` (0–1, mean over the chunk); a pad fault (``pad_wear``, ``pivot_damage``,
+``missing_pad``) its pad's ``tilt_pk_pk`` (rad), ``pivot_pk_pk`` (m) and ``min_film`` (m).
 
 ``ground_truth/schedule`` (:func:`schedule_message`): ``kind`` ``"fault_schedule"``,
 ``version``, ``model``, ``scenario`` (``null`` without one) and ``faults``: per fault
@@ -180,7 +185,7 @@ def unpack_truth(msg: String | str) -> dict[str, Any]:
     _field(d, "healthy", bool, where)
     films = _field(d, "films", dict, where)
     for key in ("min_pad_film", "min_damper_film", "pad_contact_fraction",
-                "damper_contact_fraction"):
+                "damper_contact_fraction", "max_pad_tilt_pk_pk"):
         _field(films, key, _NUMBER, f"{where}: films", nullable=True)
     for i, f in enumerate(_field(d, "faults", list, where)):
         at = f"{where}: faults[{i}]"
