@@ -134,7 +134,8 @@ def accuracy(model, t_event=0.05, window=0.2, ref_dt=1e-6):
     return {"fast": err(fast, ref), "ref_halving": err(coarse, ref), "paper_dt": err(paper, ref)}
 
 
-FAULTS = ("fault_rub_partial", "fault_misalignment", "fault_crack_growth", "fault_thermal_bow")
+FAULTS = ("fault_rub_partial", "fault_misalignment", "fault_crack_growth", "fault_thermal_bow",
+          "fault_pad_wear", "fault_pivot_damage")
 """The shipped fault scenarios timed against their healthy runs (the full rub is a contact
 study: its steps are set by the contacts, not by the fault's cost)."""
 
