@@ -83,7 +83,7 @@ def _loop_films(n, S, W, om):
                       W.pad_work, W.pad_fixed)
         if S.damper_dyn.shape[0]:
             damper_films(W.housing, S.dmp_params, S.dmp_node_off, S.dmp_trig, S.dmp_weights,
-                         W.dmp_res, W.dmp_pressure, W.dmp_work, W.dmp_fixed)
+                         W.dmp_dmg, W.dmp_res, W.dmp_pressure, W.dmp_work, W.dmp_fixed)
 
 
 def eval_times(model, method, n=2000, repeats=5):

@@ -55,7 +55,8 @@ def test_expected_files_are_shipped():
     assert SCENARIOS == ["api_baseline", "case1_16x", "case2_32x_sfd", "case2_32x_tpb",
                          "fault_crack_growth", "fault_misalignment", "fault_pad_wear",
                          "fault_pivot_damage", "fault_rub_full", "fault_rub_partial",
-                         "fault_thermal_bow", "impeller_loss_4x",
+                         "fault_sfd_lockup", "fault_sfd_starvation", "fault_thermal_bow",
+                         "impeller_loss_4x",
                          "jeffcott_step", "residual_unbalance", "runup_coastdown"]
 
 

@@ -11,7 +11,8 @@ load, ``B_j`` the inputs of the support-node forces ``f_j`` (film bearings and l
 and ``B_u`` of the unbalance forces.  ``T_j`` gives the support-node displacements ``T_j q``.
 Faults (:mod:`.fault_kernels`) add their forces to ``q̈``, offset bearing housings and damage
 pads (:mod:`.pad_damage`: a pad's wear and film share in its film, ``k_piv`` times the damaged
-pivot's factor wherever it appears below).
+pivot's factor wherever it appears below) and dampers (:mod:`.damper_faults`: the film force
+times the starved film's factor, a lock's ``−k_ℓ (x_sd − x_ℓ) − c_ℓ ẋ_sd`` on the housing).
 
 Pads (eq (24)) with their body forces: ``I_pad δ̈ = M_p − c_rot δ̇ − k_rot δ + m_pad (d × b)``
 and ``m_pad γ̈ = F_p − c_piv γ̇ − k_piv γ + m_pad b·e_r``, where ``d`` is the pad's centre of
@@ -39,6 +40,7 @@ from typing import NamedTuple
 import numpy as np
 
 from ._jit import njit
+from .damper_faults import DF_CLOCK, DF_FX, DF_FY, DF_KLOCK, healthy_dampers
 from .fault_kernels import N_FAULT_DOFS, N_FAULT_RESULTS, fault_forces, fault_offsets
 from .film import N_WORK_ROWS, scratch
 from .pad_damage import DMG_KPIV, DMG_SHARE, healthy_damage
@@ -149,6 +151,7 @@ class Workspace(NamedTuple):
     flt_bd: np.ndarray      # (n_q, 8) scratch of the faults' Jacobian
     flt_bdv: np.ndarray
     pad_dmg: np.ndarray     # (n_pads, N_PAD_DAMAGE) the pads' damage state (:mod:`.pad_damage`)
+    dmp_dmg: np.ndarray     # (n_dampers, N_DAMPER_DAMAGE) the dampers' (:mod:`.damper_faults`)
 
 
 @njit
@@ -234,7 +237,7 @@ def rhs(t, y, dy, S, W, ctrl, unb):
                 hmin = rel
     if n_dmp > 0:
         damper_films(W.housing, S.dmp_params, S.dmp_node_off, S.dmp_trig, S.dmp_weights,
-                     W.dmp_res, W.dmp_pressure, W.dmp_work, W.dmp_fixed)
+                     W.dmp_dmg, W.dmp_res, W.dmp_pressure, W.dmp_work, W.dmp_fixed)
         for d in range(n_dmp):
             rel = contact_margin(W.dmp_res[d, DAMPER_HMIN], S.dmp_params[d, D_CONTACT],
                                  S.dmp_params[d, D_CD], S.dmp_params[d, D_SOLID])
@@ -279,9 +282,11 @@ def rhs(t, y, dy, S, W, ctrl, unb):
         i = h0 + 2 * d
         dy[i] = y[nu + i]
         dy[i + 1] = y[nu + i + 1]
-        fx = W.dmp_res[d, DAMPER_FX] - dd[DD_K] * y[i] - dd[DD_C] * y[nu + i]
-        fy = W.dmp_res[d, DAMPER_FY] - dd[DD_K] * y[i + 1] - dd[DD_C] * y[nu + i + 1] \
-            - dd[DD_MASS] * S.gravity
+        kd = dd[DD_K] + W.dmp_dmg[d, DF_KLOCK]
+        cd = dd[DD_C] + W.dmp_dmg[d, DF_CLOCK]
+        fx = W.dmp_res[d, DAMPER_FX] - kd * y[i] - cd * y[nu + i] + W.dmp_dmg[d, DF_FX]
+        fy = W.dmp_res[d, DAMPER_FY] - kd * y[i + 1] - cd * y[nu + i + 1] \
+            - dd[DD_MASS] * S.gravity + W.dmp_dmg[d, DF_FY]
         for k in range(n_pads):
             if S.brg_damper[S.pad_bearing[k]] != d:
                 continue
@@ -345,4 +350,5 @@ def make_workspace(S: SystemArrays, n_unbalance: int) -> Workspace:
         flt_v=np.zeros(N_FAULT_DOFS), flt_f=np.zeros(N_FAULT_DOFS),
         flt_d=np.zeros((N_FAULT_DOFS, N_FAULT_DOFS)),
         flt_dv=np.zeros((N_FAULT_DOFS, N_FAULT_DOFS)), flt_bd=np.zeros((S.n_q, N_FAULT_DOFS)),
-        flt_bdv=np.zeros((S.n_q, N_FAULT_DOFS)), pad_dmg=healthy_damage(n_pads))
+        flt_bdv=np.zeros((S.n_q, N_FAULT_DOFS)), pad_dmg=healthy_damage(n_pads),
+        dmp_dmg=healthy_dampers(n_dmp))

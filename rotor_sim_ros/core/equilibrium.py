@@ -23,6 +23,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 import scipy.optimize
 
+from .damper_faults import DF_FX, DF_FY, DF_KLOCK
 from .dynamics import DD_K, DD_MASS, PD_COS, PD_KPIV, PD_KROT, PD_SIN, pad_weight_loads
 from .fault_kernels import static_fault_terms
 from .integrators import ROSW
@@ -156,7 +157,10 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
     n_s = len(system.support_nodes)
     n_p = system.n_pads
     n_d = system.n_dampers
-    spring = [d for d in range(n_d) if S.damper_dyn[d, DD_K] > 0.0]
+    # a centering spring, and a lock acting at t = 0 (:mod:`.damper_faults`)
+    locks = system.damper_damage(0.0)
+    k_d = S.damper_dyn[:, DD_K] + locks[:, DF_KLOCK]
+    spring = [d for d in range(n_d) if k_d[d] > 0.0]
     weight = max(abs(g) * model.rotor.mass, 1.0)
     cp = S.pad_params[:, P_CP] if n_p else np.zeros(0)
     radius = S.pad_params[:, P_ARM] if n_p else np.zeros(0)
@@ -207,8 +211,8 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
                         ft = res.ft[k] + f_weight[k]
                         fx += fr * S.pad_dyn[k, PD_COS] - ft * S.pad_dyn[k, PD_SIN]
                         fy += fr * S.pad_dyn[k, PD_SIN] + ft * S.pad_dyn[k, PD_COS]
-                r_h += [(fx - S.damper_dyn[d, DD_K] * hs[d, 0]) / weight,
-                        (fy - S.damper_dyn[d, DD_K] * hs[d, 1]) / weight]
+                r_h += [(fx + locks[d, DF_FX] - k_d[d] * hs[d, 0]) / weight,
+                        (fy + locks[d, DF_FY] - k_d[d] * hs[d, 1]) / weight]
         for i, s in enumerate(S.lin_support):
             kc = S.lin_kc[i]
             x, y = us[2 * s] - offsets[s, 0], us[2 * s + 1] - offsets[s, 1]

@@ -3,20 +3,21 @@
 :func:`fault_arrays` turns a scenario's :class:`~.fault_schedule.Fault` list into the constant
 arrays of :class:`~.dynamics.SystemArrays` (``flt_*``), :func:`fault_forces` evaluates them in
 :func:`.dynamics.rhs` (the equations are in :mod:`.rub`, :mod:`.misalignment`, :mod:`.crack`,
-:mod:`.thermal_bow` and :mod:`.pad_damage`) and :func:`fault_jacobian` adds their stiffness and
-damping to the fast method's Jacobian (friction and the rotating forces are left out: the
-Rosenbrock-W method keeps its order with any Jacobian).
+:mod:`.thermal_bow`, :mod:`.pad_damage` and :mod:`.damper_faults`) and :func:`fault_jacobian`
+adds their stiffness and damping to the fast method's Jacobian (friction and the rotating
+forces are left out: the Rosenbrock-W method keeps its order with any Jacobian).
 
 Per fault ``f``: ``flt_kind[f]``; ``flt_par[f]`` (columns ``FP_*`` of its kind); the growth
 table ``flt_sev[f]``; ``flt_T[f]`` the rows of up to 8 physical DOFs in the structural
 coordinates and ``flt_B[f] = M⁻¹ T_fᵀ`` their force inputs; ``flt_K[f]`` a crack's planar
 element stiffness; ``flt_G[f]`` a bow's two force vectors (as accelerations); ``flt_sup[f]`` a
-housing offset's support; ``flt_pad[f]`` a pad fault's pad (its index over all pads), whose
-damage state :func:`fault_offsets` writes to ``Workspace.pad_dmg``. Results per fault in
-``Workspace.flt_res`` (``FR_*``): severity, gap (m: rub clearance left, negative when in
-contact), force (N: the rub's normal force, the coupling's static force, a crack's stiffness
-loss f s α) and the ``x, y`` of the fault's node (m; a crack's first node; 0 for a bow or a
-housing offset).
+housing offset's support or a damper fault's damper (its index over the dampers), whose state
+:func:`fault_offsets` writes to ``Workspace.dmp_dmg``; ``flt_pad[f]`` a pad fault's pad (its
+index over all pads), whose damage state :func:`fault_offsets` writes to ``Workspace.pad_dmg``.
+Results per fault in ``Workspace.flt_res`` (``FR_*``): severity, gap (m: rub clearance left,
+negative when in contact), force (N: the rub's normal force, the coupling's static force, a
+crack's stiffness loss f s α) and the ``x, y`` of the fault's node (m; a crack's first node; 0
+for a bow or a housing offset).
 """
 
 from __future__ import annotations
@@ -27,13 +28,15 @@ import numpy as np
 
 from ._jit import njit
 from .crack import Crack, cracked_inertia
+from .damper_faults import DF_CLOCK, DF_FILM, DF_FX, DF_FY, DF_KLOCK, DamperLock, OilStarvation
 from .fault_schedule import MAX_GROWTH_POINTS, Fault, severity_at
 from .misalignment import CouplingMisalignment, HousingOffset
 from .pad_damage import DMG_KPIV, DMG_SHARE, DMG_TAPER, DMG_WEAR, MissingPad, PadWear, PivotDamage
 from .rub import SLIP_VELOCITY, Rub
 from .thermal_bow import ThermalBow
 
-FK_RUB, FK_COUPLING, FK_HOUSING, FK_CRACK, FK_BOW, FK_WEAR, FK_PIVOT, FK_MISSING = range(8)
+(FK_RUB, FK_COUPLING, FK_HOUSING, FK_CRACK, FK_BOW, FK_WEAR, FK_PIVOT, FK_MISSING, FK_LOCK,
+ FK_STARVE) = range(10)
 N_FAULT_PARAMS = 10
 # rub: clearance, stiffness, damping, friction, shaft radius, ring offset x, y
 FP_C, FP_K, FP_CD, FP_MU, FP_RS, FP_OX, FP_OY = range(7)
@@ -46,6 +49,9 @@ FP_THB, FP_TAU, FP_DRIFT, FP_T0 = range(4)
 # pad wear: depth in the pad's clearances, taper 1/e; pivot damage: the stiffness loss λ
 FP_WEAR, FP_TAPER = range(2)
 FP_LOSS = 0
+# damper lock: stiffness, damping, position x, y; oil starvation: the gas fraction β
+FP_KLOCK, FP_CLOCK, FP_LX, FP_LY = range(4)
+FP_GAS = 0
 FR_SEV, FR_GAP, FR_FORCE, FR_X, FR_Y = range(5)
 N_FAULT_RESULTS = 5
 N_FAULT_DOFS = 8
@@ -195,6 +201,15 @@ def fault_arrays(rotor, K: np.ndarray, supports, T: np.ndarray, Minv: np.ndarray
                 par[i, FP_LOSS] = m.stiffness_loss
             else:
                 kind[i] = FK_MISSING
+        elif isinstance(m, (DamperLock, OilStarvation)):
+            dampers = [s.name for s in supports if s.damper is not None]
+            sup[i] = dampers.index(m.support)
+            if isinstance(m, DamperLock):
+                kind[i] = FK_LOCK
+                par[i, :4] = [m.stiffness, m.damping, m.position[0], m.position[1]]
+            else:
+                kind[i] = FK_STARVE
+                par[i, FP_GAS] = m.gas_fraction
         else:
             raise ValueError(f"fault {f.name!r}: unknown model {type(m).__name__}")
     return {"flt_kind": kind, "flt_par": par, "flt_sev": sev, "flt_T": rows, "flt_B": B,
@@ -233,8 +248,8 @@ def static_fault_terms(rotor, support_names: list[str], faults: tuple[Fault, ...
 def fault_offsets(t, S, W):
     """Set the faults' state at time ``t``.
 
-    Every fault's severity, the housing offsets ``W.offs[support] = s d`` and the pads' damage
-    ``W.pad_dmg`` (:mod:`.pad_damage`).
+    Every fault's severity, the housing offsets ``W.offs[support] = s d``, the pads' damage
+    ``W.pad_dmg`` (:mod:`.pad_damage`) and the dampers' ``W.dmp_dmg`` (:mod:`.damper_faults`).
     """
     for s in range(W.offs.shape[0]):
         W.offs[s, 0] = 0.0
@@ -244,6 +259,12 @@ def fault_offsets(t, S, W):
         W.pad_dmg[k, DMG_TAPER] = 0.0
         W.pad_dmg[k, DMG_SHARE] = 1.0
         W.pad_dmg[k, DMG_KPIV] = 1.0
+    for d in range(W.dmp_dmg.shape[0]):
+        W.dmp_dmg[d, DF_FILM] = 1.0
+        W.dmp_dmg[d, DF_KLOCK] = 0.0
+        W.dmp_dmg[d, DF_CLOCK] = 0.0
+        W.dmp_dmg[d, DF_FX] = 0.0
+        W.dmp_dmg[d, DF_FY] = 0.0
     for f in range(S.flt_kind.shape[0]):
         s_f = severity_at(t, S.flt_sev[f])
         W.flt_res[f, FR_SEV] = s_f
@@ -261,6 +282,13 @@ def fault_offsets(t, S, W):
             W.pad_dmg[k, DMG_KPIV] *= 1.0 - s_f * S.flt_par[f, FP_LOSS]
         elif kind == FK_MISSING:
             W.pad_dmg[k, DMG_SHARE] *= 1.0 - s_f
+        elif kind == FK_LOCK:
+            W.dmp_dmg[S.flt_sup[f], DF_KLOCK] += s_f * S.flt_par[f, FP_KLOCK]
+            W.dmp_dmg[S.flt_sup[f], DF_CLOCK] += s_f * S.flt_par[f, FP_CLOCK]
+            W.dmp_dmg[S.flt_sup[f], DF_FX] += s_f * S.flt_par[f, FP_KLOCK] * S.flt_par[f, FP_LX]
+            W.dmp_dmg[S.flt_sup[f], DF_FY] += s_f * S.flt_par[f, FP_KLOCK] * S.flt_par[f, FP_LY]
+        elif kind == FK_STARVE:
+            W.dmp_dmg[S.flt_sup[f], DF_FILM] *= 1.0 - s_f * S.flt_par[f, FP_GAS]
 
 
 @njit

@@ -11,6 +11,13 @@ import math
 from typing import Any
 
 from .crack import Crack
+from .damper_faults import (
+    DAMPER_FAULTS,
+    DEFAULT_LOCK_DAMPING,
+    DEFAULT_LOCK_STIFFNESS,
+    DamperLock,
+    OilStarvation,
+)
 from .fault_schedule import MAX_GROWTH_POINTS, Fault, Growth, ramp, step
 from .misalignment import CouplingMisalignment, HousingOffset
 from .model import Model
@@ -30,7 +37,7 @@ from .schema import (
 from .thermal_bow import ThermalBow
 
 FAULT_KINDS = ("rub", "misalignment", "crack", "thermal_bow", "pad_wear", "pivot_damage",
-               "missing_pad")
+               "missing_pad", "damper_lock", "oil_starvation")
 GROWTH_KINDS = ("step", "ramp", "table")
 _COMMON = ("name", "kind", "onset", "growth", "duration", "severity", "table")
 _KEYS = {
@@ -42,6 +49,8 @@ _KEYS = {
     "pad_wear": ("support", "pad", "depth", "profile", "extent"),
     "pivot_damage": ("support", "pad", "stiffness_loss"),
     "missing_pad": ("support", "pad"),
+    "damper_lock": ("support", "position", "stiffness", "damping"),
+    "oil_starvation": ("support", "gas_fraction"),
 }
 UNIT = Range(0.0, 1.0)
 UNIT_LOSS = Range(0.0, 1.0, lo_open=True)
@@ -130,6 +139,14 @@ def _model(sec: Section, kind: str) -> Any:
             fraction_2x=sec.number("fraction_2x", "of k_l δ", NON_NEGATIVE, 0.5))
     if kind in ("pad_wear", "pivot_damage", "missing_pad"):
         return _pad_fault(sec, kind)
+    if kind == "damper_lock":
+        return DamperLock(sec.token("support"), _pair(sec, "position", "m", [0.0, 0.0]),
+                          sec.number("stiffness", "N/m", POSITIVE, DEFAULT_LOCK_STIFFNESS),
+                          sec.number("damping", "N·s/m", NON_NEGATIVE, DEFAULT_LOCK_DAMPING))
+    if kind == "oil_starvation":
+        return OilStarvation(sec.token("support"),
+                             sec.number("gas_fraction", "gas volume fraction of the film",
+                                        Range(0.0, 1.0, True, True)))
     if kind == "crack":
         return Crack(element=sec.integer("element", 0, "shaft element index"),
                      depth=sec.number("depth", "m, full depth", POSITIVE), angle=_angle(sec))
@@ -207,6 +224,17 @@ def check_faults(faults: tuple[Fault, ...], model: Model, source: str) -> None:
                           f"must be below the element's diameter {od:g} m")
         if isinstance(m, PAD_FAULTS):
             _check_pad_fault(faults, i, model, source)
+        if isinstance(m, DAMPER_FAULTS):
+            dampers = [s.name for s in model.supports if s.damper is not None]
+            if m.support not in dampers:
+                raise bad(source, f"{path}.support", m.support,
+                          f"must be a support with a squeeze-film damper of model "
+                          f"{model.name!r}: {', '.join(dampers) or '(none)'}")
+            cd = next(s.damper.clearance for s in model.supports if s.name == m.support)
+            if isinstance(m, DamperLock) and math.hypot(*m.position) >= cd:
+                raise bad(source, f"{path}.position", list(m.position),
+                          f"must lie inside the damper clearance {cd:g} m of support "
+                          f"{m.support!r} (|position| < Cd)")
         if isinstance(m, ThermalBow) and m.span[1] >= n_nodes:
             raise bad(source, f"{path}.span", list(m.span),
                       f"nodes must be in 0..{n_nodes - 1} of model {model.name!r}")

@@ -5,7 +5,8 @@ state, never from its output signals: the fault schedule (:func:`schedule_descri
 latched) and per chunk (:func:`chunk_truth`) every fault's severity and the derived truths of
 its kind (for a rub: the fraction of samples in contact, the smallest clearance left, the
 largest normal force and the whirl direction of the rubbing node; for a damaged pad its tilt
-and pivot motion and thinnest film), and the films' minimum thickness and contact fraction
+and pivot motion and thinnest film; for a damper fault its housing's motion and thinnest
+film), and the films' minimum thickness and contact fraction
 and every pad's tilt motion (an unloaded pad's flutter).  Healthy runs report it too (no faults).
 """
 
@@ -13,6 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .damper_faults import DAMPER_FAULTS
 from .fault_kernels import FR_FORCE, FR_GAP, FR_SEV, FR_X, FR_Y
 from .fault_schedule import Fault
 from .misalignment import CouplingMisalignment
@@ -76,7 +78,9 @@ def chunk_truth(raw: Chunk, sim: Simulation, first_index: int, n: int) -> dict:
     circle), ``max_normal_force`` (N) and ``whirl``; a coupling
     its static ``force`` (N); a crack its ``stiffness_loss``; a pad fault its pad's
     ``tilt_pk_pk`` (rad) and ``pivot_pk_pk`` (m), the peak-to-peak tilt and pivot motion over
-    the chunk, and ``min_film`` (m).  Films: ``min_pad_film`` and ``min_damper_film`` (m),
+    the chunk, and ``min_film`` (m); a damper fault its housing's ``housing_pk_pk`` (m, the
+    larger of its x and y peak-to-peak) and its damper's ``min_film`` (m).  Films:
+    ``min_pad_film`` and ``min_damper_film`` (m),
     ``pad_contact_fraction`` and ``damper_contact_fraction`` (the fraction of samples with any
     film of that kind in contact; all ``None`` without such films), ``pad_tilt_pk_pk`` (rad,
     per pad ``<support>_pad<k>``: an unloaded pad's flutter shows here) and its largest value
@@ -108,6 +112,11 @@ def chunk_truth(raw: Chunk, sim: Simulation, first_index: int, n: int) -> dict:
             entry.update(tilt_pk_pk=_pk_pk(pad_rows[5 * k]),
                          pivot_pk_pk=_pk_pk(pad_rows[5 * k + 1]),
                          min_film=float(pad_rows[5 * k + 4].min()))
+        elif isinstance(f.model, DAMPER_FAULTS):
+            d = [s.name for s in sim.system.model.damper_supports].index(f.model.support)
+            rows = raw.data["dampers"]
+            entry.update(housing_pk_pk=max(_pk_pk(rows[5 * d]), _pk_pk(rows[5 * d + 1])),
+                         min_film=float(rows[5 * d + 4].min()) if raw.n else 0.0)
         faults.append(entry)
     pads = raw.data["pads"][4::5]
     dmp = raw.data["dampers"][4::5]

@@ -21,6 +21,7 @@ from typing import NamedTuple
 import numpy as np
 
 from ._jit import njit
+from .damper_faults import DF_CLOCK, DF_KLOCK
 from .dynamics import (
     DD_AXX,
     DD_AXY,
@@ -117,7 +118,8 @@ def system_film_derivatives(om, S, W, J):
                              J.pressure, W.pad_work)
     if n_dmp > 0:
         damper_film_derivatives(W.housing, S.dmp_params, S.dmp_node_off, S.dmp_trig,
-                                S.dmp_weights, W.dmp_fixed, J.Dd, J.dmp_pressure, W.dmp_work)
+                                S.dmp_weights, W.dmp_dmg, W.dmp_fixed, J.Dd, J.dmp_pressure,
+                                W.dmp_work)
 
 
 @njit
@@ -219,8 +221,8 @@ def assemble_jacobian(t, y, S, W, J, ctrl, hg):
             for c in range(2):
                 Jp[ih + a, ih + c] += J.Dd[d, DAMPER_FX + a, DAMPER_X + c]
                 Jv[ih + a, ih + c] += J.Dd[d, DAMPER_FX + a, DAMPER_RATE + DAMPER_X + c]
-            Jp[ih + a, ih + a] -= dd[DD_K]
-            Jv[ih + a, ih + a] -= dd[DD_C]
+            Jp[ih + a, ih + a] -= dd[DD_K] + W.dmp_dmg[d, DF_KLOCK]
+            Jv[ih + a, ih + a] -= dd[DD_C] + W.dmp_dmg[d, DF_CLOCK]
         # the housing rows are force rows so far: times the inverse mass matrix
         for M in (Jp, Jv):
             for c in range(nu):

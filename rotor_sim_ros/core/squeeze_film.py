@@ -22,6 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._jit import njit
+from .damper_faults import DF_FILM, healthy_dampers
 from .film import (
     CAVITATION_MODELS,
     N_FACTOR_ROWS,
@@ -142,6 +143,8 @@ class DamperFilmKernel(FilmKernel):
             unit.append(d.viscosity * r * r / d.clearance**2)
         super().__init__(rows, N_DAMPER_PARAMS, trig, weights, theta, unit)
         self.dampers = dampers
+        self.damage = healthy_dampers(len(rows))
+        """The dampers' fault state (:mod:`.damper_faults`) of the evaluations: healthy."""
 
     @property
     def n_dampers(self) -> int:
@@ -150,7 +153,7 @@ class DamperFilmKernel(FilmKernel):
 
     def args(self) -> tuple:
         """Return the constant arguments of :func:`damper_films`, in order."""
-        return (self.params, self.node_off, self.trig, self.weights)
+        return (self.params, self.node_off, self.trig, self.weights, self.damage)
 
     def evaluate(self, housing: np.ndarray) -> DamperForces:
         """Evaluate all dampers for housing states ``(n_dampers, 4)``."""
@@ -203,12 +206,14 @@ def damper_outputs(weights, o0, nn, p, out):
 
 
 @njit
-def damper_films(housing, params, node_off, trig, weights, out, pressure, work, fixed):
+def damper_films(housing, params, node_off, trig, weights, damage, out, pressure, work, fixed):
     """Batched damper films (eqs (A4)–(A9)).
 
     ``housing[d] = (x, y, ẋ, ẏ)`` relative to the casing.  Writes ``out[d] = (Fx, Fy, h_min,
     iterations)`` (force on the housing) and nodal ``p̃``; a closed film (``h̄ ≤ 0``) gives zero
-    force and its non-positive ``h_min``.
+    force and its non-positive ``h_min``.  The fluid film's force is times the damper's film
+    factor ``damage[d, DF_FILM]`` (:mod:`.damper_faults`: a starved film), the lining's in
+    solid contact is not.
     """
     for k in range(params.shape[0]):
         cd = params[k, D_CD]
@@ -239,6 +244,8 @@ def damper_films(housing, params, node_off, trig, weights, out, pressure, work, 
         it = solve_film(sub, dia, sup, rhs, True, int(params[k, D_CAV]), p, fixed[o0:o0 + nn],
                         work[:N_SOLVER_ROWS, :nn])
         damper_outputs(weights, o0, nn, p, out[k, :N_DAMPER_OUTPUTS])
+        out[k, DAMPER_FX] *= damage[k, DF_FILM]
+        out[k, DAMPER_FY] *= damage[k, DF_FILM]
         out[k, DAMPER_ITER] = it
         if solid:
             # the housing on the damper wall: the contact pressure of the unfloored film
@@ -257,14 +264,14 @@ def damper_films(housing, params, node_off, trig, weights, out, pressure, work, 
 
 
 @njit
-def damper_film_derivatives(housing, params, node_off, trig, weights, fixed, out, pressure,
-                            work):
+def damper_film_derivatives(housing, params, node_off, trig, weights, damage, fixed, out,
+                            pressure, work):
     """Exact derivatives of the damper force for the cavitated set.
 
     Exact derivatives of the damper force ``(F_x, F_y)`` for the cavitated set ``fixed`` of
     the last :func:`damper_films` call: ``out[d, o, c]`` for ``c = (x, y, ẋ, ẏ)`` — as
     :func:`.tilting_pad.pad_film_derivatives` with eqs (A5), (A6), laminar (``h̄³/12``) and
-    without the wedge term of eq (A7) (``ω = 0``).
+    without the wedge term of eq (A7) (``ω = 0``); the fluid film's times its film factor.
     """
     for k in range(params.shape[0]):
         cd = params[k, D_CD]
@@ -318,6 +325,8 @@ def damper_film_derivatives(housing, params, node_off, trig, weights, fixed, out
                 assemble_load(s_h, dth, b2, True, rhs)
             solve_factored(fac, rhs, fx_set, True, dp)
             damper_outputs(weights, o0, nn, dp, out[k, :, c])
+            out[k, 0, c] *= damage[k, DF_FILM]
+            out[k, 1, c] *= damage[k, DF_FILM]
         if solid:
             _damper_contact_derivatives(k, housing, params, node_off, trig, weights, work, out,
                                         thr)

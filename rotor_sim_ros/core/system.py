@@ -157,6 +157,12 @@ class RotorSystem:
         fault_offsets(float(t), self.arrays, w)
         return w.pad_dmg.copy()
 
+    def damper_damage(self, t: float) -> np.ndarray:
+        """Return the dampers' fault state at time ``t`` (:mod:`.damper_faults`)."""
+        w = self.workspace()
+        fault_offsets(float(t), self.arrays, w)
+        return w.dmp_dmg.copy()
+
     def workspace(self) -> Workspace:
         """Fresh scratch arrays for one integrator."""
         return make_workspace(self.arrays, len(self.unbalance_nodes))

@@ -45,7 +45,9 @@ crosses the ring's circle), ``max_normal_force`` (N) and ``whirl`` (``forward``,
 ``backward``, ``none``: the rubbing node's orbit relative to the rotation); a coupling
 misalignment adds ``force`` (N, its static force at the chunk's end); a crack
 ``stiffness_loss`` (0–1, mean over the chunk); a pad fault (``pad_wear``, ``pivot_damage``,
-``missing_pad``) its pad's ``tilt_pk_pk`` (rad), ``pivot_pk_pk`` (m) and ``min_film`` (m).
+``missing_pad``) its pad's ``tilt_pk_pk`` (rad), ``pivot_pk_pk`` (m) and ``min_film`` (m); a
+damper fault (``damper_lock``, ``oil_starvation``) its housing's ``housing_pk_pk`` (m) and its
+damper's ``min_film`` (m).
 
 ``ground_truth/schedule`` (:func:`schedule_message`): ``kind`` ``"fault_schedule"``,
 ``version``, ``model``, ``scenario`` (``null`` without one) and ``faults``: per fault
