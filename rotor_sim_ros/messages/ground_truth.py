@@ -187,8 +187,10 @@ def unpack_truth(msg: String | str) -> dict[str, Any]:
     _field(d, "healthy", bool, where)
     films = _field(d, "films", dict, where)
     for key in ("min_pad_film", "min_damper_film", "pad_contact_fraction",
-                "damper_contact_fraction", "max_pad_tilt_pk_pk"):
+                "damper_contact_fraction"):
         _field(films, key, _NUMBER, f"{where}: films", nullable=True)
+    if "max_pad_tilt_pk_pk" in films:   # since the pad faults; earlier recordings lack it
+        _field(films, "max_pad_tilt_pk_pk", _NUMBER, f"{where}: films", nullable=True)
     for i, f in enumerate(_field(d, "faults", list, where)):
         at = f"{where}: faults[{i}]"
         if not isinstance(f, dict):
