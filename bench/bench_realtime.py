@@ -135,24 +135,25 @@ def accuracy(model, t_event=0.05, window=0.2, ref_dt=1e-6):
 
 
 FAULTS = ("fault_rub_partial", "fault_misalignment", "fault_crack_growth", "fault_thermal_bow",
-          "fault_pad_wear", "fault_pivot_damage")
+          "fault_pad_wear", "fault_pivot_damage", "fault_sfd_lockup", "fault_sfd_starvation")
 """The shipped fault scenarios timed against their healthy runs (the full rub is a contact
 study: its steps are set by the contacts, not by the fault's cost)."""
 
 
 def fault_rtf(name: str, faulty: bool, seconds: float = 0.3, repeats: int = 3) -> float:
-    """Core real-time factor of the fast method on a shipped fault scenario after its onset.
+    """Core real-time factor of the fast method on a shipped fault scenario at full size.
 
     ``faulty`` False runs the same scenario without its faults; the best of ``repeats``
-    stretches of ``seconds`` once every fault has started.
+    stretches of ``seconds`` once every fault has grown to its last severity.
     """
     sc = load_scenario(resolve_scenario(name), resolve_model)
     if not faulty:
         sc = replace(sc, faults=())
     sim = Simulation(load_model(sc.model), sc, method="rosw")
-    onset = max((f.growth.onset for f in load_scenario(resolve_scenario(name),
-                                                       resolve_model).faults), default=0.0)
-    sim.advance(int(round((onset + 0.05) / sim.dt)))
+    grown = max((f.growth.points[-1][0] for f in load_scenario(resolve_scenario(name),
+                                                               resolve_model).faults),
+                default=0.0)
+    sim.advance(int(round((grown + 0.05) / sim.dt)))
     n = int(round(seconds / sim.dt))
     best = 0.0
     for _ in range(repeats):

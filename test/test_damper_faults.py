@@ -172,7 +172,9 @@ def test_a_locked_damper_runs_as_the_rotor_without_dampers():
     dc_ref = dc_ref + np.array([x_l * math.cos(p.angle) + y_l * math.sin(p.angle)
                                 for p in rigid.probes])
     assert np.abs(after - ref).max() < MATCH * np.abs(ref).max()
-    assert np.abs(dc_after - dc_ref).max() < MATCH * np.abs(ref).max()
+    # the centreline within 1 µm: the lock's compliance under the bearing's load (6.3 kN on
+    # 1e10 N/m, 0.6 µm)
+    assert np.abs(dc_after - dc_ref).max() < 1e-6
     # with the dampers working the 1X differed from the rigid rotor's by over 10 %
     assert np.abs(before - ref).max() > 0.1 * np.abs(ref).max()
     # the housing's horizontal motion stops (it sat near the damper's bottom, where the film

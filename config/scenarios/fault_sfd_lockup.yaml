@@ -7,7 +7,7 @@ description: >-
   the rotor's weight (480 µm below the centre of the 508 µm clearance), work in their films.
   The run starts with the housings at their damper centres; they settle in 0.3 s. From
   t = 0.4 s both dampers jam where the housings sit (dirt, a fretted anti-rotation pin): a
-  lock of 1e10 N/m and 1e5 N·s/m at 480 µm below the damper centre, engaged in a ramp to
+  lock of 1e10 N/m and 1e6 N·s/m at 480 µm below the damper centre, engaged in a ramp to
   t = 0.9 s. The bearings then run as if rigidly mounted with their housings offset, as on
   compressor8_tpb: the housings stop moving and the probes' 1X falls to that of the rotor
   without dampers (docs/faults.md).

@@ -34,8 +34,9 @@ DF_FILM, DF_KLOCK, DF_CLOCK, DF_FX, DF_FY = range(5)
 N_DAMPER_DAMAGE = 5
 DEFAULT_LOCK_STIFFNESS = 1.0e10
 """N/m: a hundred times the compressor bearing's film stiffness."""
-DEFAULT_LOCK_DAMPING = 1.0e5
-"""N·s/m: about a tenth of critical damping of the compressor's housing on the lock."""
+DEFAULT_LOCK_DAMPING = 1.0e6
+"""N·s/m: about critical damping of the compressor's housing on the lock (an oscillating
+stiff lock would hold the fast method to steps of its period)."""
 
 
 @dataclass(frozen=True)
