@@ -30,10 +30,13 @@ key                    unit        content
 ``films``              –           ``min_pad_film``, ``min_damper_film`` (m; ``null``
                                    without such films): the chunk's thinnest films, and
                                    ``pad_contact_fraction``, ``damper_contact_fraction``
-                                   (–): the fraction of its samples in solid contact;
+                                   (–): the fraction of its samples in solid contact,
+                                   ``contacts``: per film that touched, ``film``
+                                   (``left/pad2``), ``fraction``, ``first`` (s, its first
+                                   sample in contact) and ``min_film`` (m), and
                                    ``pad_tilt_pk_pk`` (rad, per pad ``<support>_pad<k>``,
                                    peak-to-peak over the chunk: an unloaded pad's flutter)
-                                   and its largest ``max_pad_tilt_pk_pk`` (``null`` without
+                                   with its largest ``max_pad_tilt_pk_pk`` (``null`` without
                                    pads)
 =====================  ==========  ======================================================
 
@@ -191,6 +194,14 @@ def unpack_truth(msg: String | str) -> dict[str, Any]:
         _field(films, key, _NUMBER, f"{where}: films", nullable=True)
     if "max_pad_tilt_pk_pk" in films:   # since the pad faults; earlier recordings lack it
         _field(films, "max_pad_tilt_pk_pk", _NUMBER, f"{where}: films", nullable=True)
+    for i, c in enumerate(films.get("contacts", [])):
+        at = f"{where}: films.contacts[{i}]"
+        if not isinstance(c, dict):
+            raise GroundTruthError(f"{at}: must be an object")
+        _field(c, "film", str, at)
+        _unit(c, "fraction", at)
+        _field(c, "first", _NUMBER, at)
+        _field(c, "min_film", _NUMBER, at)
     for i, f in enumerate(_field(d, "faults", list, where)):
         at = f"{where}: faults[{i}]"
         if not isinstance(f, dict):
