@@ -37,8 +37,8 @@ from rotor_sim_ros.core.tilting_pad import SolidContact
 SCENARIO = {"format": "rotor_sim_ros/scenario/1", "name": "f", "duration": 1.0,
             "model": "compressor8_tpb_sfd"}
 MATCH = 0.03
-"""The locked damper's 1X vectors agree with the rotor without dampers within 3 % (measured
-1.5 %: the lock's compliance and the housing's mass on it)."""
+"""The locked damper's 1X vectors agree with the rotor without dampers within 3 % (the lock's
+compliance in series with the bearing, a hundredth of it, and the housing's mass on it)."""
 
 
 def test_damper_fault_fields_are_read():
