@@ -80,11 +80,11 @@ def _loop_films(n, S, W, om):
     for _ in range(n):
         if S.pad_params.shape[0]:
             pad_films(W.journal, W.pads, om, S.pad_params, S.pad_bearing, S.pad_node_off,
-                      S.pad_trig, S.pad_weights, W.pad_res, W.pad_pressure, W.pad_work,
-                      W.pad_fixed)
+                      S.pad_trig, S.pad_weights, W.pad_dmg, W.pad_res, W.pad_pressure,
+                      W.pad_work, W.pad_fixed)
         if S.damper_dyn.shape[0]:
             damper_films(W.housing, S.dmp_params, S.dmp_node_off, S.dmp_trig, S.dmp_weights,
-                         W.dmp_res, W.dmp_pressure, W.dmp_work, W.dmp_fixed)
+                         W.dmp_dmg, W.dmp_res, W.dmp_pressure, W.dmp_work, W.dmp_fixed)
 
 
 def eval_times(model, method, n=2000, repeats=5):
@@ -135,7 +135,8 @@ def accuracy(model, t_event=0.05, window=0.2, ref_dt=1e-6):
     return {"fast": err(fast, ref), "ref_halving": err(coarse, ref), "paper_dt": err(paper, ref)}
 
 
-FAULTS = ("fault_rub_partial", "fault_misalignment", "fault_crack_growth", "fault_thermal_bow")
+FAULTS = ("fault_rub_partial", "fault_misalignment", "fault_crack_growth", "fault_thermal_bow",
+          "fault_pad_wear", "fault_pivot_damage", "fault_sfd_lockup", "fault_sfd_starvation")
 """The shipped fault scenarios timed against their healthy runs (the full rub is a contact
 study: its steps are set by the contacts, not by the fault's cost; oil whip has no fault to
 add: its model's rows are (d), against the Jeffcott rotor's (a), and :func:`whip_rtf` times
@@ -163,18 +164,19 @@ def whip_rtf(repeats: int = 3) -> tuple[float, float]:
 
 
 def fault_rtf(name: str, faulty: bool, seconds: float = 0.3, repeats: int = 3) -> float:
-    """Core real-time factor of the fast method on a shipped fault scenario after its onset.
+    """Core real-time factor of the fast method on a shipped fault scenario at full size.
 
     ``faulty`` False runs the same scenario without its faults; the best of ``repeats``
-    stretches of ``seconds`` once every fault has started.
+    stretches of ``seconds`` once every fault has grown to its last severity.
     """
     sc = load_scenario(resolve_scenario(name), resolve_model)
     if not faulty:
         sc = replace(sc, faults=())
     sim = Simulation(load_model(sc.model), sc, method="rosw")
-    onset = max((f.growth.onset for f in load_scenario(resolve_scenario(name),
-                                                       resolve_model).faults), default=0.0)
-    sim.advance(int(round((onset + 0.05) / sim.dt)))
+    grown = max((f.growth.points[-1][0] for f in load_scenario(resolve_scenario(name),
+                                                               resolve_model).faults),
+                default=0.0)
+    sim.advance(int(round((grown + 0.05) / sim.dt)))
     n = int(round(seconds / sim.dt))
     best = 0.0
     for _ in range(repeats):

@@ -11,7 +11,10 @@ of a reduced basis ``u_s = T q`` (:mod:`.reduction`); the kernel only sees the m
 with ``A_K = M⁻¹K``, ``A_C = M⁻¹C``, ``A_G = M⁻¹G``, ``a_g`` the acceleration of a unit-gravity
 load, ``B_j`` the inputs of the support-node forces ``f_j`` (film bearings and linear bearings)
 and ``B_u`` of the unbalance forces.  ``T_j`` gives the support-node displacements ``T_j q``.
-Faults (:mod:`.fault_kernels`) add their forces to ``q̈`` and offset bearing housings.
+Faults (:mod:`.fault_kernels`) add their forces to ``q̈``, offset bearing housings and damage
+pads (:mod:`.pad_damage`: a pad's wear and film share in its film, ``k_piv`` times the damaged
+pivot's factor wherever it appears below) and dampers (:mod:`.damper_faults`: the film force
+times the starved film's factor, a lock's ``−k_ℓ (x_sd − x_ℓ) − c_ℓ ẋ_sd`` on the housing).
 
 Pads (eq (24)) with their body forces: ``I_pad δ̈ = M_p − c_rot δ̇ − k_rot δ + m_pad (d × b)``
 and ``m_pad γ̈ = F_p − c_piv γ̇ − k_piv γ + m_pad b·e_r``, where ``d`` is the pad's centre of
@@ -39,8 +42,10 @@ from typing import NamedTuple
 import numpy as np
 
 from ._jit import njit
+from .damper_faults import DF_CLOCK, DF_FX, DF_FY, DF_KLOCK, healthy_dampers
 from .fault_kernels import N_FAULT_DOFS, N_FAULT_RESULTS, fault_forces, fault_offsets
 from .film import N_WORK_ROWS, scratch
+from .pad_damage import DMG_KPIV, DMG_SHARE, healthy_damage
 from .speed import speed_at
 from .squeeze_film import (
     D_CD,
@@ -116,6 +121,7 @@ class SystemArrays(NamedTuple):
     flt_K: np.ndarray
     flt_G: np.ndarray
     flt_sup: np.ndarray
+    flt_pad: np.ndarray
 
 
 class Workspace(NamedTuple):
@@ -146,6 +152,8 @@ class Workspace(NamedTuple):
     flt_dv: np.ndarray
     flt_bd: np.ndarray      # (n_q, 8) scratch of the faults' Jacobian
     flt_bdv: np.ndarray
+    pad_dmg: np.ndarray     # (n_pads, N_PAD_DAMAGE) the pads' damage state (:mod:`.pad_damage`)
+    dmp_dmg: np.ndarray     # (n_dampers, N_DAMPER_DAMAGE) the dampers' (:mod:`.damper_faults`)
 
 
 @njit
@@ -222,15 +230,17 @@ def rhs(t, y, dy, S, W, ctrl, unb):
     hmin = 1e300
     if n_films > 0:
         pad_films(W.journal, W.pads, om, S.pad_params, S.pad_bearing, S.pad_node_off, S.pad_trig,
-                  S.pad_weights, W.pad_res, W.pad_pressure, W.pad_work, W.pad_fixed)
+                  S.pad_weights, W.pad_dmg, W.pad_res, W.pad_pressure, W.pad_work, W.pad_fixed)
         for k in range(n_films):
+            if W.pad_dmg[k, DMG_SHARE] == 0.0:
+                continue  # a missing pad: no film to close
             rel = contact_margin(W.pad_res[k, PAD_HMIN], S.pad_params[k, P_CONTACT],
                                  S.pad_params[k, P_CP], S.pad_params[k, P_SOLID])
             if rel < hmin:
                 hmin = rel
     if n_dmp > 0:
         damper_films(W.housing, S.dmp_params, S.dmp_node_off, S.dmp_trig, S.dmp_weights,
-                     W.dmp_res, W.dmp_pressure, W.dmp_work, W.dmp_fixed)
+                     W.dmp_dmg, W.dmp_res, W.dmp_pressure, W.dmp_work, W.dmp_fixed)
         for d in range(n_dmp):
             rel = contact_margin(W.dmp_res[d, DAMPER_HMIN], S.dmp_params[d, D_CONTACT],
                                  S.dmp_params[d, D_CD], S.dmp_params[d, D_SOLID])
@@ -275,15 +285,17 @@ def rhs(t, y, dy, S, W, ctrl, unb):
         i = h0 + 2 * d
         dy[i] = y[nu + i]
         dy[i + 1] = y[nu + i + 1]
-        fx = W.dmp_res[d, DAMPER_FX] - dd[DD_K] * y[i] - dd[DD_C] * y[nu + i]
-        fy = W.dmp_res[d, DAMPER_FY] - dd[DD_K] * y[i + 1] - dd[DD_C] * y[nu + i + 1] \
-            - dd[DD_MASS] * S.gravity
+        kd = dd[DD_K] + W.dmp_dmg[d, DF_KLOCK]
+        cd = dd[DD_C] + W.dmp_dmg[d, DF_CLOCK]
+        fx = W.dmp_res[d, DAMPER_FX] - kd * y[i] - cd * y[nu + i] + W.dmp_dmg[d, DF_FX]
+        fy = W.dmp_res[d, DAMPER_FY] - kd * y[i + 1] - cd * y[nu + i + 1] \
+            - dd[DD_MASS] * S.gravity + W.dmp_dmg[d, DF_FY]
         for k in range(n_pads):
             if S.brg_damper[S.pad_bearing[k]] != d:
                 continue
             pd = S.pad_dyn[k]
             j = nq + 2 * k
-            fr = pd[PD_KPIV] * y[j + 1] + pd[PD_CPIV] * y[nu + j + 1]
+            fr = pd[PD_KPIV] * W.pad_dmg[k, DMG_KPIV] * y[j + 1] + pd[PD_CPIV] * y[nu + j + 1]
             ft = W.pad_res[k, PAD_FT] - pd[PD_WEIGHT] * pd[PD_M] * S.gravity * pd[PD_COS]
             fx += fr * pd[PD_COS] - ft * pd[PD_SIN]
             fy += fr * pd[PD_SIN] + ft * pd[PD_COS]
@@ -305,7 +317,8 @@ def rhs(t, y, dy, S, W, ctrl, unb):
         dy[nu + i] = (W.pad_res[k, PAD_MP] - pd[PD_CROT] * y[nu + i] - pd[PD_KROT] * y[i]
                       + m * (pd[PD_DX] * by - pd[PD_DY] * bx)) / pd[PD_I]
         dy[nu + i + 1] = (W.pad_res[k, PAD_FP] - pd[PD_CPIV] * y[nu + i + 1]
-                          - pd[PD_KPIV] * y[i + 1] + m * (bx * pd[PD_COS] + by * pd[PD_SIN])) / m
+                          - pd[PD_KPIV] * W.pad_dmg[k, DMG_KPIV] * y[i + 1]
+                          + m * (bx * pd[PD_COS] + by * pd[PD_SIN])) / m
     return hmin
 
 
@@ -340,4 +353,5 @@ def make_workspace(S: SystemArrays, n_unbalance: int) -> Workspace:
         flt_v=np.zeros(N_FAULT_DOFS), flt_f=np.zeros(N_FAULT_DOFS),
         flt_d=np.zeros((N_FAULT_DOFS, N_FAULT_DOFS)),
         flt_dv=np.zeros((N_FAULT_DOFS, N_FAULT_DOFS)), flt_bd=np.zeros((S.n_q, N_FAULT_DOFS)),
-        flt_bdv=np.zeros((S.n_q, N_FAULT_DOFS)))
+        flt_bdv=np.zeros((S.n_q, N_FAULT_DOFS)), pad_dmg=healthy_damage(n_films),
+        dmp_dmg=healthy_dampers(n_dmp))

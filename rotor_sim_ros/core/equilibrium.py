@@ -24,9 +24,11 @@ from dataclasses import dataclass, replace
 import numpy as np
 import scipy.optimize
 
+from .damper_faults import DF_FX, DF_FY, DF_KLOCK
 from .dynamics import DD_K, DD_MASS, PD_COS, PD_KPIV, PD_KROT, PD_SIN, pad_weight_loads
 from .fault_kernels import static_fault_terms
 from .integrators import ROSW
+from .pad_damage import DMG_KPIV, DMG_SHARE
 from .speed import SpeedSegment
 from .squeeze_film import D_CD
 from .system import RotorSystem
@@ -64,7 +66,7 @@ def _pads_in_equilibrium(pk, S, journal: np.ndarray, om: float, q_delta: np.ndar
     a closed film counts as too far).
     """
     n = S.pad_dyn.shape[0]
-    kpiv = S.pad_dyn[:, PD_KPIV]
+    kpiv = S.pad_dyn[:, PD_KPIV] * pk.damage[:n, DMG_KPIV]
     krot = S.pad_dyn[:, PD_KROT]
     step = 0.05 * S.pad_params[:n, P_CP] / S.pad_params[:n, P_ARM]
     gm = np.zeros(n)
@@ -73,7 +75,7 @@ def _pads_in_equilibrium(pk, S, journal: np.ndarray, om: float, q_delta: np.ndar
         nonlocal gm
         res = pk.evaluate(journal, film_states(S, dl, gm), om)
         res = replace(res, fp=res.fp[:n], mp=res.mp[:n], h_min=res.h_min[:n])
-        closed = res.h_min <= 0.0
+        closed = (res.h_min <= 0.0) & (pk.damage[:n, DMG_SHARE] > 0.0)
         gm = np.where(closed, gm, (res.fp + q_gamma) / kpiv)
         return res.mp - krot * dl + q_delta, closed
 
@@ -168,7 +170,10 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
     n_s = len(system.support_nodes)
     n_p = system.n_pads
     n_d = system.n_dampers
-    spring = [d for d in range(n_d) if S.damper_dyn[d, DD_K] > 0.0]
+    # a centering spring, and a lock acting at t = 0 (:mod:`.damper_faults`)
+    locks = system.damper_damage(0.0)
+    k_d = S.damper_dyn[:, DD_K] + locks[:, DF_KLOCK]
+    spring = [d for d in range(n_d) if k_d[d] > 0.0]
     weight = max(abs(g) * model.rotor.mass, 1.0)
     n_f = S.pad_params.shape[0]
     cp = S.pad_params[:n_p, P_CP]
@@ -177,6 +182,8 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
     dmp_cd = S.dmp_params[:, D_CD] if n_d else np.zeros(0)
     pk = system.pad_kernel
     q_delta, q_gamma, f_weight = pad_weight_loads(S, g)
+    kpiv = S.pad_dyn[:, PD_KPIV] * pk.damage[:n_p, DMG_KPIV]
+    present = pk.damage[:, DMG_SHARE] > 0.0   # a missing pad's film cannot close
 
     def unpack(z):
         us = z[:2 * n_s] * c_ref
@@ -201,7 +208,7 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
         r_h = []
         if n_f:
             res = pk.evaluate(journals(us, hs), film_states(S, dl, gm), om, cavitation)
-            if np.any(res.h_min <= 0):
+            if np.any((res.h_min <= 0) & present):
                 return np.full_like(z, 1e3)
             for k in range(n_f):
                 s = S.brg_support[S.pad_bearing[k]]
@@ -209,17 +216,17 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
                 f[2 * s + 1] += res.fy[k]
             r_pad[:n_p] = (res.mp[:n_p] - S.pad_dyn[:, PD_KROT] * dl + q_delta) / \
                 (weight * radius)
-            r_pad[n_p:] = (res.fp[:n_p] - S.pad_dyn[:, PD_KPIV] * gm + q_gamma) / weight
+            r_pad[n_p:] = (res.fp[:n_p] - kpiv * gm + q_gamma) / weight
             for d in spring:
                 fx, fy = 0.0, -S.damper_dyn[d, DD_MASS] * g
                 for k in range(n_p):
                     if S.brg_damper[S.pad_bearing[k]] == d:
-                        fr = S.pad_dyn[k, PD_KPIV] * gm[k]
+                        fr = kpiv[k] * gm[k]
                         ft = res.ft[k] + f_weight[k]
                         fx += fr * S.pad_dyn[k, PD_COS] - ft * S.pad_dyn[k, PD_SIN]
                         fy += fr * S.pad_dyn[k, PD_SIN] + ft * S.pad_dyn[k, PD_COS]
-                r_h += [(fx - S.damper_dyn[d, DD_K] * hs[d, 0]) / weight,
-                        (fy - S.damper_dyn[d, DD_K] * hs[d, 1]) / weight]
+                r_h += [(fx + locks[d, DF_FX] - k_d[d] * hs[d, 0]) / weight,
+                        (fy + locks[d, DF_FY] - k_d[d] * hs[d, 1]) / weight]
         for i, s in enumerate(S.lin_support):
             kc = S.lin_kc[i]
             x, y = us[2 * s] - offsets[s, 0], us[2 * s + 1] - offsets[s, 1]

@@ -4,18 +4,22 @@ What a labeller needs and a monitoring algorithm must infer, taken from the simu
 state, never from its output signals: the fault schedule (:func:`schedule_description`,
 latched) and per chunk (:func:`chunk_truth`) every fault's severity and the derived truths of
 its kind (for a rub: the fraction of samples in contact, the smallest clearance left, the
-largest normal force and the whirl direction of the rubbing node), the films' minimum
-thickness and contact fraction, and on journal bearings the linear stability at the current
-speed (oil whirl and whip).  Healthy runs report it too (no faults).
+largest normal force and the whirl direction of the rubbing node; for a damaged pad its tilt
+and pivot motion and thinnest film; for a damper fault its housing's motion and thinnest
+film), the films' minimum thickness and contact fraction and every pad's tilt motion (an
+unloaded pad's flutter), and on journal bearings the linear stability at the current speed
+(oil whirl and whip).  Healthy runs report it too (no faults).
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from .damper_faults import DAMPER_FAULTS
 from .fault_kernels import FR_FORCE, FR_GAP, FR_SEV, FR_X, FR_Y
 from .fault_schedule import Fault
 from .misalignment import CouplingMisalignment
+from .pad_damage import PAD_FAULTS
 from .rub import Rub
 from .simulation import Chunk, Simulation
 from .squeeze_film import D_CD, D_CONTACT, D_SOLID
@@ -82,18 +86,25 @@ def chunk_truth(raw: Chunk, sim: Simulation, first_index: int, n: int) -> dict:
     ``contact_fraction`` (of the samples inside the ring's clearance while the ring is engaged,
     severity > 0), ``min_gap`` (m, geometric: negative where the orbit crosses the ring's
     circle), ``max_normal_force`` (N) and ``whirl``; a coupling
-    its static ``force`` (N); a crack its ``stiffness_loss``.  Films: ``min_pad_film`` and
-    ``min_damper_film`` (m), ``pad_contact_fraction`` and ``damper_contact_fraction`` (the
-    fraction of samples with any film of that kind in contact; all ``None`` without such
-    films), and ``contacts``: where and when, one entry per film that touched in the chunk
-    (``film``: :func:`film_names`, ``fraction`` of the samples, ``first``: the sim time of its
-    first sample in contact, s, ``min_film``: m).  Stability (a model on journal bearings,
-    ``None`` otherwise): the least stable mode of the linearisation at the chunk's mean speed
-    (:class:`.stability.StabilityTable`): ``log_decrement``, ``frequency`` (Hz),
-    ``whirl_ratio``, ``whirl``, ``unstable`` — oil whirl and whip are an instability of a
-    healthy machine, so ``healthy`` stays true.
+    its static ``force`` (N); a crack its ``stiffness_loss``; a pad fault its pad's
+    ``tilt_pk_pk`` (rad) and ``pivot_pk_pk`` (m), the peak-to-peak tilt and pivot motion over
+    the chunk, and ``min_film`` (m); a damper fault its housing's ``housing_pk_pk`` (m, the
+    larger of its x and y peak-to-peak) and its damper's ``min_film`` (m).  Films:
+    ``min_pad_film`` and ``min_damper_film`` (m), ``pad_contact_fraction`` and
+    ``damper_contact_fraction`` (the fraction of samples with any film of that kind in
+    contact; all ``None`` without such films), ``contacts``: where and when, one entry per
+    film that touched in the chunk (``film``: :func:`film_names`, ``fraction`` of the samples,
+    ``first``: the sim time of its first sample in contact, s, ``min_film``: m), and
+    ``pad_tilt_pk_pk`` (rad, per pad ``<support>_pad<k>``: an unloaded pad's flutter shows
+    here) with its largest value ``max_pad_tilt_pk_pk`` (``None`` without pads).  Stability
+    (a model on journal bearings, ``None`` otherwise): the least stable mode of the
+    linearisation at the chunk's mean speed (:class:`.stability.StabilityTable`):
+    ``log_decrement``, ``frequency`` (Hz), ``whirl_ratio``, ``whirl``, ``unstable`` — oil
+    whirl and whip are an instability of a healthy machine, so ``healthy`` stays true.
     """
     speed = float(np.mean(raw.data["keyphasor"][1])) if raw.n else 0.0
+    pad_rows = raw.data["pads"]
+    names = pad_names(sim)
     faults = []
     for i, f in enumerate(sim.faults):
         r = raw.faults[i]
@@ -112,6 +123,16 @@ def chunk_truth(raw: Chunk, sim: Simulation, first_index: int, n: int) -> dict:
             entry["force"] = float(r[FR_FORCE][-1])
         elif f.kind == "crack":
             entry["stiffness_loss"] = float(r[FR_FORCE].mean())
+        elif isinstance(f.model, PAD_FAULTS):
+            k = names.index(f"{f.model.support}_pad{f.model.pad}")
+            entry.update(tilt_pk_pk=_pk_pk(pad_rows[5 * k]),
+                         pivot_pk_pk=_pk_pk(pad_rows[5 * k + 1]),
+                         min_film=float(pad_rows[5 * k + 4].min()))
+        elif isinstance(f.model, DAMPER_FAULTS):
+            d = [s.name for s in sim.system.model.damper_supports].index(f.model.support)
+            rows = raw.data["dampers"]
+            entry.update(housing_pk_pk=max(_pk_pk(rows[5 * d]), _pk_pk(rows[5 * d + 1])),
+                         min_film=float(rows[5 * d + 4].min()) if raw.n else 0.0)
         faults.append(entry)
     pads = raw.data["pads"][4::5]
     dmp = raw.data["dampers"][4::5]
@@ -131,8 +152,21 @@ def chunk_truth(raw: Chunk, sim: Simulation, first_index: int, n: int) -> dict:
              "contacts": [{"film": name, "fraction": float(np.mean(touch_all[i])),
                            "first": float(raw.times[np.argmax(touch_all[i])]),
                            "min_film": float(h_all[i].min())}
-                          for i, name in enumerate(film_names(sim)) if touch_all[i].any()]}
+                          for i, name in enumerate(film_names(sim)) if touch_all[i].any()],
+             "pad_tilt_pk_pk": {n: _pk_pk(pad_rows[5 * k]) for k, n in enumerate(names)}}
+    films["max_pad_tilt_pk_pk"] = max(films["pad_tilt_pk_pk"].values(), default=None)
     stability = sim.stability.at(speed) if sim.stability is not None else None
     return {"first_index": int(first_index), "n": int(n), "t0": float(raw.t0),
             "healthy": not any(e["active"] for e in faults), "faults": faults, "films": films,
             "stability": stability}
+
+
+def pad_names(sim: Simulation) -> list[str]:
+    """Names ``<support>_pad<k>`` of the pads, in the kernel's order (the ``pads`` channels)."""
+    return [f"{s.name}_pad{k + 1}" for s in sim.system.model.tilting_pad_supports
+            for k in range(len(s.tilting_pad.pads))]
+
+
+def _pk_pk(x: np.ndarray) -> float:
+    """Peak-to-peak of a chunk's samples (0 for an empty chunk)."""
+    return float(x.max() - x.min()) if x.size else 0.0

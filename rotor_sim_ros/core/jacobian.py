@@ -21,6 +21,7 @@ from typing import NamedTuple
 import numpy as np
 
 from ._jit import njit
+from .damper_faults import DF_CLOCK, DF_KLOCK
 from .dynamics import (
     DD_AXX,
     DD_AXY,
@@ -42,6 +43,7 @@ from .dynamics import (
     Workspace,
 )
 from .fault_kernels import fault_jacobian
+from .pad_damage import DMG_KPIV
 from .speed import speed_at
 from .squeeze_film import (
     DAMPER_FX,
@@ -112,11 +114,13 @@ def system_film_derivatives(om, S, W, J):
     n_dmp = S.damper_dyn.shape[0]
     if n_films > 0:
         pad_film_derivatives(W.journal, W.pads, om, S.pad_params, S.pad_bearing,
-                             S.pad_node_off, S.pad_trig, S.pad_weights, W.pad_fixed, J.Dv,
+                             S.pad_node_off, S.pad_trig, S.pad_weights, W.pad_dmg, W.pad_fixed,
+                             J.Dv,
                              J.pressure, W.pad_work)
     if n_dmp > 0:
         damper_film_derivatives(W.housing, S.dmp_params, S.dmp_node_off, S.dmp_trig,
-                                S.dmp_weights, W.dmp_fixed, J.Dd, J.dmp_pressure, W.dmp_work)
+                                S.dmp_weights, W.dmp_dmg, W.dmp_fixed, J.Dd, J.dmp_pressure,
+                                W.dmp_work)
 
 
 @njit
@@ -203,12 +207,13 @@ def assemble_jacobian(t, y, S, W, J, ctrl, hg):
                         target[ih + 1, c] += pd[PD_COS] * row[c]
         Jp[ip, ip] -= pd[PD_KROT] / pd[PD_I]
         Jv[ip, ip] -= pd[PD_CROT] / pd[PD_I]
-        Jp[ip + 1, ip + 1] -= pd[PD_KPIV] / pd[PD_M]
+        kpiv = pd[PD_KPIV] * W.pad_dmg[k, DMG_KPIV]
+        Jp[ip + 1, ip + 1] -= kpiv / pd[PD_M]
         Jv[ip + 1, ip + 1] -= pd[PD_CPIV] / pd[PD_M]
         if d >= 0:
             ih = h0 + 2 * d
-            Jp[ih, ip + 1] += pd[PD_KPIV] * pd[PD_COS]
-            Jp[ih + 1, ip + 1] += pd[PD_KPIV] * pd[PD_SIN]
+            Jp[ih, ip + 1] += kpiv * pd[PD_COS]
+            Jp[ih + 1, ip + 1] += kpiv * pd[PD_SIN]
             Jv[ih, ip + 1] += pd[PD_CPIV] * pd[PD_COS]
             Jv[ih + 1, ip + 1] += pd[PD_CPIV] * pd[PD_SIN]
     # structural rows: B_j times the support-force derivatives
@@ -227,8 +232,8 @@ def assemble_jacobian(t, y, S, W, J, ctrl, hg):
             for c in range(2):
                 Jp[ih + a, ih + c] += J.Dd[d, DAMPER_FX + a, DAMPER_X + c]
                 Jv[ih + a, ih + c] += J.Dd[d, DAMPER_FX + a, DAMPER_RATE + DAMPER_X + c]
-            Jp[ih + a, ih + a] -= dd[DD_K]
-            Jv[ih + a, ih + a] -= dd[DD_C]
+            Jp[ih + a, ih + a] -= dd[DD_K] + W.dmp_dmg[d, DF_KLOCK]
+            Jv[ih + a, ih + a] -= dd[DD_C] + W.dmp_dmg[d, DF_CLOCK]
         # the housing rows are force rows so far: times the inverse mass matrix
         for M in (Jp, Jv):
             for c in range(nu):

@@ -41,6 +41,7 @@ from .dynamics import PD_CPIV, PD_CROT, PD_I, PD_KPIV, PD_KROT, PD_M
 from .equilibrium import EquilibriumError, film_states, static_equilibrium
 from .fault_kernels import static_fault_terms, stator_dofs
 from .jacobian import assemble_jacobian, make_jacobian_work
+from .pad_damage import DMG_KPIV
 from .speed import SpeedSegment
 from .system import RotorSystem
 from .tilting_pad import P_ARM, P_CP
@@ -167,7 +168,8 @@ def bearing_coefficients(system: RotorSystem, speed: float | None = None,
         pads_of = films_of
         pdyn = S.pad_dyn[pads_of]
         Mq = np.diag(np.column_stack([pdyn[:, PD_I], pdyn[:, PD_M]]).ravel())
-        Kq = np.diag(np.column_stack([pdyn[:, PD_KROT], pdyn[:, PD_KPIV]]).ravel())
+        kpiv = pdyn[:, PD_KPIV] * system.pad_kernel.damage[pads_of, DMG_KPIV]
+        Kq = np.diag(np.column_stack([pdyn[:, PD_KROT], kpiv]).ravel())
         Cq = np.diag(np.column_stack([pdyn[:, PD_CROT], pdyn[:, PD_CPIV]]).ravel())
         A = Kq - D["G_q"] - w * w * Mq + 1j * w * (Cq - D["G_qd"])
         q_per_x = np.linalg.solve(A, D["G_x"] + 1j * w * D["G_v"])

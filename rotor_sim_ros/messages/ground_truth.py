@@ -30,10 +30,14 @@ key                    unit        content
 ``films``              –           ``min_pad_film``, ``min_damper_film`` (m; ``null``
                                    without such films): the chunk's thinnest films, and
                                    ``pad_contact_fraction``, ``damper_contact_fraction``
-                                   (–): the fraction of its samples in solid contact, and
+                                   (–): the fraction of its samples in solid contact,
                                    ``contacts``: per film that touched, ``film``
                                    (``left/pad2``), ``fraction``, ``first`` (s, its first
-                                   sample in contact) and ``min_film`` (m)
+                                   sample in contact) and ``min_film`` (m), and
+                                   ``pad_tilt_pk_pk`` (rad, per pad ``<support>_pad<k>``,
+                                   peak-to-peak over the chunk: an unloaded pad's flutter)
+                                   with its largest ``max_pad_tilt_pk_pk`` (``null`` without
+                                   pads)
 ``stability``          –           ``null``, or on journal bearings the least stable mode
                                    of the linearisation at the chunk's mean speed:
                                    ``log_decrement`` (–, < 0: unstable), ``frequency``
@@ -48,7 +52,10 @@ in the chunk); a ``rub`` adds ``contact_fraction`` (0–1, of the samples in con
 crosses the ring's circle), ``max_normal_force`` (N) and ``whirl`` (``forward``,
 ``backward``, ``none``: the rubbing node's orbit relative to the rotation); a coupling
 misalignment adds ``force`` (N, its static force at the chunk's end); a crack
-``stiffness_loss`` (0–1, mean over the chunk).
+``stiffness_loss`` (0–1, mean over the chunk); a pad fault (``pad_wear``, ``pivot_damage``,
+``missing_pad``) its pad's ``tilt_pk_pk`` (rad), ``pivot_pk_pk`` (m) and ``min_film`` (m); a
+damper fault (``damper_lock``, ``oil_starvation``) its housing's ``housing_pk_pk`` (m) and its
+damper's ``min_film`` (m).
 
 ``ground_truth/schedule`` (:func:`schedule_message`): ``kind`` ``"fault_schedule"``,
 ``version``, ``model``, ``scenario`` (``null`` without one) and ``faults``: per fault
@@ -190,6 +197,8 @@ def unpack_truth(msg: String | str) -> dict[str, Any]:
     for key in ("min_pad_film", "min_damper_film", "pad_contact_fraction",
                 "damper_contact_fraction"):
         _field(films, key, _NUMBER, f"{where}: films", nullable=True)
+    if "max_pad_tilt_pk_pk" in films:   # since the pad faults; earlier recordings lack it
+        _field(films, "max_pad_tilt_pk_pk", _NUMBER, f"{where}: films", nullable=True)
     for i, c in enumerate(films.get("contacts", [])):
         at = f"{where}: films.contacts[{i}]"
         if not isinstance(c, dict):
