@@ -5,7 +5,8 @@ Prints, side by side,
 * the real-time factor (simulated s per wall-clock s, one core) of (a) the Jeffcott rotor,
   (b) the compressor on tilting-pad bearings, (c) the compressor on tilting-pad bearings in
   squeeze-film dampers, (d) the flexible Jeffcott rotor on plain journal bearings of the oil
-  whip scenario, for the paper's RK4 on the full model and for the fast method
+  whip scenario, (e) the Jeffcott rotor in squeeze-film dampers on centering springs of the
+  damper's jump, for the paper's RK4 on the full model and for the fast method
   (Craig–Bampton + Rosenbrock-W), for the integration alone and for the node's pipeline
   (integration + anti-alias resampling to 25.6 kHz + message packing);
 * the time of one force evaluation (all pads and dampers) and of one full right-hand side;
@@ -15,7 +16,7 @@ Prints, side by side,
   against it), error = max |x − x_ref| / max |x_ref| over each group's channels;
 
 * the fast method's real-time factor with each shipped fault scenario's fault active against
-  the same run without it;
+  the same run without it, and over ``fault_sfd_jump`` on its two orbits at one speed;
 
 and ends with one summary line ``rtf_compressor_tpb_sfd=… err=…``.
 
@@ -43,7 +44,8 @@ from rotor_sim_ros.messages.streams import OutputStreams
 from rotor_sim_ros.paths import resolve_model, resolve_scenario
 
 MODELS = (("a) jeffcott", "jeffcott"), ("b) compressor TPB", "compressor8_tpb"),
-          ("c) compressor TPB+SFD", "compressor8_tpb_sfd"), ("d) jeffcott plain", "jeffcott_plain"))
+          ("c) compressor TPB+SFD", "compressor8_tpb_sfd"), ("d) jeffcott plain", "jeffcott_plain"),
+          ("e) jeffcott SFD", "jeffcott_sfd"))
 
 
 def rtf(model, method, sim_seconds, pipeline, chunk=0.05, repeats=3):
@@ -163,6 +165,27 @@ def whip_rtf(repeats: int = 3) -> tuple[float, float]:
     return best[0], best[1]
 
 
+def jump_rtf(stretch: float = 0.1, repeats: int = 3) -> tuple[float, float]:
+    """Core real-time factor of the fast method over ``fault_sfd_jump`` near 2540 rpm:
+    (the run-up's large orbit, the coast-down's small one).
+
+    The best of ``repeats`` consecutive stretches of ``stretch`` s from 2.93 s (run-up) and from
+    8.53 s (coast-down), where the speed passes 266 rad/s; the damper films' cost rises with
+    the orbit.
+    """
+    sc = load_scenario(resolve_scenario("fault_sfd_jump"), resolve_model)
+    sim = Simulation(load_model(sc.model), sc, method="rosw")
+    n = int(round(stretch / sim.dt))
+    best = [0.0, 0.0]
+    for k, start in enumerate((2.93, 8.53)):
+        sim.advance(int(round(start / sim.dt)) - sim.step_index)
+        for _ in range(repeats):
+            t0 = time.perf_counter()
+            sim.advance(n)
+            best[k] = max(best[k], stretch / (time.perf_counter() - t0))
+    return best[0], best[1]
+
+
 def fault_rtf(name: str, faulty: bool, seconds: float = 0.3, repeats: int = 3) -> float:
     """Core real-time factor of the fast method on a shipped fault scenario at full size.
 
@@ -211,6 +234,9 @@ def main() -> None:
     stable, whipping = whip_rtf()
     print(f"{'fault_oil_whip':24s} {stable:8.3f} {whipping:8.3f} {whipping / stable:6.2f}"
           "   (below the threshold / whipping)", flush=True)
+    large, small = jump_rtf()
+    print(f"{'fault_sfd_jump':24s} {small:8.3f} {large:8.3f} {large / small:6.2f}"
+          "   (2540 rpm: small orbit / large orbit)", flush=True)
     err_line = ""
     if not args.quick:
         print("\naccuracy: 0.2 s after a 4x API unbalance step, vs RK4 full model at 1 µs")

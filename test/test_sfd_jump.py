@@ -58,7 +58,7 @@ def sweep(x: np.ndarray, phi: np.ndarray, speed: np.ndarray, revs: int = 8):
     """(mean speed, 1X pk-pk) over consecutive windows of ``revs`` revolutions."""
     edges = np.searchsorted(phi, np.arange(phi[0], phi[-1], 2 * math.pi * revs))
     return np.array([(speed[a:b].mean(), one_x(x[a:b], phi[a:b]))
-                     for a, b in zip(edges[:-1], edges[1:])])
+                     for a, b in zip(edges[:-1], edges[1:], strict=True)])
 
 
 def test_static_eccentricity_is_the_weight_on_the_centering_spring(model):
@@ -87,7 +87,9 @@ def test_linear_critical_against_the_jeffcott_rotor_on_flexible_supports(model):
     shaft = rotor.mass - disk
     k_sup = 0.0
     m_housing = 0.0
-    for s, bc in zip(model.damper_supports, bearing_coefficients(system, speed=crit[0])):
+    for s, bc in zip(model.damper_supports, bearing_coefficients(system, speed=crit[0]),
+                     strict=True):
+        assert bc.support == s.name
         k_brg = 0.5 * (bc.K[0, 0] + bc.K[1, 1])
         k_sup += 1.0 / (1.0 / k_brg + 1.0 / s.damper.centering_stiffness)
         m_housing += s.damper.housing_mass + sum(p.mass for p in s.tilting_pad.pads)

@@ -10,9 +10,9 @@ description: >-
   Cd = 300 um, 0.02 Pa.s, a 2 kg housing on a 1e6 N/m centering spring. The spring carries
   half the rotor, the housing and the pads, 133.3 N: a static eccentricity of 133 um
   (0.44 Cd). Its stiffness in series with the shaft's puts the first forward critical on
-  the springs near 38 Hz (2300 rpm); the damper, lightly damped about that eccentricity,
+  the springs at 35 Hz (2105 rpm); the damper, lightly damped about that eccentricity,
   stiffens as the orbit fills it, so at the large unbalance of 1.5e-3 kg.m (66 um of the
-  22.85 kg) the response curve bends over: between about 2450 and 2550 rpm the rotor runs
+  22.85 kg) the response curve bends over: between about 2460 and 2640 rpm the rotor runs
   on a large or a small orbit and jumps between them on a run-up and a coast-down
   (docs/faults.md). Not a model of a real machine.
 rotor:
