@@ -16,8 +16,8 @@ whole revolutions with the keyphasor's shaft angle ``φ``), never from the groun
   below (a large one) settle on two steady orbits whose 1X differ by more than 1.5 times,
   above the critical speed (the response curve bends to the right: the film stiffens);
 * ``fault_sfd_jump``: at the same speed the run-up's 1X is more than 1.5 times the
-  coast-down's, outside the band (below the critical and well above the band) the two agree
-  within 5 %.
+  coast-down's, outside the band (near the critical and well above the band) the two agree
+  within 3 %.
 """
 
 from __future__ import annotations
@@ -146,4 +146,4 @@ def test_runup_and_coastdown_differ_inside_the_band_and_agree_outside(model):
     rise, fall = curves
     assert rise(BAND) > 1.5 * fall(BAND)
     for w in (215.0, 335.0):
-        assert rise(w) == pytest.approx(fall(w), rel=0.05)
+        assert rise(w) == pytest.approx(fall(w), rel=0.03)
