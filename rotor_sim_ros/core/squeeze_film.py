@@ -215,6 +215,9 @@ def damper_films(housing, params, node_off, trig, weights, damage, out, pressure
     factor ``damage[d, DF_FILM]`` (:mod:`.damper_faults`: a starved film), the lining's in
     solid contact is not.
     """
+    # a damper's land is a full circle: its film is periodic (a typed bool, not the literal
+    # True, so that the film solvers compiled for the pads serve the dampers too)
+    periodic = bool(1)
     for k in range(params.shape[0]):
         cd = params[k, D_CD]
         o0 = node_off[k]
@@ -238,10 +241,10 @@ def damper_films(housing, params, node_off, trig, weights, damage, out, pressure
         dia = work[WORK_DIA, :nn]
         sup = work[WORK_SUP, :nn]
         rhs = work[WORK_RHS, :nn]
-        assemble_load(ht, params[k, D_DTH], params[k, D_B2], True, rhs)  # ω = 0: squeeze only
-        assemble_laminar_matrix(h, params[k, D_DTH], params[k, D_B1], params[k, D_AXIAL], True,
+        assemble_load(ht, params[k, D_DTH], params[k, D_B2], periodic, rhs)  # ω = 0: squeeze only
+        assemble_laminar_matrix(h, params[k, D_DTH], params[k, D_B1], params[k, D_AXIAL], periodic,
                                 sub, dia, sup)
-        it = solve_film(sub, dia, sup, rhs, True, int(params[k, D_CAV]), p, fixed[o0:o0 + nn],
+        it = solve_film(sub, dia, sup, rhs, periodic, int(params[k, D_CAV]), p, fixed[o0:o0 + nn],
                         work[:N_SOLVER_ROWS, :nn])
         damper_outputs(weights, o0, nn, p, out[k, :N_DAMPER_OUTPUTS])
         out[k, DAMPER_FX] *= damage[k, DF_FILM]
@@ -273,6 +276,9 @@ def damper_film_derivatives(housing, params, node_off, trig, weights, damage, fi
     :func:`.tilting_pad.pad_film_derivatives` with eqs (A5), (A6), laminar (``h̄³/12``) and
     without the wedge term of eq (A7) (``ω = 0``); the fluid film's times its film factor.
     """
+    # a damper's land is a full circle: its film is periodic (a typed bool, not the literal
+    # True, so that the film solvers compiled for the pads serve the dampers too)
+    periodic = bool(1)
     for k in range(params.shape[0]):
         cd = params[k, D_CD]
         dth = params[k, D_DTH]
@@ -301,13 +307,13 @@ def damper_film_derivatives(housing, params, node_off, trig, weights, damage, fi
         dia = work[WORK_DIA, :nn]
         sup = work[WORK_SUP, :nn]
         rhs = work[WORK_RHS, :nn]
-        assemble_load(ht, dth, b2, True, rhs)
-        assemble_laminar_matrix(h, dth, b1, axial, True, sub, dia, sup)
+        assemble_load(ht, dth, b2, periodic, rhs)
+        assemble_laminar_matrix(h, dth, b1, axial, periodic, sub, dia, sup)
         fx_set = fixed[o0:o0 + nn]
         fac = work[:N_FACTOR_ROWS, :nn]
-        factor_fixed_set(sub, dia, sup, fx_set, True, fac)
+        factor_fixed_set(sub, dia, sup, fx_set, periodic, fac)
         p0 = pressure[o0:o0 + nn]
-        solve_factored(fac, rhs, fx_set, True, p0)
+        solve_factored(fac, rhs, fx_set, periodic, p0)
         dp = work[WORK_DH, :nn]     # the damper has no wedge term: the row is free
         s_h = work[WORK_HT, :nn]    # ∂h̄/∂t is not needed any more: the sensitivity of h̄ or ḣ
         for c in range(N_DAMPER_INPUTS):
@@ -320,10 +326,10 @@ def damper_film_derivatives(housing, params, node_off, trig, weights, damage, fi
                 # ω = 0: no wedge load; only the matrix changes
                 for i in range(nn):
                     rhs[i] = 0.0
-                subtract_laminar_matrix_change(h, s_h, p0, dth, b1, axial, True, rhs)
+                subtract_laminar_matrix_change(h, s_h, p0, dth, b1, axial, periodic, rhs)
             else:
-                assemble_load(s_h, dth, b2, True, rhs)
-            solve_factored(fac, rhs, fx_set, True, dp)
+                assemble_load(s_h, dth, b2, periodic, rhs)
+            solve_factored(fac, rhs, fx_set, periodic, dp)
             damper_outputs(weights, o0, nn, dp, out[k, :, c])
             out[k, 0, c] *= damage[k, DF_FILM]
             out[k, 1, c] *= damage[k, DF_FILM]
