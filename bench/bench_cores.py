@@ -10,6 +10,9 @@ efficiency (time alone / time side by side):
 * ``simulate``: the fast method's chunk loop of ``--model`` (integration only, no output
   stage), the work of a sweep's run.
 
+Wall and CPU time per process: the CPU time leaves out the time other jobs take the cores,
+so its efficiency is the cores' own mutual slow-down even on a busy machine.
+
 A 2-worker sweep cannot scale better than ``simulate``'s efficiency; if ``register`` shows
 the same loss, it is the machine (its clock with both cores busy), not the code.
 
@@ -69,12 +72,12 @@ def _work(kind: str, model: str, sim_time: float, ready, out) -> None:
     job = {"register": _register, "stream": _stream}[kind]() if kind != "simulate" \
         else _simulate(model, sim_time)
     ready.wait()  # every process prepared: start together
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     job()
-    out.put(time.perf_counter() - t0)
+    out.put((time.perf_counter() - t0, time.process_time() - c0))
 
 
-def _timed(kind: str, args, n_proc: int) -> list[float]:
+def _timed(kind: str, args, n_proc: int) -> list[tuple[float, float]]:
     ctx = mp.get_context("spawn")
     ready = ctx.Barrier(n_proc)
     out = ctx.Queue()
@@ -94,15 +97,20 @@ def main() -> None:
     parser.add_argument("--sim-time", type=float, default=1.0, help="s of simulation")
     parser.add_argument("--repeats", type=int, default=3)
     args = parser.parse_args()
-    print(f"{'work':>9} {'alone':>8} {'side by side':>13} {'efficiency':>10}")
+    print(f"{'work':>9} {'wall alone':>11} {'wall pair':>10} {'cpu alone':>10} {'cpu pair':>9} "
+          f"{'efficiency wall':>16} {'cpu':>6}")
     for kind in ("register", "stream", "simulate"):
         alone, pair = [], []
         for _ in range(args.repeats):  # alternate, so that drifts of the machine hit both
             alone += _timed(kind, args, 1)
             pair += _timed(kind, args, 2)
-        a, p = statistics.median(alone), statistics.median(pair)
-        print(f"{kind:>9} {a:7.3f}s {p:12.3f}s {a / p:10.1%}")
-    print("times are medians per process; efficiency = alone / side by side (1 = no loss)")
+        wa, ca = (statistics.median(v) for v in zip(*alone, strict=True))
+        wp, cp = (statistics.median(v) for v in zip(*pair, strict=True))
+        print(f"{kind:>9} {wa:10.3f}s {wp:9.3f}s {ca:9.3f}s {cp:8.3f}s {wa / wp:16.1%} "
+              f"{ca / cp:6.1%}")
+    print("medians per process; efficiency = alone / side by side (1 = no loss). The CPU "
+          "times leave out the time other jobs on the machine take the cores: on a busy "
+          "machine read the cpu column")
 
 
 if __name__ == "__main__":
