@@ -233,6 +233,25 @@ def test_bag_has_one_truth_per_data_chunk_and_the_schedule(rub_bag):
     assert [t["sequence"] for t in window] == [2, 3]
 
 
+def test_diagnostics_flag_the_rub_in_contact(rub_bag):
+    """Contact is a state: the run goes on, and its status warns while the ring is touched."""
+    from mcap_ros2.reader import read_ros2_messages
+
+    from rotor_sim_ros.messages.diagnostics import status_values
+    statuses = [st for m in read_ros2_messages(str(rub_bag), topics=["/diagnostics"])
+                for st in m.ros_msg.status if st.name.startswith("simulator: ")]
+    truths = read_streams(rub_bag).truth
+    assert len(statuses) == len(truths)          # one status per chunk, in order
+    for st, truth in zip(statuses, truths, strict=True):
+        values = status_values(st)
+        fraction = truth["faults"][0]["contact_fraction"]
+        if fraction > 0:
+            assert st.level == 1 and values["contact"] == f"seal_rub {100 * fraction:.1f} %"
+            assert st.message.startswith("in contact at t = ")
+        else:
+            assert st.level == 0 and values["contact"] == "none"
+
+
 def test_export_writes_the_ground_truth_table(rub_bag, tmp_path, capsys):
     assert cli.main(["export", str(rub_bag), "--format", "csv", "--out", str(tmp_path)]) == 0
     assert str(tmp_path / "ground_truth.csv") in capsys.readouterr().out

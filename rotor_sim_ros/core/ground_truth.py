@@ -170,3 +170,17 @@ def pad_names(sim: Simulation) -> list[str]:
 def _pk_pk(x: np.ndarray) -> float:
     """Peak-to-peak of a chunk's samples (0 for an empty chunk)."""
     return float(x.max() - x.min()) if x.size else 0.0
+
+
+def contact_summary(truth: dict | None) -> str:
+    """One line of what is in contact in a chunk's truth, for diagnostics (``none``).
+
+    Each film that touched (``left/pad1 8.5 %``: its share of the chunk's samples) and each
+    rub in contact with its ring (``seal_rub 22 %``).
+    """
+    if truth is None:
+        return "none"
+    parts = [f"{c['film']} {100 * c['fraction']:.1f} %" for c in truth["films"]["contacts"]]
+    parts += [f"{f['name']} {100 * f['contact_fraction']:.1f} %" for f in truth["faults"]
+              if f.get("contact_fraction")]
+    return ", ".join(parts) or "none"

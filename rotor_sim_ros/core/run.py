@@ -20,7 +20,7 @@ from typing import Protocol
 from . import run_config
 from .controls import Controls, format_unbalance, per_node
 from .failures import FailureEvent, SimulationFailure
-from .ground_truth import chunk_truth
+from .ground_truth import chunk_truth, contact_summary
 from .model import Model
 from .output import OutputStage
 from .pacing import Pacer, fmt_measure
@@ -93,6 +93,7 @@ class Run:
         self.started = time.monotonic()
         self.failure: FailureEvent | None = None
         self.last_event = "none"
+        self.contact = "none"
         self.last_sample_time = 0.0
         self.chunks = 0
         self.first_latency: float | None = None
@@ -163,6 +164,8 @@ class Run:
             self.pacer.record(now, self.sim.t, result.compute_time, result.phases)
         for t, event in result.events:
             self.event_applied(event, t, "scheduled")
+        if result.messages:
+            self.contact = contact_summary(result.truth)
         if result.failure is not None:
             self.failure = result.failure
 
@@ -197,7 +200,7 @@ class Run:
         self.sim.reset()
         if self.stage is not None:
             self.stage.reset()
-        self.failure, self.last_event = None, "none"
+        self.failure, self.last_event, self.contact = None, "none", "none"
         self._apply_initial()
         self.last_sample_time = 0.0
         self.pacer.restart(now, 0.0)
@@ -227,6 +230,9 @@ class Run:
                 f"cannot keep up: real-time factor {achieved:.2f} of target {pacer.target:g} "
                 f"(chunks of {self.chunk_sim_time:g} s take on average "
                 f"{pacer.phase_text()})")
+        elif self.contact != "none":
+            level, message = WARN, (f"in contact at t = {self.last_sample_time:.3f} s: "
+                                    f"{self.contact}")
         elif self.chunks == 0:
             level, message = OK, "computing the first chunk"
         else:
@@ -265,6 +271,7 @@ class Run:
             "pending_events": ", ".join(f"{e.name} at {e.time:g} s"
                                         for e in sim.pending_events) or "none",
             "last_event": self.last_event,
+            "contact": self.contact,
         }
         failure = self.failure
         if failure is not None:
