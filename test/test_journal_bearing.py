@@ -32,15 +32,13 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
-import yaml
 from test_film_derivatives import assert_derivatives_match, central_differences
-from test_modelfile import add_damper, both, delete, model_path, raw, setv
+from test_modelfile import add_damper, both, delete, model_path, raw, refusal, setv
 
 from rotor_sim_ros.core.equilibrium import static_equilibrium
 from rotor_sim_ros.core.journal_bearing import JournalBearing, sommerfeld_number
 from rotor_sim_ros.core.linearize import bearing_coefficients, system_jacobian
 from rotor_sim_ros.core.modelfile import load_model
-from rotor_sim_ros.core.schema import ModelFileError
 from rotor_sim_ros.core.speed import SpeedSegment
 from rotor_sim_ros.core.system import RotorSystem
 from rotor_sim_ros.core.tilting_pad import (
@@ -268,11 +266,7 @@ def test_bad_journal_bearing_field_is_refused_by_name(tmp_path, case):
     d = raw(model_path("jeffcott_plain"))
     d["supports"][0]["bearing"] = dict(d["supports"][0]["bearing"])  # not the anchor's
     mutate(d)
-    path = tmp_path / "bad_model.yaml"
-    path.write_text(yaml.safe_dump(d, allow_unicode=True, sort_keys=False))
-    with pytest.raises(ModelFileError) as err:
-        load_model(path)
-    message = str(err.value)
+    _, message = refusal(tmp_path, d)
     for part in expected:
         assert part in message, message
 

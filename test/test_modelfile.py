@@ -583,16 +583,21 @@ MODEL_CASES = [
 ]
 
 
+def refusal(tmp_path: Path, d: dict) -> tuple[Path, str]:
+    """Write model file ``d`` and return its path and the message loading it is refused with."""
+    path = tmp_path / "bad_model.yaml"
+    path.write_text(yaml.safe_dump(d, allow_unicode=True, sort_keys=False))
+    with pytest.raises(ModelFileError) as err:
+        load_model(path)
+    return path, str(err.value)
+
+
 @pytest.mark.parametrize("case", MODEL_CASES, ids=[c[0] for c in MODEL_CASES])
 def test_bad_model_file(tmp_path, case):
     _, base, mutate, expected = case
     d = raw(model_path(base))
     mutate(d)
-    path = tmp_path / "bad_model.yaml"
-    path.write_text(yaml.safe_dump(d, allow_unicode=True, sort_keys=False))
-    with pytest.raises(ModelFileError) as err:
-        load_model(path)
-    message = str(err.value)
+    path, message = refusal(tmp_path, d)
     assert message.startswith(f"{path}: ")
     for part in expected:
         assert part in message

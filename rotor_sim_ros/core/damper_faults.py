@@ -40,21 +40,27 @@ stiff lock would hold the fast method to steps of its period)."""
 
 
 @dataclass(frozen=True)
-class DamperLock:
+class AtDamper:
+    """A fault of the squeeze-film damper at ``support``."""
+
+    support: str
+
+    def location(self) -> dict:
+        """Where: the support."""
+        return {"support": self.support}
+
+
+@dataclass(frozen=True)
+class DamperLock(AtDamper):
     """The damper at ``support`` locked at ``position`` (m, from its centre).
 
     ``stiffness`` (N/m) and ``damping`` (N·s/m) of the lock at full severity.
     """
 
-    support: str
     position: tuple[float, float] = (0.0, 0.0)
     stiffness: float = DEFAULT_LOCK_STIFFNESS
     damping: float = DEFAULT_LOCK_DAMPING
     kind: str = "damper_lock"
-
-    def location(self) -> dict:
-        """Where: the support."""
-        return {"support": self.support}
 
     def parameters(self) -> dict:
         """Full-size parameters, SI."""
@@ -63,16 +69,11 @@ class DamperLock:
 
 
 @dataclass(frozen=True)
-class OilStarvation:
+class OilStarvation(AtDamper):
     """The damper film at ``support`` starved: gas volume fraction ``gas_fraction`` at full size."""
 
-    support: str
     gas_fraction: float
     kind: str = "oil_starvation"
-
-    def location(self) -> dict:
-        """Where: the support."""
-        return {"support": self.support}
 
     def parameters(self) -> dict:
         """Full-size parameters: the gas volume fraction of the film."""

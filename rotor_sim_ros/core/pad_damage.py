@@ -44,15 +44,25 @@ N_PAD_DAMAGE = 4
 
 
 @dataclass(frozen=True)
-class PadWear:
+class AtPad:
+    """A fault located at pad ``pad`` (1-based, by pivot angle) of the bearing at ``support``."""
+
+    support: str
+    pad: int
+
+    def location(self) -> dict:
+        """Where: the support and the pad."""
+        return {"support": self.support, "pad": self.pad}
+
+
+@dataclass(frozen=True)
+class PadWear(AtPad):
     """Wear of pad ``pad`` (1-based) of the bearing at ``support``: ``depth`` m at full size.
 
     ``profile`` ``uniform`` or ``leading_edge`` (a wiped leading edge tapering to nothing at
     ``extent`` of the arc).
     """
 
-    support: str
-    pad: int
     depth: float
     profile: str = "uniform"
     extent: float = 1.0
@@ -63,27 +73,17 @@ class PadWear:
         """``1/e`` of the profile (0 for uniform wear)."""
         return 0.0 if self.profile == "uniform" else 1.0 / self.extent
 
-    def location(self) -> dict:
-        """Where: the support and the pad."""
-        return {"support": self.support, "pad": self.pad}
-
     def parameters(self) -> dict:
         """Full-size parameters, SI."""
         return {"depth": self.depth, "profile": self.profile, "extent": self.extent}
 
 
 @dataclass(frozen=True)
-class PivotDamage:
+class PivotDamage(AtPad):
     """A pivot of pad ``pad`` (1-based) at ``support`` losing ``stiffness_loss`` of its k."""
 
-    support: str
-    pad: int
     stiffness_loss: float
     kind: str = "pivot_damage"
-
-    def location(self) -> dict:
-        """Where: the support and the pad."""
-        return {"support": self.support, "pad": self.pad}
 
     def parameters(self) -> dict:
         """Full-size parameters: the fraction of the pivot stiffness lost."""
@@ -91,16 +91,10 @@ class PivotDamage:
 
 
 @dataclass(frozen=True)
-class MissingPad:
+class MissingPad(AtPad):
     """Pad ``pad`` (1-based) of the bearing at ``support`` gone from its seat."""
 
-    support: str
-    pad: int
     kind: str = "missing_pad"
-
-    def location(self) -> dict:
-        """Where: the support and the pad."""
-        return {"support": self.support, "pad": self.pad}
 
     def parameters(self) -> dict:
         """No parameters: at full severity the pad carries nothing."""
