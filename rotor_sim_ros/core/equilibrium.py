@@ -7,7 +7,9 @@ The shaft is condensed onto the ``x, y`` DOFs of its support nodes (``s``):
 (``f_s``: the film forces of the pads and of the journal bearings' fixed lobes, the linear
 bearings) and solved together with each pad's balance ``M_p + Q_δ = k_rot δ``,
 ``F_p + Q_γ = k_piv γ`` (``Q``: the pad's weight, :func:`.dynamics.pad_weight_loads`) and,
-for a damper with a centering spring, the housing balance ``k_c x_sd = Σ pivot forces − m_h g ŷ``.
+for a damper with a centering spring, the housing balance ``k_c x_sd = Σ pivot forces − m_h g ŷ``;
+a loose pedestal (:mod:`.looseness`) carries its bearing at ``p``, the journal's film taken
+at ``u_s − p``, with the balance ``F_m(p) = f_s + m_p g ŷ`` on its mount.
 A damper without a centering spring has no static load capacity (the squeeze film carries load
 only while the housing moves, eq (A4) with ``∂h/∂t = 0`` gives ``p = 0``): its housing is held
 at the damper centre for the equilibrium and released at ``t = 0``.  The film model is only
@@ -28,6 +30,7 @@ from .damper_faults import DF_FX, DF_FY, DF_KLOCK
 from .dynamics import DD_K, DD_MASS, PD_COS, PD_KPIV, PD_KROT, PD_SIN, pad_weight_loads
 from .fault_kernels import static_fault_terms
 from .integrators import ROSW
+from .looseness import mount_force
 from .pad_damage import DMG_KPIV, DMG_SHARE
 from .speed import SpeedSegment
 from .squeeze_film import D_CD
@@ -155,7 +158,9 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
     K = system.K + K_f
     n = K.shape[0]
     sdofs = np.array([4 * nd + c for nd in system.support_nodes for c in (0, 1)])
-    odofs = np.setdiff1d(np.arange(n), sdofs)
+    peds = system.pedestals()
+    pdofs = np.array([d for _, dofs, _ in peds for d in dofs], dtype=np.int64)
+    odofs = np.setdiff1d(np.arange(n), np.concatenate([sdofs, pdofs]))
     F = g * system.Fg + F_f
     Koo = K[np.ix_(odofs, odofs)]
     try:
@@ -185,6 +190,12 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
     kpiv = S.pad_dyn[:, PD_KPIV] * pk.damage[:n_p, DMG_KPIV]
     present = pk.damage[:, DMG_SHARE] > 0.0   # a missing pad's film cannot close
 
+    p0 = 2 * n_s + 2 * n_p + 2 * len(spring)      # the pedestals' unknowns follow
+    # each pedestal's mount: its gap at t = 0, stiffnesses, damping, vertical-only
+    mounts = [(float(f.growth.severity(0.0)[0]) * f.model.clearance, f.model.inner_stiffness,
+               f.model.stiffness, f.model.damping, f.model.direction == "vertical")
+              for _, _, f in peds]
+
     def unpack(z):
         us = z[:2 * n_s] * c_ref
         dl = z[2 * n_s:2 * n_s + n_p] * cp / radius
@@ -192,22 +203,26 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
         hs = np.zeros((n_d, 2))
         for i, d in enumerate(spring):
             hs[d] = z[2 * n_s + 2 * n_p + 2 * i:2 * n_s + 2 * n_p + 2 * i + 2] * dmp_cd[d]
-        return us, dl, gm, hs
+        ps = np.zeros((n_s, 2))
+        for i, (s, _, _) in enumerate(peds):
+            ps[s] = z[p0 + 2 * i:p0 + 2 * i + 2] * c_ref
+        return us, dl, gm, hs, ps
 
-    def journals(us, hs):
+    def journals(us, hs, ps):
         journal = np.zeros((len(S.brg_support), 4))
         for b, s in enumerate(S.brg_support):
             d = S.brg_damper[b]
-            journal[b, :2] = us[2 * s:2 * s + 2] - (hs[d] if d >= 0 else 0.0) - offsets[s]
+            journal[b, :2] = us[2 * s:2 * s + 2] - (hs[d] if d >= 0 else 0.0) - offsets[s] \
+                - ps[s]
         return journal
 
     def residual(z, cavitation=None):
-        us, dl, gm, hs = unpack(z)
+        us, dl, gm, hs, ps = unpack(z)
         f = np.zeros(2 * n_s)
         r_pad = np.zeros(2 * n_p)
         r_h = []
         if n_f:
-            res = pk.evaluate(journals(us, hs), film_states(S, dl, gm), om, cavitation)
+            res = pk.evaluate(journals(us, hs, ps), film_states(S, dl, gm), om, cavitation)
             if np.any((res.h_min <= 0) & present):
                 return np.full_like(z, 1e3)
             for k in range(n_f):
@@ -229,18 +244,25 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
                         (fy + locks[d, DF_FY] - k_d[d] * hs[d, 1]) / weight]
         for i, s in enumerate(S.lin_support):
             kc = S.lin_kc[i]
-            x, y = us[2 * s] - offsets[s, 0], us[2 * s + 1] - offsets[s, 1]
+            x = us[2 * s] - offsets[s, 0] - ps[s, 0]
+            y = us[2 * s + 1] - offsets[s, 1] - ps[s, 1]
             f[2 * s] -= kc[0] * x + kc[1] * y
             f[2 * s + 1] -= kc[2] * x + kc[3] * y
         r_s = (Kc @ us - Fc - f) / weight
-        return np.concatenate([r_s, r_pad, r_h])
+        r_p = []
+        fm = np.zeros(4)
+        for (s, (dx, dy), _), mount in zip(peds, mounts, strict=True):
+            mount_force(ps[s, 0], ps[s, 1], 0.0, 0.0, *mount, fm)
+            r_p += [(fm[0] - f[2 * s] + g * system.Fg[dx]) / weight,
+                    (fm[1] - f[2 * s + 1] + g * system.Fg[dy]) / weight]
+        return np.concatenate([r_s, r_pad, r_h, r_p])
 
     def nested(zs):
         """Residual of the support DOFs with every pad in its own equilibrium."""
         z = np.concatenate([zs[:2 * n_s], np.zeros(2 * n_p), zs[2 * n_s:]])
-        us, _, _, hs = unpack(z)
+        us, _, _, hs, ps = unpack(z)
         if n_p:
-            dl, gm = _pads_in_equilibrium(pk, S, journals(us, hs), om, q_delta, q_gamma)
+            dl, gm = _pads_in_equilibrium(pk, S, journals(us, hs, ps), om, q_delta, q_gamma)
             z[2 * n_s:2 * n_s + n_p] = dl * radius / cp
             z[2 * n_s + n_p:2 * n_s + 2 * n_p] = gm / cp
         r = residual(z)
@@ -272,13 +294,19 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
         at a fold of its balance and the static iterations above all fail.
         """
         us, dl, gm = _settle(model, om, g)
-        z = np.zeros_like(z0)
-        z[:2 * n_s] = us / c_ref
+        z = z0.copy()     # the pedestals where they settle, the journals with them
+        z[:2 * n_s] += us / c_ref
         z[2 * n_s:2 * n_s + n_p] = dl * radius / cp
         z[2 * n_s + n_p:2 * n_s + 2 * n_p] = gm / cp
         return z
 
-    z0 = np.zeros(2 * n_s + 2 * n_p + 2 * len(spring))
+    z0 = np.zeros(p0 + 2 * len(peds))
+    for i, (s, _, f) in enumerate(peds):
+        # the pedestal settled under its share of the weight on rigid supports (−F_c), the
+        # journal centred in its bearing on it
+        py = f.model.rest_position(-Fc[2 * s + 1], float(f.growth.severity(0.0)[0]), g)
+        z0[p0 + 2 * i + 1] = py / c_ref
+        z0[2 * s + 1] += py / c_ref
     discontinuous = any(s.film_bearing.cavitation == "reynolds_no_reformation"
                         for s in model.film_supports)
     accept = DISCONTINUOUS_RESIDUAL if discontinuous else 1e-6
@@ -295,9 +323,11 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
     if np.max(np.abs(r)) > accept:
         raise EquilibriumError(f"static equilibrium did not converge: {sol.message} "
                                f"(max residual {np.max(np.abs(r)) * weight:.3g} N)")
-    us, dl, gm, hs = unpack(sol.x)
+    us, dl, gm, hs, ps = unpack(sol.x)
     shaft = np.zeros(n)
     shaft[sdofs] = us
+    for s, dofs, _ in peds:
+        shaft[list(dofs)] = ps[s]
     shaft[odofs] = KooiFo - KooiKos @ us
     pads = np.column_stack([dl, gm])
     state = system.state_from_physical(shaft, pads, hs)

@@ -3,8 +3,8 @@
 :func:`fault_arrays` turns a scenario's :class:`~.fault_schedule.Fault` list into the constant
 arrays of :class:`~.dynamics.SystemArrays` (``flt_*``), :func:`fault_forces` evaluates them in
 :func:`.dynamics.rhs` (the equations are in :mod:`.rub`, :mod:`.misalignment`, :mod:`.crack`,
-:mod:`.thermal_bow`, :mod:`.pad_damage` and :mod:`.damper_faults`) and :func:`fault_jacobian`
-adds their stiffness and damping to the fast method's Jacobian (friction and the rotating
+:mod:`.thermal_bow`, :mod:`.pad_damage`, :mod:`.damper_faults` and :mod:`.looseness`) and
+:func:`fault_jacobian` adds their stiffness and damping to the fast method's Jacobian (friction and the rotating
 forces are left out: the Rosenbrock-W method keeps its order with any Jacobian).
 
 Per fault ``f``: ``flt_kind[f]``; ``flt_par[f]`` (columns ``FP_*`` of its kind); the growth
@@ -17,7 +17,9 @@ index over all pads), whose damage state :func:`fault_offsets` writes to ``Works
 Results per fault in ``Workspace.flt_res`` (``FR_*``): severity, gap (m: rub clearance left,
 negative when in contact), force (N: the rub's normal force, the coupling's static force, a
 crack's stiffness loss f s α) and the ``x, y`` of the fault's node (m; a crack's first node; 0
-for a bow or a housing offset).
+for a bow or a housing offset).  A loose pedestal (:mod:`.looseness`) has two structural DOFs
+appended as a stator ring's (:func:`stator_dofs`); its results are the gap left to its mount's
+stop (negative in contact), the stop's normal force and the pedestal's ``x, y``.
 """
 
 from __future__ import annotations
@@ -30,13 +32,14 @@ from ._jit import njit
 from .crack import Crack, cracked_inertia
 from .damper_faults import DF_CLOCK, DF_FILM, DF_FX, DF_FY, DF_KLOCK, DamperLock, OilStarvation
 from .fault_schedule import MAX_GROWTH_POINTS, Fault, severity_at
+from .looseness import PedestalLooseness, mount_force, mount_jacobian
 from .misalignment import CouplingMisalignment, HousingOffset
 from .pad_damage import DMG_KPIV, DMG_SHARE, DMG_TAPER, DMG_WEAR, MissingPad, PadWear, PivotDamage
 from .rub import SLIP_VELOCITY, Rub
 from .thermal_bow import ThermalBow
 
-(FK_RUB, FK_COUPLING, FK_HOUSING, FK_CRACK, FK_BOW, FK_WEAR, FK_PIVOT, FK_MISSING, FK_LOCK,
- FK_STARVE) = range(10)
+(FK_RUB, FK_COUPLING, FK_HOUSING, FK_CRACK, FK_BOW, FK_LOOSE, FK_WEAR, FK_PIVOT, FK_MISSING,
+ FK_LOCK, FK_STARVE) = range(11)
 N_FAULT_PARAMS = 10
 # rub: clearance, stiffness, damping, friction, shaft radius, ring offset x, y
 FP_C, FP_K, FP_CD, FP_MU, FP_RS, FP_OX, FP_OY = range(7)
@@ -52,6 +55,8 @@ FP_LOSS = 0
 # damper lock: stiffness, damping, position x, y; oil starvation: the gas fraction β
 FP_KLOCK, FP_CLOCK, FP_LX, FP_LY = range(4)
 FP_GAS = 0
+# looseness: clearance, stiffness, damping as a rub's; the inner stiffness, 1 if vertical only
+FP_KIN, FP_VERT = 3, 4
 FR_SEV, FR_GAP, FR_FORCE, FR_X, FR_Y = range(5)
 N_FAULT_RESULTS = 5
 N_FAULT_DOFS = 8
@@ -63,14 +68,27 @@ def _rows(T: np.ndarray, dofs: list[int]) -> np.ndarray:
     return out
 
 
-def stator_dofs(rotor, faults: tuple[Fault, ...]) -> list[tuple[int, int] | None]:
-    """Structural DOFs ``(x, y)`` of each fault's flexible stator ring (``None``: none).
+def _ring(m) -> tuple[float, float, float] | None:
+    """Mass, stiffness and damping of a fault's own structural body (``None``: none).
 
-    The rings' DOFs follow the shaft's ``4 n_nodes``, in the order of the faults.
+    A rub's flexible stator ring; a loose pedestal (its mount is the fault's force).
+    """
+    if isinstance(m, Rub) and m.stator is not None:
+        return m.stator.mass, m.stator.stiffness, m.stator.damping
+    if isinstance(m, PedestalLooseness):
+        return m.mass, 0.0, 0.0
+    return None
+
+
+def stator_dofs(rotor, faults: tuple[Fault, ...]) -> list[tuple[int, int] | None]:
+    """Structural DOFs ``(x, y)`` of each fault's flexible stator ring or pedestal.
+
+    ``None``: none.  The rings' DOFs follow the shaft's ``4 n_nodes``, in the order of the
+    faults.
     """
     out, n = [], rotor.n_dof
     for f in faults:
-        if isinstance(f.model, Rub) and f.model.stator is not None:
+        if _ring(f.model) is not None:
             out.append((n, n + 1))
             n += 2
         else:
@@ -80,12 +98,13 @@ def stator_dofs(rotor, faults: tuple[Fault, ...]) -> list[tuple[int, int] | None
 
 def stator_matrices(M: np.ndarray, K: np.ndarray, C: np.ndarray, G: np.ndarray,
                     faults: tuple[Fault, ...]) -> tuple[np.ndarray, ...]:
-    """Return ``M, K, C, G`` with the flexible stator rings' DOFs appended.
+    """Return ``M, K, C, G`` with the flexible stator rings' and pedestals' DOFs appended.
 
-    Each ring adds ``m_s I``, ``k_s I`` and ``c_s I`` on its ``x, y`` (:mod:`.rub`); the rings
-    are not coupled to the shaft except through their contact.
+    Each ring adds ``m_s I``, ``k_s I`` and ``c_s I`` on its ``x, y`` (:mod:`.rub`), a loose
+    pedestal ``m_p I`` (:mod:`.looseness`); they are not coupled to the shaft except through
+    their contact or their bearing.
     """
-    rings = [f.model.stator for f in faults if isinstance(f.model, Rub) and f.model.stator]
+    rings = [r for r in (_ring(f.model) for f in faults) if r is not None]
     if not rings:
         return M, K, C, G
     n, extra = M.shape[0], 2 * len(rings)
@@ -95,7 +114,7 @@ def stator_matrices(M: np.ndarray, K: np.ndarray, C: np.ndarray, G: np.ndarray,
     for j, ring in enumerate(rings):
         for c in (0, 1):
             i = n + 2 * j + c
-            out[0][i, i], out[1][i, i], out[2][i, i] = ring.mass, ring.stiffness, ring.damping
+            out[0][i, i], out[1][i, i], out[2][i, i] = ring
     return tuple(out)
 
 
@@ -120,8 +139,11 @@ def fault_loads(rotor, K: np.ndarray, faults: tuple[Fault, ...]) -> list[np.ndar
 def fault_dofs(rotor, m, ring: tuple[int, int] | None = None) -> list[int]:
     """Structural DOFs a fault acts on.
 
-    Rub: x, y, then its stator ring's x, y if ``ring``; coupling: x, y, θx, θy; crack: 8.
+    Rub: x, y, then its stator ring's x, y if ``ring``; coupling: x, y, θx, θy; crack: 8; a
+    loose pedestal: its own x, y.
     """
+    if isinstance(m, PedestalLooseness):
+        return list(ring)
     if isinstance(m, Rub):
         return [4 * m.node, 4 * m.node + 1] + (list(ring) if ring else [])
     if isinstance(m, CouplingMisalignment):
@@ -217,6 +239,11 @@ def fault_arrays(rotor, K: np.ndarray, supports, T: np.ndarray, Minv: np.ndarray
             par[i, :9] = [m.lateral_stiffness, m.angular_stiffness, m.offset[0], m.offset[1],
                           m.angle[0], m.angle[1], m.fraction_1x * m.lateral_stiffness *
                           m.combined, m.fraction_2x * m.lateral_stiffness * m.combined, psi]
+        elif isinstance(m, PedestalLooseness):
+            kind[i] = FK_LOOSE
+            sup[i] = names.index(m.support)
+            par[i, :5] = [m.clearance, m.stiffness, m.damping, m.inner_stiffness,
+                          float(m.direction == "vertical")]
         elif isinstance(m, HousingOffset):
             kind[i] = FK_HOUSING
             sup[i] = names.index(m.support)
@@ -442,6 +469,13 @@ def fault_forces(t, phi, om, y, nq, nu, S, W):
             F[0] = fx + s_f * (p[FP_F1] * math.cos(a1) + p[FP_F2] * math.cos(a2))
             F[1] = fy + s_f * (p[FP_F1] * math.sin(a1) + p[FP_F2] * math.sin(a2))
             W.flt_res[f, FR_FORCE] = math.hypot(fx, fy)
+        elif kind == FK_LOOSE:
+            mount_force(u[0], u[1], v[0], v[1], s_f * p[FP_C], p[FP_KIN], p[FP_K], p[FP_CD],
+                        p[FP_VERT] > 0.0, F)
+            W.flt_res[f, FR_GAP] = F[2]
+            W.flt_res[f, FR_FORCE] = F[3]
+            F[2] = 0.0
+            F[3] = 0.0
         elif kind == FK_CRACK:
             if s_f == 0.0:
                 continue
@@ -515,6 +549,9 @@ def fault_jacobian(t, phi, om, y, nq, nu, S, W, Jp, Jv):
             for a in range(2):
                 D[a, a] = -p[FP_KL]
                 D[a + 2, a + 2] = -p[FP_KA]
+        elif kind == FK_LOOSE:
+            mount_jacobian(u[0], u[1], v[0], v[1], s_f * p[FP_C], p[FP_KIN], p[FP_K], p[FP_CD],
+                           p[FP_VERT] > 0.0, D, Dv)
         else:  # crack
             if s_f == 0.0:
                 continue

@@ -19,6 +19,7 @@ from .damper_faults import (
     OilStarvation,
 )
 from .fault_schedule import MAX_GROWTH_POINTS, Fault, Growth, ramp, step
+from .looseness import DIRECTIONS, PedestalLooseness
 from .misalignment import CouplingMisalignment, HousingOffset
 from .model import Model
 from .pad_damage import PAD_FAULTS, WEAR_PROFILES, MissingPad, PadWear, PivotDamage
@@ -37,7 +38,7 @@ from .schema import (
 from .thermal_bow import ThermalBow
 
 FAULT_KINDS = ("rub", "misalignment", "crack", "thermal_bow", "pad_wear", "pivot_damage",
-               "missing_pad", "damper_lock", "oil_starvation")
+               "missing_pad", "damper_lock", "oil_starvation", "looseness")
 GROWTH_KINDS = ("step", "ramp", "table")
 _COMMON = ("name", "kind", "onset", "growth", "duration", "severity", "table")
 _KEYS = {
@@ -52,6 +53,8 @@ _KEYS = {
     "missing_pad": ("support", "pad"),
     "damper_lock": ("support", "position", "stiffness", "damping"),
     "oil_starvation": ("support", "gas_fraction"),
+    "looseness": ("support", "clearance", "stiffness", "damping", "mass", "inner_stiffness",
+                  "direction"),
 }
 UNIT = Range(0.0, 1.0)
 UNIT_LOSS = Range(0.0, 1.0, lo_open=True)
@@ -159,6 +162,8 @@ def _model(sec: Section, kind: str) -> Any:
         return OilStarvation(sec.token("support"),
                              sec.number("gas_fraction", "gas volume fraction of the film",
                                         Range(0.0, 1.0, True, True)))
+    if kind == "looseness":
+        return _looseness(sec)
     if kind == "crack":
         return Crack(element=sec.integer("element", 0, "shaft element index"),
                      depth=sec.number("depth", "m, full depth", POSITIVE), angle=_angle(sec))
@@ -175,6 +180,20 @@ def _model(sec: Section, kind: str) -> Any:
                       angle=_angle(sec),
                       time_constant=sec.number("time_constant", "s", POSITIVE, 1.0),
                       drift=sec.number("drift", "rad/s", ANY, 0.0))
+
+
+def _looseness(sec: Section) -> PedestalLooseness:
+    """Read a loose pedestal (:mod:`.looseness`)."""
+    stiffness = sec.number("stiffness", "N/m, the mount once the gap has closed", POSITIVE)
+    return PedestalLooseness(
+        support=sec.token("support"),
+        clearance=sec.number("clearance", "m, the pedestal's radial gap", POSITIVE),
+        stiffness=stiffness,
+        damping=sec.number("damping", "N·s/m, impact damping", NON_NEGATIVE, 0.0),
+        mass=sec.number("mass", "kg, the pedestal", POSITIVE),
+        inner_stiffness=sec.number("inner_stiffness", "N/m inside the gap",
+                                   Range(0.0, stiffness, hi_open=True), 0.0),
+        direction=sec.choice("direction", DIRECTIONS, "radial"))
 
 
 def _pad_fault(sec: Section, kind: str) -> Any:
@@ -222,6 +241,8 @@ def check_faults(faults: tuple[Fault, ...], model: Model, source: str) -> None:
             if not 0 <= m.node < n_nodes:
                 raise bad(source, f"{path}.{key}", m.node,
                           f"must be a node index in 0..{n_nodes - 1} of model {model.name!r}")
+        if isinstance(m, PedestalLooseness):
+            _check_looseness(faults, i, model, source)
         if isinstance(m, HousingOffset) and m.support not in names:
             raise bad(source, f"{path}.support", m.support,
                       f"must be a support of model {model.name!r}: {', '.join(names)}")
@@ -250,6 +271,22 @@ def check_faults(faults: tuple[Fault, ...], model: Model, source: str) -> None:
         if isinstance(m, ThermalBow) and m.span[1] >= n_nodes:
             raise bad(source, f"{path}.span", list(m.span),
                       f"nodes must be in 0..{n_nodes - 1} of model {model.name!r}")
+
+
+def _check_looseness(faults: tuple[Fault, ...], i: int, model: Model, source: str) -> None:
+    """Check that a loose pedestal names a support with a bearing and a fixed housing."""
+    m = faults[i].model
+    path = f"faults[{i}]"
+    held = [s.name for s in model.supports if s.damper is None
+            and (s.film_bearing is not None or s.linear is not None)]
+    if m.support not in held:
+        raise bad(source, f"{path}.support", m.support,
+                  f"must be a support of model {model.name!r} with a bearing in a fixed housing "
+                  f"(no squeeze-film damper): {', '.join(held) or '(none)'}")
+    for j, other in enumerate(faults[:i]):
+        if isinstance(other.model, PedestalLooseness) and other.model.support == m.support:
+            raise fail(source, path, f"support {m.support!r} already has a loose pedestal "
+                                     f"(faults[{j}]): one per support")
 
 
 def _check_pad_fault(faults: tuple[Fault, ...], i: int, model: Model, source: str) -> None:

@@ -6,8 +6,8 @@ latched) and per chunk (:func:`chunk_truth`) every fault's severity and the deri
 its kind (for a rub: the fraction of samples in contact, the smallest clearance left, the
 largest normal force and the whirl direction of the rubbing node; for a damaged pad its tilt
 and pivot motion and thinnest film; for a damper fault its housing's motion and thinnest
-film), the films' minimum thickness and contact fraction and every pad's tilt motion (an
-unloaded pad's flutter), and on journal bearings the linear stability at the current speed
+film; for a loose pedestal its contact with its mount and its motion), the films' minimum
+thickness and contact fraction and every pad's tilt motion (an unloaded pad's flutter), and on journal bearings the linear stability at the current speed
 (oil whirl and whip).  Healthy runs report it too (no faults).
 """
 
@@ -18,6 +18,7 @@ import numpy as np
 from .damper_faults import DAMPER_FAULTS
 from .fault_kernels import FR_FORCE, FR_GAP, FR_SEV, FR_X, FR_Y
 from .fault_schedule import Fault
+from .looseness import PedestalLooseness
 from .misalignment import CouplingMisalignment
 from .pad_damage import PAD_FAULTS
 from .rub import Rub
@@ -89,7 +90,10 @@ def chunk_truth(raw: Chunk, sim: Simulation, first_index: int, n: int) -> dict:
     its static ``force`` (N); a crack its ``stiffness_loss``; a pad fault its pad's
     ``tilt_pk_pk`` (rad) and ``pivot_pk_pk`` (m), the peak-to-peak tilt and pivot motion over
     the chunk, and ``min_film`` (m); a damper fault its housing's ``housing_pk_pk`` (m, the
-    larger of its x and y peak-to-peak) and its damper's ``min_film`` (m).  Films:
+    larger of its x and y peak-to-peak) and its damper's ``min_film`` (m); a loose pedestal its
+    ``contact_fraction`` (of the samples on its mount's stop, the gap closed), ``min_gap`` (m,
+    the gap left, negative in contact), ``max_normal_force`` (N, the stop's) and
+    ``pedestal_pk_pk`` (m, the larger of its x and y peak-to-peak).  Films:
     ``min_pad_film`` and ``min_damper_film`` (m), ``pad_contact_fraction`` and
     ``damper_contact_fraction`` (the fraction of samples with any film of that kind in
     contact; all ``None`` without such films), ``contacts``: where and when, one entry per
@@ -119,6 +123,12 @@ def chunk_truth(raw: Chunk, sim: Simulation, first_index: int, n: int) -> dict:
             entry.update(contact_fraction=float(np.mean(contact)), min_gap=float(gap.min()),
                          max_normal_force=float(r[FR_FORCE].max()),
                          whirl=whirl_direction(r[FR_X], r[FR_Y], raw.dt, speed))
+        elif isinstance(f.model, PedestalLooseness):
+            gap = r[FR_GAP]
+            entry.update(contact_fraction=float(np.mean(gap < 0.0)),
+                         min_gap=float(gap.min()) if raw.n else 0.0,
+                         max_normal_force=float(r[FR_FORCE].max()) if raw.n else 0.0,
+                         pedestal_pk_pk=max(_pk_pk(r[FR_X]), _pk_pk(r[FR_Y])))
         elif isinstance(f.model, CouplingMisalignment):
             entry["force"] = float(r[FR_FORCE][-1])
         elif f.kind == "crack":

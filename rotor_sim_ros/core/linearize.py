@@ -148,6 +148,8 @@ def bearing_coefficients(system: RotorSystem, speed: float | None = None,
     S = system.arrays
     _, _, offsets = static_fault_terms(model.rotor, [s.name for s in model.supports],
                                        system.faults)
+    for s, dofs, _ in system.pedestals():    # a loose pedestal carries the housing
+        offsets[s] += eq.shaft[list(dofs)]
     journal = np.zeros((len(S.brg_support), 4))
     for b, s in enumerate(S.brg_support):
         node = system.support_nodes[s]
@@ -250,9 +252,9 @@ def energy_shares(system: RotorSystem, u: np.ndarray) -> tuple[np.ndarray, list[
 
     Returns ``shares[p, j]``, the share of part ``p`` in mode ``j`` (0: the
     shaft, ``T q`` with the shaft mass matrix; then each flexible stator ring of a rub,
-    ``m_s (|x|² + |y|²)``; then each pad, ``I |δ|² + m |γ|²``; then each damper housing,
-    ``m (|x|² + |y|²)``), normalised per mode, and the parts' names (``shaft``,
-    ``<fault>/stator``, ``<support>/pad<k>``, ``<support>/damper``).
+    ``m_s (|x|² + |y|²)``, or loose pedestal; then each pad, ``I |δ|² + m |γ|²``; then each
+    damper housing, ``m (|x|² + |y|²)``), normalised per mode, and the parts' names (``shaft``,
+    ``<fault>/stator``, ``<fault>/pedestal``, ``<support>/pad<k>``, ``<support>/damper``).
     """
     return _shares(_part_weights(system), u)
 
@@ -270,7 +272,8 @@ def _part_weights(system: RotorSystem) -> list[tuple[str, np.ndarray]]:
             w = np.zeros((system.n_u, system.n_u))
             Tr = T[list(ring)]
             w[:nq, :nq] = Tr.T @ system.M[np.ix_(ring, ring)] @ Tr
-            parts.append((f"{f.name}/stator", w))
+            body = "pedestal" if f.kind == "looseness" else "stator"
+            parts.append((f"{f.name}/{body}", w))
     bearings = model.tilting_pad_supports
     first: dict[int, int] = {}
     for k in range(system.n_pads):
@@ -351,7 +354,8 @@ def modal_analysis(system: RotorSystem, speed: float | None = None, n_modes: int
     shapes = shaft_rows @ u
     shares, names = _shares(parts, u)
     whirl, kind, location = [], [], []
-    part_kind = ["housing" if n.endswith("/damper") else "stator" if n.endswith("/stator")
+    part_kind = ["housing" if n.endswith(("/damper", "/pedestal"))
+                 else "stator" if n.endswith("/stator")
                  else "pad" for n in names]
     for j in range(shapes.shape[1]):
         fwd, bwd = _whirl_energy(shapes[:, j])

@@ -196,11 +196,14 @@ class Simulation:
         nq, ny = sys_.n_q, sys_.n_y
         rows = []
         dmp_names = [s.name for s in m.damper_supports]
+        pedestal = {m.supports[s].name: dofs for s, dofs, _ in sys_.pedestals()}
 
         def housing_row(support_name: str, comp: int) -> np.ndarray:
             r = np.zeros(ny)
             if support_name in dmp_names:
                 r[sys_.housing_index(dmp_names.index(support_name)) + comp] = 1.0
+            elif support_name in pedestal:    # a loose pedestal (:mod:`.looseness`)
+                r[:nq] = sys_.basis.T[pedestal[support_name][comp]]
             return r
 
         def node_row(node: int, comp: int) -> np.ndarray:

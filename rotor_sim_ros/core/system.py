@@ -14,6 +14,7 @@ import numpy as np
 from .dynamics import N_DAMPER_DYN, N_PAD_DYN, SystemArrays, Workspace, make_workspace, rhs
 from .fault_kernels import fault_arrays, fault_loads, fault_offsets, stator_dofs, stator_matrices
 from .fault_schedule import Fault
+from .looseness import PedestalLooseness
 from .model import Model
 from .reduction import Basis, craig_bampton, full_basis
 from .squeeze_film import DamperFilmKernel
@@ -58,6 +59,8 @@ class RotorSystem:
         M, K, C, G = rotor.matrices()
         self.n_shaft = rotor.n_dof
         self.Fg = np.pad(rotor.gravity_force(1.0, M), (0, self._n_ring_dofs()))
+        for _, (_, dy), f in self.pedestals():
+            self.Fg[dy] = -f.model.mass      # a pedestal's weight (a ring's is on its mount)
         self.M, self.K, self.C, self.G = stator_matrices(M, K, C, G, self.faults)
         n_dof = self.M.shape[0]
         self.support_nodes = tuple(s.node for s in model.supports)
@@ -94,6 +97,17 @@ class RotorSystem:
     def _n_ring_dofs(self) -> int:
         return sum(2 for ring in stator_dofs(self.model.rotor, self.faults) if ring)
 
+    def pedestals(self) -> list[tuple[int, tuple[int, int], Fault]]:
+        """Each loose pedestal (:mod:`.looseness`): support index, structural DOFs, fault.
+
+        ``(s, (x, y), fault)``: the support's index in the model, the pedestal's two DOFs in the
+        structural coordinates (after the shaft's, :func:`.fault_kernels.stator_dofs`).
+        """
+        names = [s.name for s in self.model.supports]
+        return [(names.index(f.model.support), ring, f)
+                for f, ring in zip(self.faults, stator_dofs(self.model.rotor, self.faults),
+                                   strict=True) if isinstance(f.model, PedestalLooseness)]
+
     def _unit_force(self, node: int, comp: int) -> np.ndarray:
         f = np.zeros(self.M.shape[0])
         f[4 * node + comp] = 1.0
@@ -109,6 +123,10 @@ class RotorSystem:
         Mr = T.T @ self.M @ T
         Minv = np.linalg.inv(0.5 * (Mr + Mr.T))
         Tj = self.node_rows(self.support_nodes)
+        for s, (dx, dy), _ in self.pedestals():
+            # the bearing acts on the journal relative to its pedestal, its reaction on it
+            Tj[2 * s] -= T[dx]
+            Tj[2 * s + 1] -= T[dy]
         Tu = self.node_rows(self.unbalance_nodes)
         supports = self.model.supports
         tpb = [i for i, s in enumerate(supports) if s.tilting_pad is not None]

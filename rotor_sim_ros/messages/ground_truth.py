@@ -55,7 +55,10 @@ misalignment adds ``force`` (N, its static force at the chunk's end); a crack
 ``stiffness_loss`` (0–1, mean over the chunk); a pad fault (``pad_wear``, ``pivot_damage``,
 ``missing_pad``) its pad's ``tilt_pk_pk`` (rad), ``pivot_pk_pk`` (m) and ``min_film`` (m); a
 damper fault (``damper_lock``, ``oil_starvation``) its housing's ``housing_pk_pk`` (m) and its
-damper's ``min_film`` (m).
+damper's ``min_film`` (m); a ``looseness`` (a loose pedestal) its ``contact_fraction`` (0–1,
+of the samples with the pedestal on its mount's stop), ``min_gap`` (m, the gap left, negative in
+contact), ``max_normal_force`` (N, the stop's) and ``pedestal_pk_pk`` (m, the larger of the
+pedestal's x and y peak-to-peak).
 
 ``ground_truth/schedule`` (:func:`schedule_message`): ``kind`` ``"fault_schedule"``,
 ``version``, ``model``, ``scenario`` (``null`` without one) and ``faults``: per fault
@@ -233,6 +236,10 @@ def unpack_truth(msg: String | str) -> dict[str, Any]:
             if _field(f, "whirl", str, at) not in ("forward", "backward", "none"):
                 raise GroundTruthError(f"{at}: field whirl = {f['whirl']!r}: must be forward, "
                                        "backward or none")
+        elif f["kind"] == "looseness":
+            _unit(f, "contact_fraction", at)
+            for key in ("min_gap", "max_normal_force", "pedestal_pk_pk"):
+                _field(f, key, _NUMBER, at)
     return d
 
 

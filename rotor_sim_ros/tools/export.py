@@ -70,7 +70,7 @@ def waveform_tables(path: Path, t0: float | None = None, t1: float | None = None
 TRUTH_FLOATS = (("severity", "1"), ("contact_fraction", "1"), ("min_gap", "m"),
                 ("max_normal_force", "N"), ("force", "N"), ("stiffness_loss", "1"),
                 ("tilt_pk_pk", "rad"), ("pivot_pk_pk", "m"), ("min_film", "m"),
-                ("housing_pk_pk", "m"))
+                ("housing_pk_pk", "m"), ("pedestal_pk_pk", "m"))
 """Per-fault values of the ground truth (``docs/topics.md``) and their units."""
 TRUTH_FILMS = (("min_pad_film", "m"), ("min_damper_film", "m"), ("pad_contact_fraction", ""),
                ("damper_contact_fraction", ""), ("max_pad_tilt_pk_pk", "rad"))
