@@ -5,7 +5,8 @@ arrays of :class:`~.dynamics.SystemArrays` (``flt_*``), :func:`fault_forces` eva
 :func:`.dynamics.rhs` (the equations are in :mod:`.rub`, :mod:`.misalignment`, :mod:`.crack`,
 :mod:`.thermal_bow`, :mod:`.pad_damage`, :mod:`.damper_faults` and :mod:`.looseness`) and
 :func:`fault_jacobian` adds their stiffness and damping to the fast method's Jacobian
-(friction and the rotating forces are left out: the Rosenbrock-W method keeps its order with any Jacobian).
+(friction and the rotating forces are left out: the Rosenbrock-W method keeps its order with
+any Jacobian).
 
 Per fault ``f``: ``flt_kind[f]``; ``flt_par[f]`` (columns ``FP_*`` of its kind); the growth
 table ``flt_sev[f]``; ``flt_T[f]`` the rows of up to 8 physical DOFs in the structural

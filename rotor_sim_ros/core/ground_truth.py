@@ -8,7 +8,8 @@ largest normal force and the whirl direction of the rubbing node; for a damaged 
 and pivot motion and thinnest film; for a damper fault its housing's motion and thinnest
 film; for a loose pedestal its contact with its mount and its motion), the films' minimum
 thickness and contact fraction and every pad's tilt motion (an unloaded pad's flutter), and
-on journal bearings the linear stability at the current speed (oil whirl and whip).  Healthy runs report it too (no faults).
+on journal bearings the linear stability at the current speed (oil whirl and whip).  Healthy
+runs report it too (no faults).
 """
 
 from __future__ import annotations
