@@ -54,7 +54,8 @@ def test_expected_files_are_shipped():
     assert MODELS == ["compressor8_tpb", "compressor8_tpb_sfd", "jeffcott", "jeffcott_linear",
                       "jeffcott_plain"]
     assert SCENARIOS == ["api_baseline", "case1_16x", "case2_32x_sfd", "case2_32x_tpb",
-                         "fault_crack_growth", "fault_misalignment", "fault_oil_whip",
+                         "fault_crack_growth", "fault_looseness", "fault_misalignment",
+                         "fault_oil_whip",
                          "fault_pad_wear", "fault_pivot_damage", "fault_rub_full",
                          "fault_rub_partial", "fault_sfd_lockup", "fault_sfd_starvation",
                          "fault_thermal_bow",
