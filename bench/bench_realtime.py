@@ -136,7 +136,8 @@ def accuracy(model, t_event=0.05, window=0.2, ref_dt=1e-6):
 
 
 FAULTS = ("fault_rub_partial", "fault_misalignment", "fault_crack_growth", "fault_thermal_bow",
-          "fault_pad_wear", "fault_pivot_damage", "fault_sfd_lockup", "fault_sfd_starvation")
+          "fault_pad_wear", "fault_pivot_damage", "fault_sfd_lockup", "fault_sfd_starvation",
+          "fault_looseness")
 """The shipped fault scenarios timed against their healthy runs (the full rub is a contact
 study: its steps are set by the contacts, not by the fault's cost; oil whip has no fault to
 add: its model's rows are (d), against the Jeffcott rotor's (a), and :func:`whip_rtf` times

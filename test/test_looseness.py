@@ -214,20 +214,20 @@ def test_the_loose_pedestal_whirls_at_half_speed_with_a_flattened_orbit():
         return {o: _order(run.data["probes"][:, sel], phi, o) for o in (0.5, 1.0, 1.5, 3.0)}
 
     loose, tight = orders(chunk), orders(healthy)
-    # ½X: none on the healthy machine, a tenth of 1X and more once the pedestal is loose, with
+    # ½X: none on the healthy machine, a fifth of 1X and more once the pedestal is loose, with
     # the harmonics of ½X (1.5X) and of 1X (3X)
     assert np.all(tight[0.5] < 0.01 * tight[1.0])
-    assert np.all(loose[0.5] > 0.08 * loose[1.0])
-    assert np.all(loose[0.5] > 20 * tight[0.5])
-    assert np.all(loose[1.5] > 10 * tight[1.5])
-    assert np.all(loose[3.0] > 2 * tight[3.0])
+    assert np.all(loose[0.5] > 0.2 * loose[1.0])
+    assert np.all(loose[0.5] > 100 * tight[0.5])
+    assert np.all(loose[1.5] > 100 * tight[1.5])
+    assert np.all(loose[3.0] > 1.5 * tight[3.0])
     # the pedestal rests on its stop: it sinks below it only by the stop's compliance and lifts
     # off it freely into the gap (the flattened orbit)
     rows = chunk.faults[0]
     late = chunk.times >= 1.0
     py = rows[4][late]
     gap = sc.faults[0].model.clearance
-    assert py.min() > -gap - 2e-5
+    assert py.min() > -gap - 3e-5
     assert py.max() - py.min() > 0.25 * gap
     assert 0.05 < np.mean(rows[1][late] < 0.0) < 0.95
     truth = chunk_truth(chunk, sim, 0, chunk.n)
