@@ -189,8 +189,9 @@ class Modes:
     ``whirl``: ``"forward"``/``"backward"``, ``"none"`` for a pad or housing mode without
     shaft motion; ``shapes``: complex physical shaft DOFs (columns); ``kind``: ``"rotor"``,
     ``"pad"``, ``"housing"`` or ``"stator"`` (:func:`energy_shares`); ``location``: ``""`` for
-    a rotor mode, else the pad (``left/pad1``), damper (``left/damper``) or rub's stator ring
-    (``seal/stator``) holding most of its energy.
+    a rotor mode, else the pad (``left/pad1``), damper (``left/damper``), rub's stator ring
+    (``seal/stator``) or loose pedestal (``<fault>/pedestal``, a ``housing`` mode) holding most
+    of its energy.
     """
 
     speed: float
