@@ -72,10 +72,8 @@ def film_names(sim: Simulation) -> list[str]:
 
     ``<support>/pad<k>`` for every pad, then ``<support>/damper`` for every damper.
     """
-    model = sim.model
-    pads = [f"{s.name}/pad{k + 1}" for s in model.tilting_pad_supports
-            for k in range(len(s.tilting_pad.pads))]
-    return pads + [f"{s.name}/damper" for s in model.damper_supports]
+    return [f"{b}/pad{k}" for b, k in _pads(sim)] + [f"{s.name}/damper"
+                                                     for s in sim.model.damper_supports]
 
 
 def chunk_truth(raw: Chunk, sim: Simulation, first_index: int, n: int) -> dict:
@@ -109,7 +107,7 @@ def chunk_truth(raw: Chunk, sim: Simulation, first_index: int, n: int) -> dict:
     """
     speed = float(np.mean(raw.data["keyphasor"][1])) if raw.n else 0.0
     pad_rows = raw.data["pads"]
-    names = pad_names(sim)
+    S = sim.system.arrays
     faults = []
     for i, f in enumerate(sim.faults):
         r = raw.faults[i]
@@ -135,19 +133,18 @@ def chunk_truth(raw: Chunk, sim: Simulation, first_index: int, n: int) -> dict:
         elif f.kind == "crack":
             entry["stiffness_loss"] = float(r[FR_FORCE].mean())
         elif isinstance(f.model, PAD_FAULTS):
-            k = names.index(f"{f.model.support}_pad{f.model.pad}")
+            k = S.flt_pad[i]           # the fault's pad in the kernel's (and records') order
             entry.update(tilt_pk_pk=_pk_pk(pad_rows[5 * k]),
                          pivot_pk_pk=_pk_pk(pad_rows[5 * k + 1]),
                          min_film=float(pad_rows[5 * k + 4].min()))
         elif isinstance(f.model, DAMPER_FAULTS):
-            d = [s.name for s in sim.system.model.damper_supports].index(f.model.support)
+            d = S.flt_sup[i]           # the fault's damper
             rows = raw.data["dampers"]
             entry.update(housing_pk_pk=max(_pk_pk(rows[5 * d]), _pk_pk(rows[5 * d + 1])),
                          min_film=float(rows[5 * d + 4].min()) if raw.n else 0.0)
         faults.append(entry)
     pads = raw.data["pads"][4::5]
     dmp = raw.data["dampers"][4::5]
-    S = sim.system.arrays
     n_pads = sim.system.n_pads      # the pads' films; a journal bearing's lobes are not recorded
     pad_touch = _touching(pads, S.pad_params[:n_pads, P_CONTACT], S.pad_params[:n_pads, P_CP],
                           S.pad_params[:n_pads, P_SOLID])
@@ -164,7 +161,8 @@ def chunk_truth(raw: Chunk, sim: Simulation, first_index: int, n: int) -> dict:
                            "first": float(raw.times[np.argmax(touch_all[i])]),
                            "min_film": float(h_all[i].min())}
                           for i, name in enumerate(film_names(sim)) if touch_all[i].any()],
-             "pad_tilt_pk_pk": {n: _pk_pk(pad_rows[5 * k]) for k, n in enumerate(names)}}
+             "pad_tilt_pk_pk": {f"{b}_pad{j}": _pk_pk(pad_rows[5 * k])
+                                for k, (b, j) in enumerate(_pads(sim))}}
     films["max_pad_tilt_pk_pk"] = max(films["pad_tilt_pk_pk"].values(), default=None)
     stability = sim.stability.at(speed) if sim.stability is not None else None
     return {"first_index": int(first_index), "n": int(n), "t0": float(raw.t0),
@@ -172,9 +170,9 @@ def chunk_truth(raw: Chunk, sim: Simulation, first_index: int, n: int) -> dict:
             "stability": stability}
 
 
-def pad_names(sim: Simulation) -> list[str]:
-    """Names ``<support>_pad<k>`` of the pads, in the kernel's order (the ``pads`` channels)."""
-    return [f"{s.name}_pad{k + 1}" for s in sim.system.model.tilting_pad_supports
+def _pads(sim: Simulation) -> list[tuple[str, int]]:
+    """``(support, k)`` of every pad (``k`` 1-based), in the kernel's and the records' order."""
+    return [(s.name, k + 1) for s in sim.model.tilting_pad_supports
             for k in range(len(s.tilting_pad.pads))]
 
 
