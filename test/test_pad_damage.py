@@ -332,3 +332,7 @@ def test_a_missing_pad_runs_as_the_bearing_without_it(compressor):
     assert list(tilt)[:4] == [f"left_pad{k}" for k in range(1, 5)]
     assert truth["films"]["max_pad_tilt_pk_pk"] == max(tilt.values())
     assert tilt["left_pad3"] == pytest.approx(np.ptp(ca.data["pads"][10]))
+    # the missing pad has no film: its geometric gap is neither a contact nor the thinnest film
+    films = truth["films"]
+    assert "left/pad2" not in [c["film"] for c in films["contacts"]]
+    assert films["min_pad_film"] == np.delete(ca.data["pads"][4::5], 1, axis=0).min()

@@ -21,7 +21,7 @@ from .fault_kernels import FR_FORCE, FR_GAP, FR_SEV, FR_X, FR_Y
 from .fault_schedule import Fault
 from .looseness import PedestalLooseness
 from .misalignment import CouplingMisalignment
-from .pad_damage import PAD_FAULTS
+from .pad_damage import PAD_FAULTS, MissingPad
 from .rub import Rub
 from .simulation import Chunk, Simulation
 from .squeeze_film import D_CD, D_CONTACT, D_SOLID
@@ -146,14 +146,19 @@ def chunk_truth(raw: Chunk, sim: Simulation, first_index: int, n: int) -> dict:
     pads = raw.data["pads"][4::5]
     dmp = raw.data["dampers"][4::5]
     n_pads = sim.system.n_pads      # the pads' films; a journal bearing's lobes are not recorded
-    pad_touch = _touching(pads, S.pad_params[:n_pads, P_CONTACT], S.pad_params[:n_pads, P_CP],
-                          S.pad_params[:n_pads, P_SOLID])
+    present = np.ones(pads.shape, dtype=bool)  # a missing pad has no film (share 1 − s = 0)
+    for i, f in enumerate(sim.faults):
+        if isinstance(f.model, MissingPad):
+            present[S.flt_pad[i]] &= raw.faults[i][FR_SEV] < 1.0
+    pad_touch = present & _touching(pads, S.pad_params[:n_pads, P_CONTACT],
+                                    S.pad_params[:n_pads, P_CP], S.pad_params[:n_pads, P_SOLID])
     dmp_touch = _touching(dmp, S.dmp_params[:, D_CONTACT], S.dmp_params[:, D_CD],
                           S.dmp_params[:, D_SOLID])
     h_all = np.vstack([pads, dmp])
     touch_all = np.vstack([pad_touch, dmp_touch])
     any_of = lambda t: float(np.mean(np.any(t, axis=0))) if t.size else None  # noqa: E731
-    films = {"min_pad_film": float(pads.min()) if pads.size else None,
+    films = {"min_pad_film": float(pads.min(where=present, initial=np.inf)) if pads.size
+             else None,
              "min_damper_film": float(dmp.min()) if dmp.size else None,
              "pad_contact_fraction": any_of(pad_touch),
              "damper_contact_fraction": any_of(dmp_touch),

@@ -40,6 +40,7 @@ from .failures import (
     SimulationFailure,
 )
 from .model import Model, Unbalance
+from .pad_damage import DMG_SHARE
 from .speed import SpeedSegment
 from .squeeze_film import D_CD, D_CONTACT, D_SOLID, DAMPER_FX, DAMPER_FY, DAMPER_HMIN
 from .stability import StabilityTable
@@ -475,6 +476,7 @@ class Simulation:
         margins = np.where(solid, films + 1.0, films - np.concatenate(
             [S.pad_params[:, P_CONTACT] / S.pad_params[:, P_CP],
              S.dmp_params[:, D_CONTACT] / S.dmp_params[:, D_CD]]))
+        margins[:self.system.n_films][W.pad_dmg[:, DMG_SHARE] == 0.0] = np.inf  # missing pads
         i = int(np.argmin(margins)) if films.size else -1
         where: tuple[str | None, str | None, int | None] = (None, None, None)
         clearance = math.nan
