@@ -41,6 +41,9 @@ from .thermal_bow import ThermalBow
 
 (FK_RUB, FK_COUPLING, FK_HOUSING, FK_CRACK, FK_BOW, FK_LOOSE, FK_WEAR, FK_PIVOT, FK_MISSING,
  FK_LOCK, FK_STARVE) = range(11)
+FK_STATE_ONLY = FK_WEAR
+"""Kinds from here on (pad damage, damper lock and starvation) act only through the films' and
+housings' damage state :func:`fault_offsets` writes: no force or Jacobian term of their own."""
 N_FAULT_PARAMS = 10
 # rub: clearance, stiffness, damping, friction, shaft radius, ring offset x, y
 FP_C, FP_K, FP_CD, FP_MU, FP_RS, FP_OX, FP_OY = range(7)
@@ -422,7 +425,7 @@ def fault_forces(t, phi, om, y, nq, nu, S, W):
     for f in range(S.flt_kind.shape[0]):
         kind = S.flt_kind[f]
         s_f = W.flt_res[f, FR_SEV]
-        if kind == FK_HOUSING or kind >= FK_WEAR:   # the pads' damage acts in the films
+        if kind == FK_HOUSING or kind >= FK_STATE_ONLY:
             continue
         for c in range(N_FAULT_DOFS):
             F[c] = 0.0
@@ -520,7 +523,7 @@ def fault_jacobian(t, phi, om, y, nq, nu, S, W, Jp, Jv):
     Dv = W.flt_dv
     for f in range(S.flt_kind.shape[0]):
         kind = S.flt_kind[f]
-        if kind == FK_HOUSING or kind == FK_BOW or kind >= FK_WEAR:
+        if kind == FK_HOUSING or kind == FK_BOW or kind >= FK_STATE_ONLY:
             continue
         s_f = W.flt_res[f, FR_SEV]   # of the rhs call at the Jacobian's state
         p = S.flt_par[f]

@@ -39,7 +39,7 @@ import numpy as np
 
 from .dynamics import PD_CPIV, PD_CROT, PD_I, PD_KPIV, PD_KROT, PD_M
 from .equilibrium import EquilibriumError, film_states, static_equilibrium
-from .fault_kernels import static_fault_terms, stator_dofs
+from .fault_kernels import static_fault_terms
 from .jacobian import assemble_jacobian, make_jacobian_work
 from .pad_damage import DMG_KPIV
 from .speed import SpeedSegment
@@ -268,7 +268,7 @@ def _part_weights(system: RotorSystem) -> list[tuple[str, np.ndarray]]:
     shaft = np.zeros((system.n_u, system.n_u))
     shaft[:nq, :nq] = T[:ns].T @ system.M[:ns, :ns] @ T[:ns]
     parts = [("shaft", shaft)]
-    for f, ring in zip(system.faults, stator_dofs(model.rotor, system.faults), strict=True):
+    for f, ring in zip(system.faults, system.rings, strict=True):
         if ring:
             w = np.zeros((system.n_u, system.n_u))
             Tr = T[list(ring)]

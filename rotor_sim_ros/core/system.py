@@ -58,8 +58,14 @@ class RotorSystem:
         rotor = model.rotor
         M, K, C, G = rotor.matrices()
         self.n_shaft = rotor.n_dof
-        self.Fg = np.pad(rotor.gravity_force(1.0, M), (0, self._n_ring_dofs()))
-        for _, (_, dy), f in self.pedestals():
+        self.rings = stator_dofs(rotor, self.faults)
+        """Each fault's own structural DOFs ``(x, y)`` (a stator ring, a pedestal), or None."""
+        names = [s.name for s in model.supports]
+        self._pedestals = [(names.index(f.model.support), ring, f)
+                           for f, ring in zip(self.faults, self.rings, strict=True)
+                           if isinstance(f.model, PedestalLooseness)]
+        self.Fg = np.pad(rotor.gravity_force(1.0, M), (0, 2 * sum(1 for r in self.rings if r)))
+        for _, (_, dy), f in self._pedestals:
             self.Fg[dy] = -f.model.mass      # a pedestal's weight (a ring's is on its mount)
         self.M, self.K, self.C, self.G = stator_matrices(M, K, C, G, self.faults)
         n_dof = self.M.shape[0]
@@ -94,19 +100,13 @@ class RotorSystem:
         self.pad_kernel.damage = self.pad_damage(0.0)
 
     # -- assembly -----------------------------------------------------------------------------
-    def _n_ring_dofs(self) -> int:
-        return sum(2 for ring in stator_dofs(self.model.rotor, self.faults) if ring)
-
     def pedestals(self) -> list[tuple[int, tuple[int, int], Fault]]:
         """Each loose pedestal (:mod:`.looseness`): support index, structural DOFs, fault.
 
         ``(s, (x, y), fault)``: the support's index in the model, the pedestal's two DOFs in the
         structural coordinates (after the shaft's, :func:`.fault_kernels.stator_dofs`).
         """
-        names = [s.name for s in self.model.supports]
-        return [(names.index(f.model.support), ring, f)
-                for f, ring in zip(self.faults, stator_dofs(self.model.rotor, self.faults),
-                                   strict=True) if isinstance(f.model, PedestalLooseness)]
+        return self._pedestals
 
     def _unit_force(self, node: int, comp: int) -> np.ndarray:
         f = np.zeros(self.M.shape[0])
