@@ -7,8 +7,9 @@ import scipy.linalg
 from rotor_sim_ros.core import integrators
 from rotor_sim_ros.core.linearize import system_jacobian
 from rotor_sim_ros.core.modelfile import load_model
+from rotor_sim_ros.core.scenariofile import load_scenario
 from rotor_sim_ros.core.simulation import Chunk, Simulation, unbalance_scaled
-from rotor_sim_ros.paths import resolve_model
+from rotor_sim_ros.paths import resolve_model, resolve_scenario
 
 
 def exact_linear_response(sim, t_end):
@@ -81,6 +82,32 @@ def test_chunked_run_equals_single_run_bit_for_bit(method):
     assert np.array_equal(a.state, b.state)
     for g in whole.data:
         assert np.array_equal(joined.data[g], whole.data[g]), g
+
+
+def test_sub_stepped_run_in_chunks_equals_single_run_bit_for_bit():
+    """The loose pedestal's impacts and the pads they load and unload split a few per cent of
+    the grid steps into sub-steps (some sub-steps re-use the Jacobian of the length before):
+    chunks still give bit for bit the run done at once."""
+    sc = load_scenario(resolve_scenario("fault_looseness"), resolve_model)
+    model = load_model(sc.model)
+    a = Simulation(model, sc, method="rosw")
+    n0 = int(round(0.31 / a.dt))
+    parts = [a.advance(k) for k in (n0, 7, 250)]
+    b = Simulation(model, sc, method="rosw")
+    whole = b.advance(n0 + 257)
+    assert a.integrator.stats[0] > 0 and np.array_equal(a.integrator.stats, b.integrator.stats)
+    assert np.array_equal(a.state, b.state)
+    joined = Chunk.concatenate(parts)
+    for g in whole.data:
+        assert np.array_equal(joined.data[g], whole.data[g]), g
+
+
+@pytest.mark.parametrize("max_split", [0, 3, 1024])
+def test_max_split_must_be_a_power_of_two_up_to_the_fallback(max_split):
+    it = Simulation(load_model(resolve_model("jeffcott")), method="rosw").integrator
+    with pytest.raises(ValueError, match="max_split"):
+        integrators.ROSW(it.S, it.W, it.t_origin, it.step_index, it.y, it.dt, it.ctrl,
+                         it.unbalance, it.obs, max_split=max_split)
 
 
 def short_run(model, method, dt, T, basis=None):

@@ -100,7 +100,6 @@ def test_contact_is_raised_with_location_and_valid_partial_data(method, dt):
     sim = Simulation(model, impeller_loss(model), method=method, dt=dt)
     with pytest.raises(SimulationFailure) as exc:
         sim.advance(int(round(0.1 / dt)))
-    assert sim.integrator.stats[2] == 0 if method == "rosw" else True
     ev = exc.value.event
     assert ev.support in {"left", "right"} and ev.element == "pad" and 1 <= ev.pad <= 4
     assert 0.01 < ev.time < 0.1

@@ -24,11 +24,24 @@ import numpy as np
 
 from ._jit import njit
 from .dynamics import Workspace, rhs
-from .jacobian import assemble_jacobian, jacobian_times, make_jacobian_work, solve_stage
+from .jacobian import (
+    assemble_jacobian,
+    jacobian_times,
+    make_jacobian_work,
+    solve_stage,
+    stage_matrix,
+)
 from .squeeze_film import D_CD
 from .tilting_pad import P_ARM, P_CP
 
 OK, CONTACT, NON_FINITE, DIVERGED = 0, 1, 2, 3
+JAC_KEEP, JAC_ASSEMBLE, JAC_RESIZE = 0, 1, 2
+"""What a Rosenbrock-W step does with the Jacobian first: keep it and its stage matrix,
+assemble it afresh at the step's state, or keep it and form its stage matrix for the step's
+size (:func:`.jacobian.stage_matrix`)."""
+SPLIT_SAFETY = 0.8
+"""A rejected step's first sub-step is the longest of ``dt / 2, dt / 4, …`` whose error,
+scaled from the rejected step's as ``h³`` (the embedded estimate's order), is below this."""
 DIVERGENCE_LIMIT = 1.0e3
 FLUSH_BELOW = 1.0e-100
 """State components smaller than this (SI) are set to zero after each step: decaying motions
@@ -270,7 +283,8 @@ def _rosw_step(t, h, y, y_out, S, W, ctrl, unb, J, alpha, gam, b, bhat, g, stage
                scale, record_n, o_ptr, o_idx, o_val, rec_lin, rec_pad, rec_dmp, rec_flt, jac):
     """One ROS34PW2 step of size ``h`` from ``(t, y)`` into ``y_out``.
 
-    Assembles the Jacobian first when ``jac`` is true; records the outputs at ``y`` (first
+    ``jac`` (:data:`JAC_KEEP`, :data:`JAC_ASSEMBLE`, :data:`JAC_RESIZE`) says what is done
+    with the Jacobian first; records the outputs at ``y`` (first
     stage) when ``record_n >= 0``.  Returns ``(ok, error_norm, t_stage, h_min)``: ``ok`` is
     false if a stage met a closed film; ``error_norm`` is the embedded error estimate of the
     film-relevant DOFs (journals, pads, housings) weighted by ``scale`` (1 = tolerance);
@@ -304,8 +318,10 @@ def _rosw_step(t, h, y, y_out, S, W, ctrl, unb, J, alpha, gam, b, bhat, g, stage
         if i == 0:
             if record_n >= 0:
                 _record(record_n, y, W, o_ptr, o_idx, o_val, rec_lin, rec_pad, rec_dmp, rec_flt)
-            if jac:
+            if jac == JAC_ASSEMBLE:
                 assemble_jacobian(t, y, S, W, J, ctrl, hg)
+            elif jac == JAC_RESIZE:
+                stage_matrix(J, hg)
             for j in range(n_y):
                 r[j] = h * f[j]
         else:
@@ -364,6 +380,82 @@ def _rk4_substeps(t, dt, m, y, y_out, S, W, ctrl, unb, stage):
 
 
 @njit
+def _rosw_substeps(t, dt, err, assembled, y, y_out, S, W, ctrl, unb, J, alpha, gam, b, bhat,
+                   g, stage, scale, max_split, o_ptr, o_idx, o_val, rec_lin, rec_pad, rec_dmp,
+                   rec_flt, ysub, stats):
+    """Redo the rejected grid step ``[t, t + dt]`` from ``y`` in sub-steps into ``y_out``.
+
+    The sub-steps lie on a binary grid of ``dt / max_split``.  The first is the longest of
+    ``dt / 2, dt / 4, …`` whose error, scaled from the rejected step's ``err`` (0 when its
+    stages closed a film) as ``h³``, stays below :data:`SPLIT_SAFETY`.  A sub-step whose error
+    estimate exceeds 1 or whose stages close a film is retried as two halves; an accepted one
+    is followed by one twice as long where the binary grid allows (its start a multiple of that
+    length), so only the part of the grid step that holds the transient (an impact, a pad
+    loading) is refined.  Each sub-step length has its own stage matrix: the Jacobian is
+    assembled afresh whenever the length changes, or only resized if it was assembled at the
+    same state (a rejected sub-step's, or ``y`` when ``assembled``: the grid step's); the next
+    grid step assembles it afresh.  A sub-step still rejected at
+    ``dt / max_split`` is taken with ``RK4_FALLBACK_SUBSTEPS / max_split`` explicit RK4 steps.
+    Returns ``(ok, t_fail, h_min)``: ``ok`` false only if a film closed (contact at
+    ``t_fail``).
+    """
+    n_y = y.shape[0]
+    unit = dt / max_split
+    unrecorded = np.int64(-1)
+    ycur = ysub[1]
+    for j in range(n_y):
+        ycur[j] = y[j]
+    p = 0
+    length = max_split // 2 if max_split > 1 else 1
+    while length > 1 and err * (length / max_split) ** 3 > SPLIT_SAFETY:
+        length //= 2
+    assembled_for = np.int64(0)
+    assembled_at = np.int64(0) if assembled else np.int64(-1)
+    while p < max_split:
+        ts = t + p * unit
+        h = length * unit
+        jac = JAC_KEEP
+        if length != assembled_for:
+            # assembled at this very state (the grid step's, or a rejected sub-step's): resize
+            jac = JAC_RESIZE if assembled_at == p else JAC_ASSEMBLE
+            assembled_for = length
+            assembled_at = p
+        ok, e, tf, hm = _rosw_step(ts, h, ycur, y_out, S, W, ctrl, unb, J, alpha, gam, b, bhat,
+                                   g, stage, scale, unrecorded, o_ptr, o_idx, o_val, rec_lin,
+                                   rec_pad, rec_dmp, rec_flt, jac)
+        stats[1] += 1
+        if not ok and tf == ts:
+            return False, tf, hm
+        if ok and e <= 1.0:
+            for j in range(n_y):
+                ycur[j] = y_out[j]
+            p += length
+            if p % (2 * length) == 0 and 2 * length <= max_split // 2:
+                length *= 2
+        elif length > 1:
+            length //= 2
+        else:
+            # the linearly implicit sub-steps cannot meet the tolerance or their stages
+            # overshoot through a film (a film at the edge of closing, a housing landing on its
+            # damper film, a lining taking a pad's load): explicit RK4 at a tiny step instead,
+            # which follows such transients
+            ok, tf, hm = _rk4_substeps(ts, h, RK4_FALLBACK_SUBSTEPS // max_split, ycur, y_out,
+                                       S, W, ctrl, unb, stage)
+            stats[1] += RK4_FALLBACK_SUBSTEPS // max_split
+            if not ok:
+                return False, tf, hm
+            stats[2] += 1
+            for j in range(n_y):
+                ycur[j] = y_out[j]
+            p += length
+            assembled_for = 0
+    for j in range(n_y):
+        y_out[j] = ycur[j]
+    J.valid[0] = 0
+    return True, t + dt, 1.0
+
+
+@njit
 def rosw_advance(n_steps, i0, t_origin, dt, y, S, W, ctrl, unb, o_ptr, o_idx, o_val,
                  rec_lin, rec_pad, rec_dmp, rec_flt, stage, J, jac_interval, alpha, gam, b, bhat, g,
                  scale, max_split, ysub, stats):
@@ -372,66 +464,33 @@ def rosw_advance(n_steps, i0, t_origin, dt, y, S, W, ctrl, unb, o_ptr, o_idx, o_
     The Jacobian is refreshed every ``jac_interval`` grid steps (counted from step 0, so
     chunking does not change the refresh points; a new integrator also refreshes at once).  A
     step whose embedded error estimate exceeds 1 (in units of ``scale``) or whose stages meet a
-    closed film is redone as 2, 4, … ``max_split`` sub-steps from the same state (each with a
-    fresh Jacobian); only the grid states are recorded, so the output stays uniform.  A step
-    whose error is still above 1, or whose stages still close a film, at the finest sub-step is
-    taken instead with :data:`RK4_FALLBACK_SUBSTEPS` explicit RK4 sub-steps (never accepted
-    beyond tolerance); a film that closes in those is a contact.  ``stats[0]`` counts split
-    steps, ``stats[1]`` sub-steps taken, ``stats[2]`` RK4 fallbacks.  Same returns and records
-    as :func:`rk4_advance`.
+    closed film is redone from the same state in sub-steps (:func:`_rosw_substeps`: halved
+    where rejected, down to ``dt / max_split``, then explicit RK4); only the grid states are
+    recorded, so the output stays uniform.  ``stats[0]`` counts split steps, ``stats[1]``
+    sub-steps tried, ``stats[2]`` RK4 fallbacks taken (``J.valid[1]`` the Jacobian's assemblies).
+    Same returns and records as :func:`rk4_advance`.
     """
     n_y = y.shape[0]
     for n in range(n_steps):
         t = t_origin + (i0 + n) * dt
-        jac = (i0 + n) % jac_interval == 0 or J.valid[0] == 0
+        jac = JAC_KEEP
+        if (i0 + n) % jac_interval == 0 or J.valid[0] == 0:
+            jac = JAC_ASSEMBLE
         ok, err, tf, hm = _rosw_step(t, dt, y, ysub[0], S, W, ctrl, unb, J, alpha,
                                      gam, b, bhat, g, stage, scale, n, o_ptr, o_idx, o_val,
                                      rec_lin, rec_pad, rec_dmp, rec_flt, jac)
         J.valid[0] = 1
         if not ok and tf == t:
             return n, CONTACT, tf, hm
-        m = 1
-        while not ok or err > 1.0:
-            m *= 2
-            if m > max_split:
-                # the linearly implicit steps cannot meet the tolerance or their stages
-                # overshoot through a film (a film at the edge of closing, a housing landing
-                # on its damper film, a lining taking a pad's load): take this grid step with
-                # explicit RK4 at a tiny step instead, which follows such transients
-                ok, tf, hm = _rk4_substeps(t, dt, RK4_FALLBACK_SUBSTEPS, y, ysub[1], S, W,
-                                           ctrl, unb, stage)
-                stats[1] += RK4_FALLBACK_SUBSTEPS
-                if not ok:
-                    return n, CONTACT, tf, hm
-                J.valid[0] = 0
-                break
-            for j in range(n_y):
-                ysub[1, j] = y[j]
-            h = dt / m
-            ok = True
-            err = 0.0
-            # typed, not literal, arguments: one compiled _rosw_step serves both calls
-            unrecorded = np.int64(-1)
-            fresh = m > 1
-            for sub in range(m):
-                ts = t + sub * h
-                ok, e, tf, hm = _rosw_step(ts, h, ysub[1], ysub[0], S, W, ctrl, unb,
-                                           J, alpha, gam, b, bhat, g, stage, scale, unrecorded,
-                                           o_ptr, o_idx, o_val, rec_lin, rec_pad, rec_dmp,
-                                           rec_flt, fresh)
-                if not ok:
-                    break
-                err = max(err, e)
-                for j in range(n_y):
-                    ysub[1, j] = ysub[0, j]
-            J.valid[0] = 0
-            stats[1] += m
-        if m > 1:
+        if not ok or err > 1.0:
             stats[0] += 1
-            for j in range(n_y):
-                ysub[0, j] = ysub[1, j]
-        if m > max_split:
-            stats[2] += 1
+            ok, tf, hm = _rosw_substeps(t, dt, err if ok else 0.0, jac == JAC_ASSEMBLE, y,
+                                        ysub[0], S, W, ctrl, unb,
+                                        J, alpha, gam, b, bhat, g, stage, scale, max_split,
+                                        o_ptr, o_idx, o_val, rec_lin, rec_pad, rec_dmp, rec_flt,
+                                        ysub, stats)
+            if not ok:
+                return n, CONTACT, tf, hm
         code = _check(ysub[0])
         if code != OK:
             return n, code, t + dt, 1.0
@@ -446,10 +505,11 @@ class ROSW(Integrator):
     Order 3 with any Jacobian approximation and L-stable, so the stiff pad and film modes
     (rates up to ~10⁵–10⁶ s⁻¹) do not limit the step; the film Jacobian is refreshed every
     ``jac_interval`` steps.  Each grid step whose embedded error on the film DOFs exceeds
-    ``tolerance`` × clearance (or whose stages close a film) is redone in 2, 4, … ``max_split``
-    sub-steps, so fast transients (a pad loading, a housing landing on its squeeze film) are
-    resolved while the grid — and the output — stays uniform; a step the sub-steps cannot
-    resolve falls back to explicit RK4 at a tiny step (never accepted beyond tolerance).  Runs
+    ``tolerance`` × clearance (or whose stages close a film) is redone in sub-steps, halved
+    where they are rejected down to ``dt / max_split`` (a power of 2), so fast transients (a
+    pad loading, a housing landing on its squeeze film, an impact) are resolved where they
+    happen while the grid — and the output — stays uniform; a sub-step that cannot be resolved
+    falls back to explicit RK4 at a tiny step (never accepted beyond tolerance).  Runs
     on a Craig–Bampton shaft basis by default.
     """
 
@@ -465,8 +525,9 @@ class ROSW(Integrator):
             raise ValueError(f"jac_interval = {jac_interval}: must be >= 1")
         if not tolerance > 0:
             raise ValueError(f"tolerance = {tolerance}: must be > 0")
-        if max_split < 1:
-            raise ValueError(f"max_split = {max_split}: must be >= 1")
+        if not (1 <= max_split <= RK4_FALLBACK_SUBSTEPS and max_split & (max_split - 1) == 0):
+            raise ValueError(f"max_split = {max_split}: must be a power of 2 from 1 to "
+                             f"{RK4_FALLBACK_SUBSTEPS}")
         self.jac_interval = int(jac_interval)
         self.tolerance = float(tolerance)
         self.max_split = int(max_split)

@@ -83,7 +83,7 @@ class JacobianWork(NamedTuple):
     pressure: np.ndarray
     dmp_pressure: np.ndarray
     row: np.ndarray
-    valid: np.ndarray     # [0] = 1 once assembled
+    valid: np.ndarray     # [0] = 1 once assembled; [1] assemblies so far
 
 
 def make_jacobian_work(S: SystemArrays, W: Workspace) -> JacobianWork:
@@ -100,7 +100,7 @@ def make_jacobian_work(S: SystemArrays, W: Workspace) -> JacobianWork:
         Dd=np.zeros((n_dmp, N_DAMPER_OUTPUTS, N_DAMPER_INPUTS)),
         pressure=np.zeros_like(W.pad_pressure),
         dmp_pressure=np.zeros_like(W.dmp_pressure), row=np.zeros(nu),
-        valid=np.zeros(1, dtype=np.int64))
+        valid=np.zeros(2, dtype=np.int64))
 
 
 @njit
@@ -137,6 +137,7 @@ def assemble_jacobian(t, y, S, W, J, ctrl, hg):
     nu = h0 + 2 * n_dmp
     ns2 = S.Tj.shape[0]
     _, om, _ = speed_at(t, ctrl)
+    J.valid[1] += 1
     system_film_derivatives(om, S, W, J)
     Jp, Jv, row = J.Jp, J.Jv, J.row
     Jp[:, :] = 0.0
@@ -259,6 +260,18 @@ def assemble_jacobian(t, y, S, W, J, ctrl, hg):
     if S.flt_kind.shape[0] > 0:
         phi, _, _ = speed_at(t, ctrl)
         fault_jacobian(t, phi, om, y, nq, nu, S, W, Jp, Jv)
+    stage_matrix(J, hg)
+
+
+@njit
+def stage_matrix(J, hg):
+    """Form ``S = I − hγ J_v − (hγ)² J_p`` of the assembled ``J_p``, ``J_v`` and invert it.
+
+    A Jacobian assembled for one step size serves another (``hg = h γ``) at the cost of this
+    inverse alone.
+    """
+    nu = J.Sm.shape[0]
+    Jp, Jv = J.Jp, J.Jv
     Sm = J.Sm
     for r in range(nu):
         for c in range(nu):
