@@ -2,7 +2,8 @@
 step, and how many simulated machines one core keeps in real time.
 
 Parts (``--part``, all by default), each run with the fast method (Craig–Bampton +
-Rosenbrock-W) for ``--seconds`` of simulated time per measurement, best of three stretches:
+Rosenbrock-W) for ``--seconds`` of simulated time per measurement, in ``--repeats`` stretches
+of which the best is taken:
 
 * ``variants``: the compressor on tilting-pad bearings in squeeze-film dampers with 3–6 pads
   per bearing, 10–60 elements per pad and 30–120 shaft elements;
@@ -20,10 +21,11 @@ Rosenbrock-W) for ``--seconds`` of simulated time per measurement, best of three
   the same moment, and the machines per core that keep real time.
 
 Every time is given as wall-clock and as CPU time of the process (``time.process_time``): the
-machine may be shared with other work, which stretches the wall-clock time of a measurement but
-not its CPU time.  The real-time factor (RTF) is simulated s per s.
+machine may be shared with other work, which stretches the wall-clock time of a measurement
+(and, less, its CPU time: caches and memory are shared too).  The real-time factor (RTF) is
+simulated s per s.
 
-Usage: ``python bench/bench_scaling.py [--seconds 0.3] [--part dofs faults …]``
+Usage: ``python bench/bench_scaling.py [--seconds 0.3] [--repeats 5] [--part dofs faults …]``
 """
 
 from __future__ import annotations
@@ -70,23 +72,28 @@ TPB = "compressor8_tpb"
 SETTLE = 0.1
 PARTS = ("variants", "dofs", "faults", "split", "machines")
 
-FAULT_ORDER = ("fault_misalignment", "fault_crack_growth", "fault_thermal_bow", "fault_pad_wear",
-               "fault_rub_partial", "fault_pivot_damage", "fault_looseness")
+FAULT_ORDER = ("fault_crack_growth", "fault_thermal_bow", "fault_pad_wear", "fault_pivot_damage",
+               "fault_rub_partial", "fault_looseness", "fault_misalignment")
 """The shipped fault scenarios (all on ``compressor8_tpb``) whose faults are added one by one;
-the runs take the unbalance and speed of the first (the model's: 8000 rpm, API unbalance)."""
+the runs take the unbalance and speed of the first (the model's: 8000 rpm, API unbalance).  The
+misalignment comes last: at its full offset it makes the fast method split about one step in
+six into sub-steps, which would hide what the others cost."""
 
 
 def with_pads(model: Model, n_pads: int) -> Model:
-    """The same bearings with ``n_pads`` load-between-pads pads of the same arc ratio."""
+    """The same bearings with ``n_pads`` load-between-pads pads of the same arc ratio (and the
+    first pad's thickness: 25.4 mm if it has none)."""
     sups = []
     for s in model.supports:
         b = s.tilting_pad
         p0 = b.pads[0]
         arc = p0.arc * 4 / n_pads
+        thickness = p0.thickness or 0.0254
         mass, inertia = pad_mass_properties(b.radius, b.pad_clearance, b.length, arc, 0.5,
-                                            0.0254)
+                                            thickness, pivot_location=b.pivot_location)
         pads = tuple(Pad((2 * k + 1) * math.pi / n_pads, arc, 0.5, p0.preload, mass, inertia,
-                         p0.pivot_stiffness, p0.pivot_damping, p0.rot_stiffness, p0.rot_damping)
+                         p0.pivot_stiffness, p0.pivot_damping, p0.rot_stiffness, p0.rot_damping,
+                         thickness)
                      for k in range(n_pads))
         sups.append(replace(s, tilting_pad=replace(b, pads=pads)))
     return replace(model, supports=tuple(sups))
@@ -124,8 +131,14 @@ def refined_shaft(model: Model, k: int) -> Model:
                    record_nodes=tuple(n * k for n in model.record_nodes))
 
 
-def best_of(fn: Callable[[], object], repeats: int = 3) -> tuple[float, float]:
-    """(wall-clock s, CPU s) of ``fn()``, each the best of ``repeats`` calls."""
+REPEATS = [5]
+"""Stretches (and loops) of which the best is taken (``--repeats``)."""
+
+
+def best_of(fn: Callable[[], object], repeats: int = 0) -> tuple[float, float]:
+    """(wall-clock s, CPU s) of ``fn()``, each the best of ``repeats`` calls (default
+    :data:`REPEATS`): the machine's other work only ever slows a call down."""
+    repeats = repeats or REPEATS[0]
     wall = cpu = math.inf
     for _ in range(repeats):
         w0, c0 = time.perf_counter(), time.process_time()
@@ -142,7 +155,8 @@ class Measured:
     def __init__(self, sim: Simulation, settle: float, seconds: float):
         sim.advance(int(round(settle / sim.dt)))
         it = sim.integrator
-        n = max(1, int(round(seconds / 3 / sim.dt)))
+        k = REPEATS[0]
+        n = max(1, int(round(seconds / k / sim.dt)))
         sub0, split0 = int(it.stats[1]), int(it.stats[0])
         wall, cpu = best_of(lambda: sim.advance(n))
         self.sim = sim
@@ -150,8 +164,8 @@ class Measured:
         self.rtf_cpu = n * sim.dt / cpu
         self.us_wall = wall / n * 1e6
         self.us_cpu = cpu / n * 1e6
-        self.split = (int(it.stats[0]) - split0) / (3 * n)
-        self.extra_sub = (int(it.stats[1]) - sub0) / (3 * n)
+        self.split = (int(it.stats[0]) - split0) / (k * n)
+        self.extra_sub = (int(it.stats[1]) - sub0) / (k * n)
         self.n_q = sim.system.n_q
         self.nu = it.J.Sm.shape[0]
 
@@ -167,7 +181,8 @@ COLS2 = f"{'wall':>6s} {'CPU':>6s} {'wall':>8s} {'CPU':>8s} {'steps':>7s}"
 
 def measure(model: Model, seconds: float, scenario: Scenario | None = None,
             settle: float = SETTLE, **kwargs) -> Measured:
-    """Step cost of the fast method on ``model``: best of three stretches of ``seconds / 3``
+    """Step cost of the fast method on ``model``: best of :data:`REPEATS` stretches that make up
+    ``seconds``
     after the first ``settle`` s (the start-up transient from the static equilibrium);
     ``kwargs`` go to :class:`Simulation` (``basis``, ``max_frequency``)."""
     return Measured(Simulation(model, scenario, method="rosw", **kwargs), settle, seconds)
@@ -215,7 +230,7 @@ def _loop_jtimes(n, J, z, out, nu):
 
 def components(sim: Simulation, n: int = 0) -> dict[str, tuple[float, float]]:
     """(wall-clock µs, CPU µs) of each part of a step at the simulation's current state, each
-    the best of three loops of ``n`` calls (default: about 0.1 s of work each).
+    the best of :data:`REPEATS` loops of ``n`` calls (default: about 0.05 s of work each).
 
     Keys: ``rhs`` (one right-hand side: forces of every pad, damper and fault and the
     structure), ``jacobian`` (one :func:`assemble_jacobian`: film derivatives, chaining, the
@@ -249,17 +264,27 @@ def components(sim: Simulation, n: int = 0) -> dict[str, tuple[float, float]]:
         m = n
         if m <= 0:
             w, _ = best_of(lambda call=call: call(20), 1)
-            m = max(50, int(0.1 / max(w / 20, 1e-9)))
+            m = max(50, int(0.05 / max(w / 20, 1e-9)))
         w, c = best_of(lambda call=call, m=m: call(m))
         out[name] = (w / m * 1e6, c / m * 1e6)
     _loop_rhs(1, it.t, y, dy, it.S, it.W, it.ctrl, it.unbalance)
     return out
 
 
-def split_report(name: str, seconds: float) -> None:
-    """Print the µs-per-step decomposition of ``name``'s fast-method step."""
-    m = measure(load_model(resolve_model(name)), seconds)
+def split_report(name: str, seconds: float, rounds: int = 3) -> None:
+    """Print the µs-per-step decomposition of ``name``'s fast-method step: ``rounds`` times a
+    new run's step and its parts, one after the other, each figure the best of all rounds
+    (so that the parts and the step are measured under the same conditions)."""
+    model = load_model(resolve_model(name))
+    m = measure(model, seconds)
     comp = components(m.sim)
+    for _ in range(rounds - 1):
+        m2 = measure(model, seconds)
+        for attr in ("us_wall", "us_cpu"):
+            setattr(m, attr, min(getattr(m, attr), getattr(m2, attr)))
+        m.rtf_wall, m.rtf_cpu = m.sim.dt / m.us_wall * 1e6, m.sim.dt / m.us_cpu * 1e6
+        for key, (w, c) in components(m2.sim).items():
+            comp[key] = (min(w, comp[key][0]), min(c, comp[key][1]))
     ji = m.sim.integrator.jac_interval
     # a grid step: 4 right-hand sides, 4 stage solves, 3 Jacobian products (stages 2-4), a
     # Jacobian assembly every jac_interval steps; sub-steps repeat all of it with fresh
@@ -413,9 +438,12 @@ def part_machines(seconds: float) -> None:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--seconds", type=float, default=0.3, help="simulated s per measurement")
+    ap.add_argument("--repeats", type=int, default=REPEATS[0],
+                    help="stretches per measurement, of which the best is taken")
     ap.add_argument("--part", nargs="+", choices=PARTS, default=list(PARTS),
                     help="the parts to run (default: all)")
     args = ap.parse_args()
+    REPEATS[0] = max(1, args.repeats)
     print(f"load average {' '.join(f'{v:.2f}' for v in os.getloadavg())}, "
           f"{os.cpu_count()} cores", flush=True)
     for part in PARTS:
