@@ -149,25 +149,67 @@ def best_of(fn: Callable[[], object], repeats: int = 0) -> tuple[float, float]:
 
 
 class Measured:
-    """One run's step cost: real-time factor and µs per step (wall-clock and CPU), the
-    sub-steps per grid step, ``n_q`` and the Jacobian's size ``nu``."""
+    """One run's step cost: real-time factor and µs per step (wall-clock and CPU, each the best
+    of the stretches run so far), the share of grid steps split into sub-steps, ``n_q`` and the
+    Jacobian's size ``nu``.  :meth:`stretch` runs one more stretch of ``seconds / REPEATS``."""
 
     def __init__(self, sim: Simulation, settle: float, seconds: float):
         sim.advance(int(round(settle / sim.dt)))
-        it = sim.integrator
-        k = REPEATS[0]
-        n = max(1, int(round(seconds / k / sim.dt)))
-        sub0, split0 = int(it.stats[1]), int(it.stats[0])
-        wall, cpu = best_of(lambda: sim.advance(n))
         self.sim = sim
-        self.rtf_wall = n * sim.dt / wall
-        self.rtf_cpu = n * sim.dt / cpu
-        self.us_wall = wall / n * 1e6
-        self.us_cpu = cpu / n * 1e6
-        self.split = (int(it.stats[0]) - split0) / (k * n)
-        self.extra_sub = (int(it.stats[1]) - sub0) / (k * n)
+        self.n = max(1, int(round(seconds / REPEATS[0] / sim.dt)))
+        self.wall = self.cpu = math.inf
+        self.steps = self.splits = self.subs = 0
+        self.failure: SimulationFailure | None = None
         self.n_q = sim.system.n_q
-        self.nu = it.J.Sm.shape[0]
+        self.nu = sim.integrator.J.Sm.shape[0]
+
+    def stretch(self) -> None:
+        """Run one more stretch (nothing once the run has failed)."""
+        if self.failure is not None:
+            return
+        it = self.sim.integrator
+        split0, sub0 = int(it.stats[0]), int(it.stats[1])
+        w0, c0 = time.perf_counter(), time.process_time()
+        try:
+            self.sim.advance(self.n)
+        except SimulationFailure as failure:
+            self.failure = failure
+            return
+        self.wall = min(self.wall, time.perf_counter() - w0)
+        self.cpu = min(self.cpu, time.process_time() - c0)
+        self.steps += self.n
+        self.splits += int(it.stats[0]) - split0
+        self.subs += int(it.stats[1]) - sub0
+
+    @property
+    def us_wall(self) -> float:
+        """Wall-clock µs per grid step."""
+        return self.wall / self.n * 1e6
+
+    @property
+    def us_cpu(self) -> float:
+        """CPU µs per grid step."""
+        return self.cpu / self.n * 1e6
+
+    @property
+    def rtf_wall(self) -> float:
+        """Wall-clock real-time factor."""
+        return self.n * self.sim.dt / self.wall
+
+    @property
+    def rtf_cpu(self) -> float:
+        """CPU real-time factor (simulated s per CPU s)."""
+        return self.n * self.sim.dt / self.cpu
+
+    @property
+    def split(self) -> float:
+        """Share of the grid steps split into sub-steps."""
+        return self.splits / max(self.steps, 1)
+
+    @property
+    def extra_sub(self) -> float:
+        """Sub-steps per grid step (beyond the grid step itself)."""
+        return self.subs / max(self.steps, 1)
 
     def cols(self) -> str:
         """The table columns RTF wall, RTF CPU, µs/step wall, µs/step CPU, split steps."""
@@ -179,13 +221,43 @@ COLS = f"{'RTF':>6s} {'RTF':>6s} {'µs/step':>8s} {'µs/step':>8s} {'split':>7s}
 COLS2 = f"{'wall':>6s} {'CPU':>6s} {'wall':>8s} {'CPU':>8s} {'steps':>7s}"
 
 
+def start(model: Model, seconds: float, scenario: Scenario | None = None,
+          settle: float = SETTLE, **kwargs) -> Measured | SimulationFailure:
+    """A fast-method run of ``model`` past its first ``settle`` s (the start-up transient from
+    the static equilibrium), ready for its stretches; ``kwargs`` go to :class:`Simulation`
+    (``basis``, ``max_frequency``).  The failure instead if it fails on the way."""
+    try:
+        return Measured(Simulation(model, scenario, method="rosw", **kwargs), settle, seconds)
+    except SimulationFailure as failure:
+        return failure
+
+
+def interleaved(runs: list[Measured | SimulationFailure]) -> None:
+    """:data:`REPEATS` rounds of one stretch of every run in turn, so that the machine's other
+    work spreads over all the rows instead of slowing down a few."""
+    for _ in range(REPEATS[0]):
+        for m in runs:
+            if isinstance(m, Measured):
+                m.stretch()
+
+
 def measure(model: Model, seconds: float, scenario: Scenario | None = None,
             settle: float = SETTLE, **kwargs) -> Measured:
     """Step cost of the fast method on ``model``: best of :data:`REPEATS` stretches that make up
-    ``seconds``
-    after the first ``settle`` s (the start-up transient from the static equilibrium);
-    ``kwargs`` go to :class:`Simulation` (``basis``, ``max_frequency``)."""
-    return Measured(Simulation(model, scenario, method="rosw", **kwargs), settle, seconds)
+    ``seconds`` after the first ``settle`` s; raises the failure if the run fails."""
+    m = start(model, seconds, scenario, settle, **kwargs)
+    if isinstance(m, SimulationFailure):
+        raise m
+    for _ in range(REPEATS[0]):
+        m.stretch()
+    if m.failure is not None:
+        raise m.failure
+    return m
+
+
+def failure_of(m: Measured | SimulationFailure) -> SimulationFailure | None:
+    """The failure of a run, if any."""
+    return m if isinstance(m, SimulationFailure) else m.failure
 
 
 # --- the parts of a step, each in a compiled loop -------------------------------------------
@@ -280,9 +352,7 @@ def split_report(name: str, seconds: float, rounds: int = 3) -> None:
     comp = components(m.sim)
     for _ in range(rounds - 1):
         m2 = measure(model, seconds)
-        for attr in ("us_wall", "us_cpu"):
-            setattr(m, attr, min(getattr(m, attr), getattr(m2, attr)))
-        m.rtf_wall, m.rtf_cpu = m.sim.dt / m.us_wall * 1e6, m.sim.dt / m.us_cpu * 1e6
+        m.wall, m.cpu = min(m.wall, m2.wall * m.n / m2.n), min(m.cpu, m2.cpu * m.n / m2.n)
         for key, (w, c) in components(m2.sim).items():
             comp[key] = (min(w, comp[key][0]), min(c, comp[key][1]))
     ji = m.sim.integrator.jac_interval
@@ -324,10 +394,10 @@ def part_variants(seconds: float) -> None:
     rows += [("shaft elements", 30 * k, lambda k=k: refined_shaft(base, k)) for k in (1, 2, 4)]
     print(f"\n{BASE}: variants\n{'variant':18s} {'value':>6s} {'n_q':>4s} {'nu':>4s} {COLS}\n"
           f"{'':18s} {'':6s} {'':4s} {'':4s} {COLS2}")
-    for label, value, make in rows:
-        try:
-            m = measure(make(), seconds)
-        except SimulationFailure as failure:
+    runs = [start(make(), seconds) for _, _, make in rows]
+    interleaved(runs)
+    for (label, value, _), m in zip(rows, runs, strict=True):
+        if (failure := failure_of(m)) is not None:
             print(f"{label:18s} {value:6d}  {failure.event.describe()}", flush=True)
             continue
         print(f"{label:18s} {value:6d} {m.n_q:4d} {m.nu:4d} {m.cols()}", flush=True)
@@ -343,10 +413,10 @@ def part_dofs(seconds: float) -> None:
     print(f"\n{BASE}: shaft DOFs (default: Craig–Bampton modes ≤ 2000 Hz)\n"
           f"{'basis':16s} {'n_q':>4s} {'nu':>4s} {COLS} {'jac µs':>8s} {'inv µs':>8s}\n"
           f"{'':16s} {'':4s} {'':4s} {COLS2} {'CPU':>8s} {'CPU':>8s}")
-    for label, model, kw in rows:
-        try:
-            m = measure(model, seconds, **kw)
-        except SimulationFailure as failure:
+    runs = [start(model, seconds, **kw) for _, model, kw in rows]
+    interleaved(runs)
+    for (label, _, _), m in zip(rows, runs, strict=True):
+        if (failure := failure_of(m)) is not None:
             print(f"{label:16s}  {failure.event.describe()}", flush=True)
             continue
         comp = components(m.sim)
@@ -370,14 +440,16 @@ def part_faults(seconds: float) -> None:
           f"{'faults':>6s} {'added':22s} {'n_q':>4s} {'nu':>4s} {COLS} {'rhs µs':>7s}\n"
           f"{'':6s} {'':22s} {'':4s} {'':4s} {COLS2} {'CPU':>7s}")
     faults: tuple = ()
+    runs = []
     for k in range(len(scs) + 1):
         if k:
             faults += scs[k - 1].faults
         sc = replace(scs[0], faults=faults)
+        runs.append(start(model, seconds, sc, settle=fault_grown(sc) + 0.05))
+    interleaved(runs)
+    for k, m in enumerate(runs):
         added = FAULT_ORDER[k - 1].removeprefix("fault_") if k else "(healthy)"
-        try:
-            m = measure(model, seconds, sc, settle=fault_grown(sc) + 0.05)
-        except SimulationFailure as failure:
+        if (failure := failure_of(m)) is not None:
             print(f"{k:6d} {added:22s}  {failure.event.describe()}", flush=True)
             continue
         comp = components(m.sim)
