@@ -377,7 +377,7 @@ def split_report(name: str, seconds: float, rounds: int = 3) -> None:
                 print(f"{label:28s} {w2:8.1f} {c2:8.1f} {per:9.2f} {per * w2:13.1f} "
                       f"{per * c2:12.1f}")
     print(f"{'sum of the parts':28s} {'':8s} {'':8s} {'':9s} {sw:13.1f} {sc:12.1f}")
-    print(f"{'rest (stage sums, error, records)':28s} {'':8s} {'':8s} {'':9s} "
+    print(f"{'rest (sums, error, records)':28s} {'':8s} {'':8s} {'':9s} "
           f"{m.us_wall - sw:13.1f} {m.us_cpu - sc:12.1f}")
     print(f"{'measured step':28s} {'':8s} {'':8s} {'':9s} {m.us_wall:13.1f} {m.us_cpu:12.1f}"
           f"   (RTF {m.rtf_wall:.2f} wall, {m.rtf_cpu:.2f} CPU)", flush=True)
