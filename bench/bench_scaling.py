@@ -508,7 +508,7 @@ def part_machines(seconds: float) -> None:
 
 
 def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap = argparse.ArgumentParser(description=" ".join(__doc__.split("\n\n")[0].split()))
     ap.add_argument("--seconds", type=float, default=0.3, help="simulated s per measurement")
     ap.add_argument("--repeats", type=int, default=REPEATS[0],
                     help="stretches per measurement, of which the best is taken")
