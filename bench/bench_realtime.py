@@ -16,7 +16,8 @@ Prints, side by side,
   against it), error = max |x − x_ref| / max |x_ref| over each group's channels;
 
 * the fast method's real-time factor with each shipped fault scenario's fault active against
-  the same run without it, and over ``fault_sfd_jump`` on its two orbits at one speed;
+  the same run without it (wall clock, and CPU time in alternating stretches), and over
+  ``fault_sfd_jump`` on its two orbits at one speed;
 
 and ends with one summary line ``rtf_compressor_tpb_sfd=… err=…``.
 
@@ -210,6 +211,28 @@ def fault_rtf(name: str, faulty: bool, seconds: float = 0.3, repeats: int = 3) -
     return best
 
 
+def fault_pair_cpu(name: str, stretch: float = 0.1, rounds: int = 5) -> tuple[float, float,
+                                                                                float]:
+    """CPU-time core real-time factors of a shipped fault scenario at full size, healthy and
+    faulty, in ``rounds`` alternating stretches of ``stretch`` s in one process (the machine's
+    other work then falls on both alike): (best healthy, best faulty, ratio of the medians)."""
+    full = load_scenario(resolve_scenario(name), resolve_model)
+    grown = max((f.growth.points[-1][0] for f in full.faults), default=0.0)
+    sims = []
+    for sc in (replace(full, faults=()), full):
+        sim = Simulation(load_model(sc.model), sc, method="rosw")
+        sim.advance(int(round((grown + 0.05) / sim.dt)))
+        sims.append(sim)
+    n = int(round(stretch / sims[0].dt))
+    rtfs: list[list[float]] = [[], []]
+    for _ in range(rounds):
+        for k, sim in enumerate(sims):
+            t0 = time.process_time()
+            sim.advance(n)
+            rtfs[k].append(n * sim.dt / (time.process_time() - t0))
+    return max(rtfs[0]), max(rtfs[1]), float(np.median(rtfs[1]) / np.median(rtfs[0]))
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--quick", action="store_true", help="skip the accuracy runs")
@@ -228,10 +251,13 @@ def main() -> None:
             summary[(label, method)] = node
     print("\nfaults: the fast method's core RTF with each shipped fault active (goal: at "
           "least 85 % of the healthy run's)")
-    print(f"{'scenario':24s} {'healthy':>8s} {'faulty':>8s} {'ratio':>6s}")
+    print(f"{'scenario':24s} {'healthy':>8s} {'faulty':>8s} {'ratio':>6s}   {'CPU: healthy':>12s} "
+          f"{'faulty':>7s} {'ratio':>6s} {'medians':>8s}")
     for name in FAULTS:
         healthy, faulty = fault_rtf(name, False), fault_rtf(name, True)
-        print(f"{name:24s} {healthy:8.3f} {faulty:8.3f} {faulty / healthy:6.2f}", flush=True)
+        h_cpu, f_cpu, r_med = fault_pair_cpu(name)
+        print(f"{name:24s} {healthy:8.3f} {faulty:8.3f} {faulty / healthy:6.2f}   {h_cpu:12.3f} "
+              f"{f_cpu:7.3f} {f_cpu / h_cpu:6.2f} {r_med:8.2f}", flush=True)
     stable, whipping = whip_rtf()
     print(f"{'fault_oil_whip':24s} {stable:8.3f} {whipping:8.3f} {whipping / stable:6.2f}"
           "   (below the threshold / whipping)", flush=True)
