@@ -188,20 +188,24 @@ def jump_rtf(stretch: float = 0.1, repeats: int = 3) -> tuple[float, float]:
     return best[0], best[1]
 
 
+def _at_full_size(name: str, faulty: bool) -> Simulation:
+    """The fast method on a shipped fault scenario (without its faults unless ``faulty``),
+    advanced to 0.05 s after every fault has grown to its last severity."""
+    full = load_scenario(resolve_scenario(name), resolve_model)
+    sc = full if faulty else replace(full, faults=())
+    sim = Simulation(load_model(sc.model), sc, method="rosw")
+    grown = max((f.growth.points[-1][0] for f in full.faults), default=0.0)
+    sim.advance(int(round((grown + 0.05) / sim.dt)))
+    return sim
+
+
 def fault_rtf(name: str, faulty: bool, seconds: float = 0.3, repeats: int = 3) -> float:
     """Core real-time factor of the fast method on a shipped fault scenario at full size.
 
     ``faulty`` False runs the same scenario without its faults; the best of ``repeats``
     stretches of ``seconds`` once every fault has grown to its last severity.
     """
-    sc = load_scenario(resolve_scenario(name), resolve_model)
-    if not faulty:
-        sc = replace(sc, faults=())
-    sim = Simulation(load_model(sc.model), sc, method="rosw")
-    grown = max((f.growth.points[-1][0] for f in load_scenario(resolve_scenario(name),
-                                                               resolve_model).faults),
-                default=0.0)
-    sim.advance(int(round((grown + 0.05) / sim.dt)))
+    sim = _at_full_size(name, faulty)
     n = int(round(seconds / sim.dt))
     best = 0.0
     for _ in range(repeats):
@@ -211,18 +215,16 @@ def fault_rtf(name: str, faulty: bool, seconds: float = 0.3, repeats: int = 3) -
     return best
 
 
-def fault_pair_cpu(name: str, stretch: float = 0.1, rounds: int = 5) -> tuple[float, float,
-                                                                                float]:
+def fault_pair_cpu(name: str, stretch: float = 0.1,
+                   rounds: int = 5) -> tuple[float, float, float, float, float]:
     """CPU-time core real-time factors of a shipped fault scenario at full size, healthy and
     faulty, in ``rounds`` alternating stretches of ``stretch`` s in one process (the machine's
-    other work then falls on both alike): (best healthy, best faulty, ratio of the medians)."""
-    full = load_scenario(resolve_scenario(name), resolve_model)
-    grown = max((f.growth.points[-1][0] for f in full.faults), default=0.0)
-    sims = []
-    for sc in (replace(full, faults=()), full):
-        sim = Simulation(load_model(sc.model), sc, method="rosw")
-        sim.advance(int(round((grown + 0.05) / sim.dt)))
-        sims.append(sim)
+    other work then falls on both alike): (best healthy, best faulty, ratio of the medians,
+    and over the faulty stretches the share of grid steps split and the Jacobian assemblies
+    per grid step)."""
+    sims = [_at_full_size(name, False), _at_full_size(name, True)]
+    it = sims[1].integrator
+    split0, asm0 = int(it.stats[0]), int(it.J.assemblies[0])
     n = int(round(stretch / sims[0].dt))
     rtfs: list[list[float]] = [[], []]
     for _ in range(rounds):
@@ -230,7 +232,9 @@ def fault_pair_cpu(name: str, stretch: float = 0.1, rounds: int = 5) -> tuple[fl
             t0 = time.process_time()
             sim.advance(n)
             rtfs[k].append(n * sim.dt / (time.process_time() - t0))
-    return max(rtfs[0]), max(rtfs[1]), float(np.median(rtfs[1]) / np.median(rtfs[0]))
+    steps = rounds * n
+    return (max(rtfs[0]), max(rtfs[1]), float(np.median(rtfs[1]) / np.median(rtfs[0])),
+            (int(it.stats[0]) - split0) / steps, (int(it.J.assemblies[0]) - asm0) / steps)
 
 
 def main() -> None:
@@ -252,12 +256,13 @@ def main() -> None:
     print("\nfaults: the fast method's core RTF with each shipped fault active (goal: at "
           "least 85 % of the healthy run's)")
     print(f"{'scenario':24s} {'healthy':>8s} {'faulty':>8s} {'ratio':>6s}   {'CPU: healthy':>12s} "
-          f"{'faulty':>7s} {'ratio':>6s} {'medians':>8s}")
+          f"{'faulty':>7s} {'ratio':>6s} {'medians':>8s} {'split':>6s} {'jac/step':>8s}")
     for name in FAULTS:
         healthy, faulty = fault_rtf(name, False), fault_rtf(name, True)
-        h_cpu, f_cpu, r_med = fault_pair_cpu(name)
+        h_cpu, f_cpu, r_med, split, jac = fault_pair_cpu(name)
         print(f"{name:24s} {healthy:8.3f} {faulty:8.3f} {faulty / healthy:6.2f}   {h_cpu:12.3f} "
-              f"{f_cpu:7.3f} {f_cpu / h_cpu:6.2f} {r_med:8.2f}", flush=True)
+              f"{f_cpu:7.3f} {f_cpu / h_cpu:6.2f} {r_med:8.2f} {split:6.1%} {jac:8.2f}",
+              flush=True)
     stable, whipping = whip_rtf()
     print(f"{'fault_oil_whip':24s} {stable:8.3f} {whipping:8.3f} {whipping / stable:6.2f}"
           "   (below the threshold / whipping)", flush=True)

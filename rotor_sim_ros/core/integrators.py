@@ -467,7 +467,7 @@ def rosw_advance(n_steps, i0, t_origin, dt, y, S, W, ctrl, unb, o_ptr, o_idx, o_
     closed film is redone from the same state in sub-steps (:func:`_rosw_substeps`: halved
     where rejected, down to ``dt / max_split``, then explicit RK4); only the grid states are
     recorded, so the output stays uniform.  ``stats[0]`` counts split steps, ``stats[1]``
-    sub-steps tried, ``stats[2]`` RK4 fallbacks taken (``J.valid[1]`` the Jacobian's assemblies).
+    sub-steps tried, ``stats[2]`` RK4 fallbacks taken (``J.assemblies[0]`` the Jacobian's).
     Same returns and records as :func:`rk4_advance`.
     """
     n_y = y.shape[0]

@@ -83,7 +83,8 @@ class JacobianWork(NamedTuple):
     pressure: np.ndarray
     dmp_pressure: np.ndarray
     row: np.ndarray
-    valid: np.ndarray     # [0] = 1 once assembled; [1] assemblies so far
+    valid: np.ndarray     # [0] = 1 once assembled
+    assemblies: np.ndarray  # [0] assemblies so far (all but the stage matrix: stage_matrix)
 
 
 def make_jacobian_work(S: SystemArrays, W: Workspace) -> JacobianWork:
@@ -100,7 +101,7 @@ def make_jacobian_work(S: SystemArrays, W: Workspace) -> JacobianWork:
         Dd=np.zeros((n_dmp, N_DAMPER_OUTPUTS, N_DAMPER_INPUTS)),
         pressure=np.zeros_like(W.pad_pressure),
         dmp_pressure=np.zeros_like(W.dmp_pressure), row=np.zeros(nu),
-        valid=np.zeros(2, dtype=np.int64))
+        valid=np.zeros(1, dtype=np.int64), assemblies=np.zeros(1, dtype=np.int64))
 
 
 @njit
@@ -137,7 +138,7 @@ def assemble_jacobian(t, y, S, W, J, ctrl, hg):
     nu = h0 + 2 * n_dmp
     ns2 = S.Tj.shape[0]
     _, om, _ = speed_at(t, ctrl)
-    J.valid[1] += 1
+    J.assemblies[0] += 1
     system_film_derivatives(om, S, W, J)
     Jp, Jv, row = J.Jp, J.Jv, J.row
     Jp[:, :] = 0.0
