@@ -188,7 +188,7 @@ def jump_rtf(stretch: float = 0.1, repeats: int = 3) -> tuple[float, float]:
     return best[0], best[1]
 
 
-def _at_full_size(name: str, faulty: bool) -> Simulation:
+def at_full_size(name: str, faulty: bool) -> Simulation:
     """The fast method on a shipped fault scenario (without its faults unless ``faulty``),
     advanced to 0.05 s after every fault has grown to its last severity."""
     full = load_scenario(resolve_scenario(name), resolve_model)
@@ -205,7 +205,7 @@ def fault_rtf(name: str, faulty: bool, seconds: float = 0.3, repeats: int = 3) -
     ``faulty`` False runs the same scenario without its faults; the best of ``repeats``
     stretches of ``seconds`` once every fault has grown to its last severity.
     """
-    sim = _at_full_size(name, faulty)
+    sim = at_full_size(name, faulty)
     n = int(round(seconds / sim.dt))
     best = 0.0
     for _ in range(repeats):
@@ -222,7 +222,7 @@ def fault_pair_cpu(name: str, stretch: float = 0.1,
     other work then falls on both alike): (best healthy, best faulty, ratio of the medians,
     and over the faulty stretches the share of grid steps split and the Jacobian assemblies
     per grid step)."""
-    sims = [_at_full_size(name, False), _at_full_size(name, True)]
+    sims = [at_full_size(name, False), at_full_size(name, True)]
     it = sims[1].integrator
     split0, asm0 = int(it.stats[0]), int(it.J.assemblies[0])
     n = int(round(stretch / sims[0].dt))

@@ -10,6 +10,7 @@ simulator:
     scenario: residual_unbalance # name in config/scenarios or a file path; '' = no scenario
     method: rosw                 # rosw (fast: Craig-Bampton + Rosenbrock-W) | rk4 (paper, slow)
     dt: 0.0                      # integrator step, s; 0 = the method's default (rosw 1/6400 s)
+    tolerance: 0.001             # rosw's error tolerance per step, fraction of film clearance
     sample_rate: 25600.0         # output sample rate, Hz (uniform; must pass 2X of the speed)
     samples_per_rev: 0           # > 0: synchronous sampling, samples per revolution (>= 5)
     chunk_duration: 0.05         # sim time per published chunk, s (0.005 ... 1.0)

@@ -83,3 +83,27 @@ def test_memory_check_scales_with_rate_and_chunk(jeffcott):
 
 def test_available_memory_is_positive():
     assert run_config.available_memory() > 0
+
+
+def test_tolerance_reaches_the_fast_method_and_rk4_refuses_one(jeffcott):
+    """``tolerance`` is the fast method's (its integrator's error scale follows it); RK4 has
+    none: the run refuses another value and a direct ``Simulation`` any."""
+    from rotor_sim_ros.core.run import open_run
+
+    sim = Simulation(jeffcott, method="rosw", tolerance=1e-5)
+    assert sim.tolerance == sim.integrator.tolerance == 1e-5
+    default = Simulation(jeffcott, method="rosw").integrator
+    np.testing.assert_allclose(sim.integrator._scale, 1e-2 * default._scale)
+    assert Simulation(jeffcott, method="rk4").tolerance is None
+    with pytest.raises(ValueError, match="tolerance = 0.0001: method 'rk4' has no error"):
+        Simulation(jeffcott, method="rk4", tolerance=1e-4)
+    labels = {**LABELS, "dt": "--dt", "tolerance": "--tolerance"}
+    config = run_config.RunConfig(method="rk4", tolerance=1e-4, sample_rate=2560.0)
+    with pytest.raises(run_config.RunConfigError, match=r"--tolerance = 0.0001: method 'rk4'"):
+        open_run(jeffcott, None, config, lambda stage: None, labels)
+    config = run_config.RunConfig(tolerance=0.5, sample_rate=2560.0)
+    with pytest.raises(run_config.RunConfigError, match=r"--tolerance = 0.5: must be in"):
+        open_run(jeffcott, None, config, lambda stage: None, labels)
+    run = open_run(jeffcott, None, run_config.RunConfig(method="rk4", sample_rate=2560.0),
+                   lambda stage: None, labels)
+    assert run.sim.tolerance is None

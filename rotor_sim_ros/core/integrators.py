@@ -517,24 +517,34 @@ class ROSW(Integrator):
     order = 3
     n_stages = 4
     default_dt = 1.0 / 6400.0
+    default_tolerance = 1e-3
 
     def __init__(self, system_arrays, workspace, *args, jac_interval: int = 2,
-                 tolerance: float = 1e-3, max_split: int = 64, **kwargs):
+                 tolerance: float = default_tolerance, max_split: int = 64, **kwargs):
         super().__init__(system_arrays, workspace, *args, **kwargs)
         if jac_interval < 1:
             raise ValueError(f"jac_interval = {jac_interval}: must be >= 1")
-        if not tolerance > 0:
-            raise ValueError(f"tolerance = {tolerance}: must be > 0")
         if not (1 <= max_split <= RK4_FALLBACK_SUBSTEPS and max_split & (max_split - 1) == 0):
             raise ValueError(f"max_split = {max_split}: must be a power of 2 from 1 to "
                              f"{RK4_FALLBACK_SUBSTEPS}")
         self.jac_interval = int(jac_interval)
-        self.tolerance = float(tolerance)
         self.max_split = int(max_split)
         self.J = make_jacobian_work(system_arrays, workspace)
         self._stage = np.zeros((9, self.y.size))
         self._ysub = np.zeros((2, self.y.size))
         self.stats = np.zeros(3, dtype=np.int64)
+        self.tolerance = tolerance
+
+    @property
+    def tolerance(self) -> float:
+        """Error tolerance per step, a fraction of each film's clearance (settable)."""
+        return self._tolerance
+
+    @tolerance.setter
+    def tolerance(self, value: float) -> None:
+        if not value > 0:
+            raise ValueError(f"tolerance = {value}: must be > 0")
+        self._tolerance = float(value)
         self._scale = self._error_scale()
 
     def _error_scale(self) -> np.ndarray:

@@ -264,6 +264,7 @@ class Run:
             "scenario": sim.scenario.name if sim.scenario else "none",
             "method": sim.method,
             "dt": f"{sim.dt:.6g}",
+            "tolerance": f"{sim.tolerance:.3g}" if sim.tolerance is not None else "none",
             "speed": f"{speed:.4f}",
             "speed_rpm": f"{speed * 30.0 / math.pi:.1f}",
             "target_speed": f"{controls.speed:.4f}",
@@ -292,9 +293,18 @@ def open_run(model: Model, scenario: Scenario | None, config: run_config.RunConf
     ``chunk_duration``) and ``history`` is the chunks a publisher keeps
     (:func:`~.run_config.check_run`).  Raises :class:`~.run_config.RunConfigError`.
     """
+    label = labels.get("tolerance", "tolerance")
+    run_config.check("tolerance", config.tolerance, label)
+    tolerance = None
+    if config.method in run_config.TOLERANCE_METHODS:
+        tolerance = config.tolerance
+    elif config.tolerance != run_config.default("tolerance"):
+        raise run_config.RunConfigError(
+            f"{label} = {config.tolerance:g}: method {config.method!r} has no error tolerance "
+            f"(only {', '.join(run_config.TOLERANCE_METHODS)})")
     try:
         sim = Simulation(model, scenario, method=config.method, dt=config.dt or None,
-                         seed=config.seed)
+                         seed=config.seed, tolerance=tolerance)
     except ValueError as exc:
         raise run_config.RunConfigError(f"{labels['dt']} or model {model.name!r}: "
                                         f"{exc}") from None

@@ -71,6 +71,9 @@ class Setting:
 SETTINGS = {s.name: s for s in (
     Setting("dt", 0.0, 0.0, 1.0e-3, "s",
             "integrator step; 0 = the method's default (rosw 1/6400 s, rk4 the model's)"),
+    Setting("tolerance", 1.0e-3, 1.0e-8, 0.1, "",
+            "fast method's error tolerance per step, a fraction of each film's clearance "
+            "(rosw only)"),
     Setting("sample_rate", 25600.0, 1.0, 1.0e6, "Hz", "output sample rate, uniform sampling"),
     Setting("samples_per_rev", 0, 0, 4096, "",
             "synchronous sampling: samples per revolution; 0 = uniform at sample_rate"),
@@ -89,6 +92,9 @@ DEFAULT_METHOD = "rosw"
 METHOD_NAMES = ("rosw", "rk4")
 """The integration methods (the keys of :data:`~.simulation.METHODS`, named here so that
 command lines can list them without loading the kernels)."""
+TOLERANCE_METHODS = ("rosw",)
+"""The methods with an error tolerance (the ``tolerance`` setting); the others refuse one
+other than the default."""
 
 
 def default(name: str) -> float | int:
@@ -232,6 +238,7 @@ class RunConfig:
 
     method: str = DEFAULT_METHOD
     dt: float = SETTINGS["dt"].default
+    tolerance: float = SETTINGS["tolerance"].default
     sample_rate: float = SETTINGS["sample_rate"].default
     samples_per_rev: int = SETTINGS["samples_per_rev"].default
     chunk_duration: float = SETTINGS["chunk_duration"].default

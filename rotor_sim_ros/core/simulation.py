@@ -122,12 +122,16 @@ class Simulation:
         Structural basis (``"full"`` or ``"craig_bampton"``); default per method.
     seed : int
         Seed of the probe noise (``model.probe_noise`` m RMS).
+    tolerance : float, optional
+        The fast method's error tolerance per step, a fraction of each film's clearance
+        (:class:`~.integrators.ROSW`; default 1e-3).  Only ``"rosw"`` has one: ``"rk4"`` takes
+        ``None``.
 
     """
 
     def __init__(self, model: Model, scenario=None, method: str = "rk4", dt: float | None = None,
                  basis: str | None = None, seed: int = 0,
-                 max_frequency: float = 2.0 * np.pi * 2000):
+                 max_frequency: float = 2.0 * np.pi * 2000, tolerance: float | None = None):
         if method not in METHODS:
             raise ValueError(f"method {method!r}: allowed {sorted(METHODS)}")
         self.model = model
@@ -139,6 +143,14 @@ class Simulation:
         self.dt = float(dt if dt is not None else getattr(cls, "default_dt", None) or model.dt)
         if not 0.0 < self.dt <= 1e-3:
             raise ValueError(f"dt = {self.dt}: must be in (0, 1e-3] s")
+        default_tol = getattr(cls, "default_tolerance", None)
+        if tolerance is not None and default_tol is None:
+            raise ValueError(f"tolerance = {tolerance:g}: method {method!r} has no error "
+                             "tolerance (only rosw)")
+        self.tolerance = None if default_tol is None else float(
+            tolerance if tolerance is not None else default_tol)
+        self._integrator_options = {} if self.tolerance is None else \
+            {"tolerance": self.tolerance}
         events = tuple(scenario.events) if scenario is not None else ()
         self.initial_unbalance = scenario.initial_unbalance(model) if scenario is not None \
             else tuple(model.unbalance)
@@ -253,7 +265,7 @@ class Simulation:
         self.pending_events = list(self._events_all)
         self.integrator = self._integrator_cls(
             self.system.arrays, self.system.workspace(), 0.0, 0, self.equilibrium.state, self.dt,
-            self._ctrl, self._unb, self._obs)
+            self._ctrl, self._unb, self._obs, **self._integrator_options)
         self.failure: FailureEvent | None = None
         self._rng = np.random.Generator(np.random.PCG64(self.seed))
         self._last_films = np.full(self.system.n_films + self.system.n_dampers, np.nan)

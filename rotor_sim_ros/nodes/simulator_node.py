@@ -86,7 +86,7 @@ class SimulatorNode(Node):
             if self.scenario is not None:
                 check_scenario(self.scenario, model, f"scenario {p['scenario']!r}")
             config = run_config.RunConfig(**{k: p[k] for k in (
-                "method", "dt", "sample_rate", "samples_per_rev", "chunk_duration",
+                "method", "dt", "tolerance", "sample_rate", "samples_per_rev", "chunk_duration",
                 "real_time_factor", "seed")})
             self.run: Run = open_run(model, self.scenario, config, OutputStreams, RUN_LABELS,
                                      history=p["qos_depth"])

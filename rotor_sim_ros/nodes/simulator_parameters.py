@@ -19,7 +19,7 @@ from .entry import ConfigurationError, int_range, setting_descriptor
 
 DEFAULT_MODEL = "compressor8_tpb"  # when neither the parameter nor the scenario names one
 RUN_LABELS = {name: f"parameter {name}"
-              for name in ("dt", "sample_rate", "samples_per_rev", "chunk_duration")}
+              for name in ("dt", "tolerance", "sample_rate", "samples_per_rev", "chunk_duration")}
 
 PARAMETERS = {
     "model": ("", ParameterDescriptor(
@@ -33,8 +33,8 @@ PARAMETERS = {
         description="integration method: rosw (fast: Craig-Bampton + Rosenbrock-W) | rk4 "
                     "(the paper's: full model, RK4 at the model's dt)", read_only=True)),
     **{name: (run_config.default(name), setting_descriptor(name))
-       for name in ("dt", "sample_rate", "samples_per_rev", "chunk_duration", "qos_depth",
-                    "seed")},
+       for name in ("dt", "tolerance", "sample_rate", "samples_per_rev", "chunk_duration",
+                    "qos_depth", "seed")},
     **{name: (run_config.default(name), setting_descriptor(name, read_only=False))
        for name in ("real_time_factor", "speed_rate")},
     "start_paused": (False, ParameterDescriptor(

@@ -40,7 +40,7 @@ from .design import KINDS, MAX_RUNS, SCALES, Factor, Value, grid_size
 SWEEP_FORMAT = "rotor_sim_ros/sweep/1"
 _TOP_KEYS = ("format", "name", "description", "model", "scenario", "run", "set", "design",
              "factors")
-RUN_KEYS = ("duration", "method", "dt", "sample_rate", "chunk_duration", "seed")
+RUN_KEYS = ("duration", "method", "dt", "tolerance", "sample_rate", "chunk_duration", "seed")
 """The run settings (``rotor-sim simulate``'s options of the same names)."""
 _DESIGN_KEYS = ("kind", "samples", "seed")
 _FACTOR_KEYS = ("name", "path", "paths", "values", "range", "scale", "levels", "integer")
@@ -84,7 +84,7 @@ def check_run_settings(data: Any, src: str, path: str = "run") -> dict[str, Any]
     out: dict[str, Any] = {"duration": sec.number("duration", "s", POSITIVE),
                            "method": sec.choice("method", run_config.METHOD_NAMES,
                                                 run_config.DEFAULT_METHOD)}
-    for key in ("dt", "sample_rate", "chunk_duration", "seed"):
+    for key in ("dt", "tolerance", "sample_rate", "chunk_duration", "seed"):
         setting = run_config.SETTINGS[key]
         value = sec.raw(key, setting.default, setting.rule())
         integer = isinstance(setting.default, int)

@@ -172,6 +172,10 @@ def build_parser() -> argparse.ArgumentParser:
                      help="integrator: rosw (fast Rosenbrock-W, default) or rk4 (the paper's)")
     sim.add_argument("--dt", type=_positive, metavar="DT",
                      help="integrator step, s (default: 1/6400 for rosw, the model's for rk4)")
+    sim.add_argument("--tolerance", type=_setting("tolerance"), metavar="TOL",
+                     help="rosw's error tolerance per step, a fraction of each film's clearance "
+                     f"(default {run_config.default('tolerance'):g}; smaller is slower and more "
+                     "accurate where pads load and unload, docs/performance.md)")
     sim.add_argument("--duration", "-t", type=_positive, metavar="T",
                      help=f"sim time to run, s (default: the scenario's, else "
                      f"{DEFAULT_DURATION:g})")

@@ -46,7 +46,8 @@ from .progress import Progress
 
 NODE_NAME = "/simulator"
 """Fully qualified name of the live simulator node (the ``hardware_id`` of its status)."""
-RUN_LABELS = {"dt": "--dt", "sample_rate": "--sample-rate", "chunk_duration": "--chunk-duration"}
+RUN_LABELS = {"dt": "--dt", "tolerance": "--tolerance", "sample_rate": "--sample-rate",
+              "chunk_duration": "--chunk-duration"}
 """How the run settings are named on this command line (in check messages)."""
 
 
@@ -88,10 +89,12 @@ class OfflineSimulator:
 
     def __init__(self, model, scenario=None, method: str = "rosw", dt: float | None = None,
                  sample_rate: float = DEFAULT_SAMPLE_RATE,
-                 chunk_duration: float = DEFAULT_CHUNK_DURATION, seed: int = 0):
-        config = run_config.RunConfig(method=method, dt=dt or 0.0, sample_rate=sample_rate,
-                                      chunk_duration=chunk_duration, real_time_factor=0.0,
-                                      seed=seed)
+                 chunk_duration: float = DEFAULT_CHUNK_DURATION, seed: int = 0,
+                 tolerance: float | None = None):
+        config = run_config.RunConfig(
+            method=method, dt=dt or 0.0, sample_rate=sample_rate, chunk_duration=chunk_duration,
+            real_time_factor=0.0, seed=seed,
+            tolerance=run_config.default("tolerance") if tolerance is None else tolerance)
         self.run_state = open_run(model, scenario, config, OutputStreams, RUN_LABELS)
         self.sim, self.stage = self.run_state.sim, self.run_state.stage
 
@@ -142,7 +145,9 @@ class OfflineSimulator:
             package = "unknown"
         return {"model": sim.model.name, "model_source": sim.model.source,
                 "scenario": sim.scenario.name if sim.scenario else "none",
-                "method": sim.method, "integrator_dt": repr(sim.dt), "seed": str(sim.seed),
+                "method": sim.method, "integrator_dt": repr(sim.dt),
+                "tolerance": repr(sim.tolerance) if sim.tolerance is not None else "none",
+                "seed": str(sim.seed),
                 "sample_rate": repr(self.stage.sample_rate),
                 "chunk_duration": repr(self.run_state.chunk_sim_time),
                 "chunk_steps": str(self.run_state.n_steps),
@@ -220,7 +225,7 @@ def simulate_to_bag(model, scenario, out: Path, method: str = "rosw", dt: float 
                     duration: float = DEFAULT_DURATION, sample_rate: float = DEFAULT_SAMPLE_RATE,
                     chunk_duration: float = DEFAULT_CHUNK_DURATION, seed: int = 0,
                     force: bool = False, progress: bool | None = None,
-                    command: str = "") -> RunResult:
+                    command: str = "", tolerance: float | None = None) -> RunResult:
     """Run the simulation offline and write the simulator's topics to an MCAP bag.
 
     SIGINT or SIGTERM stops the run after the chunk in progress (the bag is closed with
@@ -230,7 +235,7 @@ def simulate_to_bag(model, scenario, out: Path, method: str = "rosw", dt: float 
     """
     try:
         runner = OfflineSimulator(model, scenario, method=method, dt=dt, sample_rate=sample_rate,
-                                  chunk_duration=chunk_duration, seed=seed)
+                                  chunk_duration=chunk_duration, seed=seed, tolerance=tolerance)
     except (ValueError, run_config.RunConfigError) as exc:
         raise UsageError(str(exc)) from None
     except RuntimeError as exc:
@@ -255,6 +260,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
         result = simulate_to_bag(model, scenario, out, method=args.method, dt=args.dt,
                                  duration=duration, sample_rate=args.sample_rate,
                                  chunk_duration=args.chunk_duration, seed=args.seed,
+                                 tolerance=args.tolerance,
                                  force=args.force, progress=args.progress,
                                  command=" ".join(["rotor-sim", *args.argv]))
     except FileExistsError:

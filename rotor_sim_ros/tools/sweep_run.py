@@ -71,7 +71,8 @@ def run_task(task: dict[str, Any]) -> tuple[dict[str, Any], bytes | None]:
         model, scenario, run = build(inputs)
         runner = OfflineSimulator(model, scenario, method=run["method"], dt=run["dt"],
                                   sample_rate=run["sample_rate"],
-                                  chunk_duration=run["chunk_duration"], seed=run["seed"])
+                                  chunk_duration=run["chunk_duration"], seed=run["seed"],
+                                  tolerance=run["tolerance"])
         setup = time.monotonic() - started
         runner.check(duration, part)
         stage = "the run failed"
