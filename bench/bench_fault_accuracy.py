@@ -13,6 +13,10 @@ share the basis, so this is the time step's and the error control's part alone; 
 is measured on the linear problem (``docs/performance.md``).  ``cpu`` is the process time of
 the window per simulated second's window: its inverse is the core real-time factor.
 
+The first scenario's machine is also run without its faults (the healthy row).  First the
+bench prints what one step of the fast method does to a free vibration (its stability function
+on the imaginary axis): the damping it adds and the phase it loses.
+
 Usage: ``python bench/bench_fault_accuracy.py [--window 0.1] [--tolerances 1e-3 1e-4 1e-5]
 [--scenarios NAME ...]``
 """
@@ -30,14 +34,24 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import numpy as np  # noqa: E402
 from bench_realtime import FAULTS, at_full_size  # noqa: E402
 
+from rotor_sim_ros.core.integrators import (  # noqa: E402
+    ROSW,
+    ROSW_ALPHA,
+    ROSW_B,
+    ROSW_GAMMA,
+    ROSW_GAMMA_IJ,
+)
+
 CONVERGED = {"tolerance": 1e-7, "jac_interval": 1, "max_split": 512}
 """The converged run's integrator settings."""
 
 
-def window(name: str, seconds: float, tolerance: float, **settings) -> tuple[dict, float]:
+def window(name: str, seconds: float, tolerance: float, faulty: bool = True,
+           **settings) -> tuple[dict, float]:
     """The recorded outputs of ``seconds`` from the scenario's full-size state, and the CPU
-    time they took, with the fast method at ``tolerance`` (and other integrator settings)."""
-    sim = at_full_size(name, True)
+    time they took, with the fast method at ``tolerance`` (and other integrator settings);
+    ``faulty`` False: the scenario without its faults."""
+    sim = at_full_size(name, faulty)
     it = sim.integrator
     it.tolerance = tolerance
     for key, value in settings.items():
@@ -55,25 +69,52 @@ def errors(fast: np.ndarray, ref: np.ndarray) -> tuple[float, float]:
             float(np.abs(diff).max() / np.abs(ac).max()))
 
 
+def stability_function(z: complex) -> complex:
+    """The fast method's stability function ``R(z) = 1 + z bᵀ (I − z B)⁻¹ 𝟙`` (``B`` = its
+    ``α_ij + γ_ij``, ``γ`` on the diagonal): one step of ``ẏ = λ y`` multiplies ``y`` by
+    ``R(hλ)``."""
+    B = ROSW_ALPHA + ROSW_GAMMA_IJ + ROSW_GAMMA * np.eye(4)
+    return complex(1.0 + z * ROSW_B @ np.linalg.solve(np.eye(4) - z * B, np.ones(4)))
+
+
+def print_free_vibration(dt: float = ROSW.default_dt) -> None:
+    """What one grid step does to an undamped free vibration: the amplitude kept, the
+    damping ratio that equals its loss, and the phase lag (from :func:`stability_function`)."""
+    print(f"free vibration at the fast method's step {dt:.4g} s: |R(iωh)| per step, the "
+          "damping ratio it adds, phase error per period, amplitude kept after 0.1 s")
+    for f in (133.3, 400.0, 1000.0, 2000.0):
+        wh = 2 * np.pi * f * dt
+        r = stability_function(1j * wh)
+        steps = 0.1 / dt
+        print(f"  {f:7.1f} Hz  ωh {wh:5.3f}  |R| {abs(r):.6f}  ζ {-np.log(abs(r)) / wh:.2e}  "
+              f"phase {(np.angle(r) - wh) * 2 * np.pi / wh:+.2e} rad/period  "
+              f"kept {abs(r) ** steps:.3f}")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--window", type=float, default=0.1, help="compared span, s (0.1)")
     ap.add_argument("--tolerances", type=float, nargs="+", default=[1e-3, 1e-4, 1e-5, 1e-6])
-    ap.add_argument("--scenarios", nargs="+", default=list(FAULTS))
+    ap.add_argument("--scenarios", nargs="+", default=["fault_misalignment"] + [
+        f for f in FAULTS if f != "fault_misalignment"], help="the first one's machine is also "
+        "run without its faults")
     args = ap.parse_args()
+    print_free_vibration()
     print(f"window {args.window:g} s from each scenario at full size; error against the fast "
           f"method converged ({CONVERGED})")
     print(f"{'scenario':22s} {'tolerance':>9s} {'probes rms':>10s} {'max':>8s} "
           f"{'pad Fp rms':>10s} {'max':>8s} {'cpu/sim s':>9s}")
-    for name in args.scenarios:
-        ref, cpu_ref = window(name, args.window, **CONVERGED)
+    # the healthy machine first: the compressor TPB of the misalignment scenario, no fault
+    for name, faulty in [(args.scenarios[0], False)] + [(n, True) for n in args.scenarios]:
+        ref, cpu_ref = window(name, args.window, faulty=faulty, **CONVERGED)
+        label = name if faulty else f"{name} (healthy)"
         for tol in args.tolerances:
-            data, cpu = window(name, args.window, tol)
+            data, cpu = window(name, args.window, tol, faulty)
             p = errors(data["probes"], ref["probes"])
             f = errors(data["pads"][2::5], ref["pads"][2::5]) if ref["pads"].size else (0, 0)
-            print(f"{name:22s} {tol:9.0e} {p[0]:10.2e} {p[1]:8.2e} {f[0]:10.2e} {f[1]:8.2e} "
+            print(f"{label:22s} {tol:9.0e} {p[0]:10.2e} {p[1]:8.2e} {f[0]:10.2e} {f[1]:8.2e} "
                   f"{cpu / args.window:9.2f}", flush=True)
-        print(f"{name:22s} {'converged':>9s} {'':10s} {'':8s} {'':10s} {'':8s} "
+        print(f"{label:22s} {'converged':>9s} {'':10s} {'':8s} {'':10s} {'':8s} "
               f"{cpu_ref / args.window:9.2f}", flush=True)
 
 
