@@ -50,7 +50,7 @@ STATUS_KEYS = {"state", "sim_time", "integrator_time", "real_time_factor",
                "capacity_real_time_factor", "chunk_duration", "chunk_integrate_time_mean",
                "chunk_resample_time_mean", "chunk_pack_time_mean", "chunk_publish_time_mean",
                "chunks_published", "sequence", "first_chunk_latency", "model", "scenario",
-               "method", "dt", "speed", "speed_rpm", "target_speed", "unbalance",
+               "method", "dt", "tolerance", "speed", "speed_rpm", "target_speed", "unbalance",
                "pending_events", "last_event", "contact"}
 STEP_SCENARIO = """\
 format: rotor_sim_ros/scenario/1
