@@ -1,7 +1,7 @@
 """The fast method's time-integration error on the shipped fault scenarios, and its cost.
 
 Each scenario is run with the fast method (Craig–Bampton basis, Rosenbrock-W at 1/6400 s)
-until every fault has grown to its last severity plus 0.05 s (``bench_realtime.at_full_size``);
+until every fault has grown to its last severity plus 0.05 s (``bench_common.at_full_size``);
 from that one state the same integrator then runs ``--window`` s (0.1) at each tolerance of
 ``--tolerances`` and once converged: tolerance 1e-7, the Jacobian at every step and sub-steps
 down to 1/512 of a step (its own error is printed as the row ``1e-06`` against it: about 1e-4
@@ -25,14 +25,12 @@ from __future__ import annotations
 
 import argparse
 import os
-import sys
 import time
 
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 import numpy as np  # noqa: E402
-from bench_realtime import FAULTS, at_full_size  # noqa: E402
+from bench_common import FAULTS, at_full_size  # noqa: E402
 
 from rotor_sim_ros.core.integrators import (  # noqa: E402
     ROSW,

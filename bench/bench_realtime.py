@@ -28,12 +28,11 @@ from __future__ import annotations
 
 import argparse
 import time
-from dataclasses import replace
 
 import numba
 import numpy as np
+from bench_common import FAULTS, at_full_size, loop_rhs
 
-from rotor_sim_ros.core.dynamics import rhs
 from rotor_sim_ros.core.modelfile import load_model
 from rotor_sim_ros.core.output import OutputStage
 from rotor_sim_ros.core.scenario import Event, Scenario
@@ -73,12 +72,6 @@ def rtf(model, method, sim_seconds, pipeline, chunk=0.05, repeats=3):
 
 
 @numba.njit(nogil=True)
-def _loop_rhs(n, y, dy, S, W, ctrl, unb):
-    for _ in range(n):
-        rhs(0.0, y, dy, S, W, ctrl, unb)
-
-
-@numba.njit(nogil=True)
 def _loop_films(n, S, W, om):
     for _ in range(n):
         if S.pad_params.shape[0]:
@@ -98,12 +91,12 @@ def eval_times(model, method, n=2000, repeats=5):
     it = sim.integrator
     dy = np.zeros_like(it.y)
     om = float(it.ctrl[2])
-    _loop_rhs(1, it.y, dy, it.S, it.W, it.ctrl, it.unbalance)
+    loop_rhs(1, 0.0, it.y, dy, it.S, it.W, it.ctrl, it.unbalance)
     _loop_films(1, it.S, it.W, om)
     t_rhs = t_film = np.inf
     for _ in range(repeats):
         t0 = time.perf_counter()
-        _loop_rhs(n, it.y, dy, it.S, it.W, it.ctrl, it.unbalance)
+        loop_rhs(n, 0.0, it.y, dy, it.S, it.W, it.ctrl, it.unbalance)
         t_rhs = min(t_rhs, (time.perf_counter() - t0) / n)
         t0 = time.perf_counter()
         _loop_films(n, it.S, it.W, om)
@@ -136,15 +129,6 @@ def accuracy(model, t_event=0.05, window=0.2, ref_dt=1e-6):
     paper = run("rk4", 8e-6, "full")
     fast = run("rosw")
     return {"fast": err(fast, ref), "ref_halving": err(coarse, ref), "paper_dt": err(paper, ref)}
-
-
-FAULTS = ("fault_rub_partial", "fault_misalignment", "fault_crack_growth", "fault_thermal_bow",
-          "fault_pad_wear", "fault_pivot_damage", "fault_sfd_lockup", "fault_sfd_starvation",
-          "fault_looseness")
-"""The shipped fault scenarios timed against their healthy runs (the full rub is a contact
-study: its steps are set by the contacts, not by the fault's cost; oil whip has no fault to
-add: its model's rows are (d), against the Jeffcott rotor's (a), and :func:`whip_rtf` times
-its run-up through the instability)."""
 
 
 def whip_rtf(repeats: int = 3) -> tuple[float, float]:
@@ -186,17 +170,6 @@ def jump_rtf(stretch: float = 0.1, repeats: int = 3) -> tuple[float, float]:
             sim.advance(n)
             best[k] = max(best[k], stretch / (time.perf_counter() - t0))
     return best[0], best[1]
-
-
-def at_full_size(name: str, faulty: bool) -> Simulation:
-    """The fast method on a shipped fault scenario (without its faults unless ``faulty``),
-    advanced to 0.05 s after every fault has grown to its last severity."""
-    full = load_scenario(resolve_scenario(name), resolve_model)
-    sc = full if faulty else replace(full, faults=())
-    sim = Simulation(load_model(sc.model), sc, method="rosw")
-    grown = max((f.growth.points[-1][0] for f in full.faults), default=0.0)
-    sim.advance(int(round((grown + 0.05) / sim.dt)))
-    return sim
 
 
 def fault_rtf(name: str, faulty: bool, seconds: float = 0.3, repeats: int = 3) -> float:

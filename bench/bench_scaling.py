@@ -47,8 +47,8 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import numba  # noqa: E402
 import numpy as np  # noqa: E402
+from bench_common import fault_grown, loop_rhs  # noqa: E402
 
-from rotor_sim_ros.core.dynamics import rhs  # noqa: E402
 from rotor_sim_ros.core.failures import SimulationFailure  # noqa: E402
 from rotor_sim_ros.core.integrators import ROSW_GAMMA  # noqa: E402
 from rotor_sim_ros.core.jacobian import (  # noqa: E402
@@ -263,12 +263,6 @@ def failure_of(m: Measured | SimulationFailure) -> SimulationFailure | None:
 # --- the parts of a step, each in a compiled loop -------------------------------------------
 
 @numba.njit(nogil=True)
-def _loop_rhs(n, t, y, dy, S, W, ctrl, unb):
-    for _ in range(n):
-        rhs(t, y, dy, S, W, ctrl, unb)
-
-
-@numba.njit(nogil=True)
 def _loop_jac(n, t, y, S, W, J, ctrl, hg):
     for _ in range(n):
         assemble_jacobian(t, y, S, W, J, ctrl, hg)
@@ -319,7 +313,7 @@ def components(sim: Simulation, n: int = 0) -> dict[str, tuple[float, float]]:
     k = np.zeros_like(y)
     A = it.J.Sm.copy()
     calls = {
-        "rhs": lambda m: _loop_rhs(m, it.t, y, dy, it.S, it.W, it.ctrl, it.unbalance),
+        "rhs": lambda m: loop_rhs(m, it.t, y, dy, it.S, it.W, it.ctrl, it.unbalance),
         "jacobian": lambda m: _loop_jac(m, it.t, y, it.S, it.W, it.J, it.ctrl, hg),
         "film_derivatives": lambda m: _loop_film_derivatives(m, om, it.S, it.W, it.J),
         "inverse": lambda m: _loop_inv(m, A),
@@ -327,7 +321,7 @@ def components(sim: Simulation, n: int = 0) -> dict[str, tuple[float, float]]:
         "jtimes": lambda m: _loop_jtimes(m, it.J, r, k, nu),
     }
     # the films' state (cavitated sets, pressures) of the state y, as in a step
-    _loop_rhs(1, it.t, y, dy, it.S, it.W, it.ctrl, it.unbalance)
+    loop_rhs(1, it.t, y, dy, it.S, it.W, it.ctrl, it.unbalance)
     out = {}
     for name, call in calls.items():
         call(1)  # compile
@@ -339,7 +333,7 @@ def components(sim: Simulation, n: int = 0) -> dict[str, tuple[float, float]]:
             m = max(50, int(0.05 / max(w / 20, 1e-9)))
         w, c = best_of(lambda call=call, m=m: call(m))
         out[name] = (w / m * 1e6, c / m * 1e6)
-    _loop_rhs(1, it.t, y, dy, it.S, it.W, it.ctrl, it.unbalance)
+    loop_rhs(1, it.t, y, dy, it.S, it.W, it.ctrl, it.unbalance)
     return out
 
 
@@ -422,11 +416,6 @@ def part_dofs(seconds: float) -> None:
         comp = components(m.sim)
         print(f"{label:16s} {m.n_q:4d} {m.nu:4d} {m.cols()} {comp['jacobian'][1]:8.1f} "
               f"{comp['inverse'][1]:8.1f}", flush=True)
-
-
-def fault_grown(sc: Scenario) -> float:
-    """Time (s) from which every fault of ``sc`` has its last severity."""
-    return max((f.growth.points[-1][0] for f in sc.faults), default=0.0)
 
 
 def part_faults(seconds: float) -> None:
