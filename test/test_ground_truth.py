@@ -130,6 +130,20 @@ def _broken(change):
     (_broken(lambda d: d["faults"][0].update(whirl="sideways")),
      ["faults[0]", "field whirl = 'sideways'"]),
     (_broken(lambda d: d.update(faults=[3])), ["faults[0]", "must be an object"]),
+    (_broken(lambda d: d["films"].update(max_pad_tilt_pk_pk=1e-4,
+                                         pad_tilt_pk_pk={"left_pad1": "wide"})),
+     ["films.pad_tilt_pk_pk", "field left_pad1 = 'wide'"]),
+    (_broken(lambda d: d["faults"].append({**d["faults"][0], "kind": "pad_wear",
+                                           "tilt_pk_pk": 1e-4, "pivot_pk_pk": 2e-6})),
+     ["faults[1]", "missing field min_film"]),
+    (_broken(lambda d: d["faults"].append({**d["faults"][0], "kind": "crack",
+                                           "stiffness_loss": 1.2})),
+     ["faults[1]", "field stiffness_loss = 1.2", "[0, 1]"]),
+    (_broken(lambda d: d["faults"].append({**d["faults"][0], "kind": "damper_lock",
+                                           "housing_pk_pk": None, "min_film": 1e-5})),
+     ["faults[1]", "field housing_pk_pk = None"]),
+    (_broken(lambda d: d["faults"].append({**d["faults"][0], "kind": "misalignment"})),
+     ["faults[1]", "missing field force"]),
 ])
 def test_malformed_truth_is_refused_naming_the_field(text, words):
     with pytest.raises(GroundTruthError) as err:

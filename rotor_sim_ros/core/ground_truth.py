@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .crack import Crack
 from .damper_faults import DAMPER_FAULTS
 from .fault_kernels import FR_FORCE, FR_GAP, FR_SEV, FR_X, FR_Y
 from .fault_schedule import Fault
@@ -130,7 +131,7 @@ def chunk_truth(raw: Chunk, sim: Simulation, first_index: int, n: int) -> dict:
                          pedestal_pk_pk=max(_pk_pk(r[FR_X]), _pk_pk(r[FR_Y])))
         elif isinstance(f.model, CouplingMisalignment):
             entry["force"] = float(r[FR_FORCE][-1])
-        elif f.kind == "crack":
+        elif isinstance(f.model, Crack):
             entry["stiffness_loss"] = float(r[FR_FORCE].mean())
         elif isinstance(f.model, PAD_FAULTS):
             k = S.flt_pad[i]           # the fault's pad in the kernel's (and records') order

@@ -180,6 +180,19 @@ def _unit(d: dict[str, Any], key: str, where: str) -> float:
     return v
 
 
+KIND_FIELDS = {
+    "misalignment": (("force", False),),
+    "crack": (("stiffness_loss", True),),
+    **{kind: (("tilt_pk_pk", False), ("pivot_pk_pk", False), ("min_film", False))
+       for kind in ("pad_wear", "pivot_damage", "missing_pad")},
+    **{kind: (("housing_pk_pk", False), ("min_film", False))
+       for kind in ("damper_lock", "oil_starvation")},
+}
+"""The derived truths of the fault kinds that :func:`unpack_truth` checks by a table (the rub's
+and the loose pedestal's have a rule of their own): field → in ``[0, 1]`` (else any finite
+number).  A thermal bow has none."""
+
+
 def unpack_truth(msg: String | str) -> dict[str, Any]:
     """Parse a ``ground_truth`` message (or its text) into a dict, checked.
 
@@ -202,6 +215,8 @@ def unpack_truth(msg: String | str) -> dict[str, Any]:
         _field(films, key, _NUMBER, f"{where}: films", nullable=True)
     if "max_pad_tilt_pk_pk" in films:   # since the pad faults; earlier recordings lack it
         _field(films, "max_pad_tilt_pk_pk", _NUMBER, f"{where}: films", nullable=True)
+        for name in _field(films, "pad_tilt_pk_pk", dict, f"{where}: films"):
+            _field(films["pad_tilt_pk_pk"], name, _NUMBER, f"{where}: films.pad_tilt_pk_pk")
     for i, c in enumerate(films.get("contacts", [])):
         at = f"{where}: films.contacts[{i}]"
         if not isinstance(c, dict):
@@ -239,6 +254,11 @@ def unpack_truth(msg: String | str) -> dict[str, Any]:
         elif f["kind"] == "looseness":
             _unit(f, "contact_fraction", at)
             for key in ("min_gap", "max_normal_force", "pedestal_pk_pk"):
+                _field(f, key, _NUMBER, at)
+        for key, unit in KIND_FIELDS.get(f["kind"], ()):
+            if unit:
+                _unit(f, key, at)
+            else:
                 _field(f, key, _NUMBER, at)
     return d
 
