@@ -133,10 +133,9 @@ class DamperFilmKernel(FilmKernel):
             r = d.radius
             scale = r * d.length * ax_frac * d.viscosity * r * r / d.clearance**2
             rows.append([d.clearance, th[1] - th[0], b1, b2, 3.0 * (d.diameter / d.length) ** 2,
-                         CAVITATION_MODELS[d.cavitation], d.contact_threshold] + [
-                             v for i, v in enumerate(solid_params(
-                                 d.contact, d.clearance, d.viscosity * r * r / d.clearance**2,
-                                 d.axial_exponent)) if i != 2])
+                         CAVITATION_MODELS[d.cavitation], d.contact_threshold] + solid_params(
+                             d.contact, d.clearance, d.viscosity * r * r / d.clearance**2,
+                             d.axial_exponent, friction=False))
             trig.append(np.stack([np.cos(th), np.sin(th)]))
             weights.append(element_weights(th, [np.cos, np.sin], periodic=True) * scale)
             theta.append(th)

@@ -273,18 +273,21 @@ def periodic_film(pad: Pad) -> bool:
 
 
 def solid_params(contact: SolidContact | None, clearance: float, unit: float,
-                 n: float) -> list[float]:
-    """Kernel columns of a film's solid contact: ``(k̃, c̃, μ, on)``.
+                 n: float, friction: bool = True) -> list[float]:
+    """Kernel columns of a film's solid contact: ``(k̃, c̃, μ, on)``, or ``(k̃, c̃, on)``.
 
     ``k̃``, ``c̃`` give the contact's ``p̃`` per unit of ``−h̄`` and of ``−∂h̄/∂t`` (1/s):
     ``p_c/(μR²/C²)`` with the film's axial-profile factor ``(n+1)/n`` undone (the contact acts
-    on the whole length).  ``None`` (stop on contact) gives zeros.
+    on the whole length).  ``None`` (stop on contact) gives zeros.  Without ``friction`` (a
+    damper's housing, which does not turn) the friction column ``μ`` is left out.
     """
     if contact is None:
-        return [0.0, 0.0, 0.0, 0.0]
-    f = (n + 1.0) / n / unit
-    return [contact.stiffness * clearance * f, contact.damping * clearance * f,
-            contact.friction, 1.0]
+        k = c = mu = on = 0.0
+    else:
+        f = (n + 1.0) / n / unit
+        k, c, mu, on = (contact.stiffness * clearance * f, contact.damping * clearance * f,
+                        contact.friction, 1.0)
+    return [k, c, mu, on] if friction else [k, c, on]
 
 
 def m_matrix(axial: float, dth: float, b1: float, turbulent: bool) -> bool:
