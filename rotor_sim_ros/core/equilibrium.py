@@ -43,7 +43,10 @@ class Equilibrium:
     """A static equilibrium of the rotor on its supports.
 
     A static equilibrium: physical shaft DOFs, pad ``(δ, γ)`` per pad, housing ``(x, y)`` per
-    damper, the full state vector and the final residual (N).
+    damper, the full state vector, the final residual (N) and every film bearing's journal
+    relative to its housing, ``(X, Y, Ẋ, Ẏ)`` with the rates zero (the films' input:
+    :meth:`.tilting_pad.PadFilmKernel.evaluate`; the housing moved by its damper, a fault's
+    offset and a loose pedestal).
     """
 
     shaft: np.ndarray
@@ -51,6 +54,7 @@ class Equilibrium:
     housings: np.ndarray
     state: np.ndarray
     residual: float
+    journal: np.ndarray
 
 
 class EquilibriumError(RuntimeError):
@@ -331,4 +335,5 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
     shaft[odofs] = KooiFo - KooiKos @ us
     pads = np.column_stack([dl, gm])
     state = system.state_from_physical(shaft, pads, hs)
-    return Equilibrium(shaft, pads, hs, state, float(np.max(np.abs(r)) * weight))
+    return Equilibrium(shaft, pads, hs, state, float(np.max(np.abs(r)) * weight),
+                       journals(us, hs, ps))

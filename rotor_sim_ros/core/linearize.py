@@ -39,7 +39,6 @@ import numpy as np
 
 from .dynamics import PD_CPIV, PD_CROT, PD_I, PD_KPIV, PD_KROT, PD_M
 from .equilibrium import EquilibriumError, film_states, static_equilibrium
-from .fault_kernels import static_fault_terms
 from .jacobian import assemble_jacobian, make_jacobian_work
 from .pad_damage import DMG_KPIV
 from .speed import SpeedSegment
@@ -146,16 +145,7 @@ def bearing_coefficients(system: RotorSystem, speed: float | None = None,
     om = model.speed if speed is None else float(speed)
     eq = static_equilibrium(system, speed=om)
     S = system.arrays
-    _, _, offsets = static_fault_terms(model.rotor, [s.name for s in model.supports],
-                                       system.faults)
-    for s, dofs, _ in system.pedestals():    # a loose pedestal carries the housing
-        offsets[s] += eq.shaft[list(dofs)]
-    journal = np.zeros((len(S.brg_support), 4))
-    for b, s in enumerate(S.brg_support):
-        node = system.support_nodes[s]
-        d = S.brg_damper[b]
-        journal[b, :2] = eq.shaft[4 * node:4 * node + 2] - (eq.housings[d] if d >= 0 else 0.0) \
-            - offsets[s]
+    journal = eq.journal
     pads = film_states(S, eq.pads[:, 0], eq.pads[:, 1])
     base = system.pad_kernel.evaluate(journal, pads, om)
     w = whirl_ratio * om
