@@ -24,6 +24,7 @@ Usage: ``python bench/bench_fault_accuracy.py [--window 0.1] [--tolerances 1e-3 
 from __future__ import annotations
 
 import argparse
+import copy
 import os
 import time
 
@@ -39,17 +40,18 @@ from rotor_sim_ros.core.integrators import (  # noqa: E402
     ROSW_GAMMA,
     ROSW_GAMMA_IJ,
 )
+from rotor_sim_ros.core.simulation import Simulation  # noqa: E402
 
 CONVERGED = {"tolerance": 1e-7, "jac_interval": 1, "max_split": 512}
 """The converged run's integrator settings."""
 
 
-def window(name: str, seconds: float, tolerance: float, faulty: bool = True,
+def window(start: Simulation, seconds: float, tolerance: float,
            **settings) -> tuple[dict, float]:
-    """The recorded outputs of ``seconds`` from the scenario's full-size state, and the CPU
-    time they took, with the fast method at ``tolerance`` (and other integrator settings);
-    ``faulty`` False: the scenario without its faults."""
-    sim = at_full_size(name, faulty)
+    """The recorded outputs of ``seconds`` from a copy of ``start`` (a scenario at its full
+    size), and the CPU time they took, with the fast method at ``tolerance`` (and other
+    integrator settings)."""
+    sim = copy.deepcopy(start)
     it = sim.integrator
     it.tolerance = tolerance
     for key, value in settings.items():
@@ -104,10 +106,11 @@ def main() -> None:
           f"{'pad Fp rms':>10s} {'max':>8s} {'cpu/sim s':>9s}")
     # the healthy machine first: the compressor TPB of the misalignment scenario, no fault
     for name, faulty in [(args.scenarios[0], False)] + [(n, True) for n in args.scenarios]:
-        ref, cpu_ref = window(name, args.window, faulty=faulty, **CONVERGED)
+        start = at_full_size(name, faulty)
+        ref, cpu_ref = window(start, args.window, **CONVERGED)
         label = name if faulty else f"{name} (healthy)"
         for tol in args.tolerances:
-            data, cpu = window(name, args.window, tol, faulty)
+            data, cpu = window(start, args.window, tol)
             p = errors(data["probes"], ref["probes"])
             f = errors(data["pads"][2::5], ref["pads"][2::5]) if ref["pads"].size else (0, 0)
             print(f"{label:22s} {tol:9.0e} {p[0]:10.2e} {p[1]:8.2e} {f[0]:10.2e} {f[1]:8.2e} "

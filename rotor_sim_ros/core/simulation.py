@@ -149,8 +149,6 @@ class Simulation:
                              "tolerance (only rosw)")
         self.tolerance = None if default_tol is None else float(
             tolerance if tolerance is not None else default_tol)
-        self._integrator_options = {} if self.tolerance is None else \
-            {"tolerance": self.tolerance}
         events = tuple(scenario.events) if scenario is not None else ()
         self.initial_unbalance = scenario.initial_unbalance(model) if scenario is not None \
             else tuple(model.unbalance)
@@ -265,7 +263,8 @@ class Simulation:
         self.pending_events = list(self._events_all)
         self.integrator = self._integrator_cls(
             self.system.arrays, self.system.workspace(), 0.0, 0, self.equilibrium.state, self.dt,
-            self._ctrl, self._unb, self._obs, **self._integrator_options)
+            self._ctrl, self._unb, self._obs,
+            **({} if self.tolerance is None else {"tolerance": self.tolerance}))
         self.failure: FailureEvent | None = None
         self._rng = np.random.Generator(np.random.PCG64(self.seed))
         self._last_films = np.full(self.system.n_films + self.system.n_dampers, np.nan)
