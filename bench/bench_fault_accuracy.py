@@ -17,8 +17,15 @@ The first scenario's machine is also run without its faults (the healthy row).  
 bench prints what one step of the fast method does to a free vibration (its stability function
 on the imaginary axis): the damping it adds and the phase it loses.
 
+``--steps N`` then takes the first scenario's steps apart: ``N`` grid steps from its full-size
+state, each tried once by the fast method (a Jacobian assembled at its start) and compared
+with RK4 at ``dt/256`` from the same state, in the error test's own norm (1 = the tolerance):
+the steps that hold a pad film switching between loaded and unloaded, those accepted with a
+true error above the tolerance, and for each of these the coordinate that holds it and whether
+its pad was loading, unloading, loaded or free.
+
 Usage: ``python bench/bench_fault_accuracy.py [--window 0.1] [--tolerances 1e-3 1e-4 1e-5]
-[--scenarios NAME ...]``
+[--scenarios NAME ...] [--steps 640]``
 """
 
 from __future__ import annotations
@@ -27,18 +34,24 @@ import argparse
 import copy
 import os
 import time
+from collections import Counter
 
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 import numpy as np  # noqa: E402
 from bench_common import FAULTS, at_full_size  # noqa: E402
 
+from rotor_sim_ros.core.dynamics import rhs  # noqa: E402
 from rotor_sim_ros.core.integrators import (  # noqa: E402
+    JAC_ASSEMBLE,
     ROSW,
     ROSW_ALPHA,
     ROSW_B,
+    ROSW_BHAT,
     ROSW_GAMMA,
     ROSW_GAMMA_IJ,
+    _rk4_substeps,
+    _rosw_step,
 )
 from rotor_sim_ros.core.simulation import Simulation  # noqa: E402
 
@@ -91,6 +104,60 @@ def print_free_vibration(dt: float = ROSW.default_dt) -> None:
               f"kept {abs(r) ** steps:.3f}")
 
 
+def step_analysis(name: str, n_steps: int) -> None:
+    """Take ``n_steps`` grid steps of a scenario at full size apart (module docstring)."""
+    sim = at_full_size(name, True)
+    it = sim.integrator
+    S, W = it.S, it.W
+    n_y = it.y.size
+    nu, nq, n_sup = n_y // 2, S.n_q, S.Tj.shape[0]
+    y_try, y_true, f = np.zeros(n_y), np.zeros(n_y), np.zeros(n_y)
+    rec = (np.zeros((1, len(it.obs[0]) - 1)), np.zeros((1,) + W.pad_res.shape),
+           np.zeros((1,) + W.dmp_res.shape), np.zeros((1,) + W.flt_res.shape))
+    scratch = np.zeros((9, n_y))
+
+    def loaded(t, y):
+        rhs(t, y, f, S, W, it.ctrl, it.unbalance)
+        return np.hypot(W.pad_res[:, 0], W.pad_res[:, 1]) > 0.0
+
+    counts: Counter = Counter()
+    for _ in range(n_steps):
+        t, y0 = it.t, it.y.copy()
+        _rk4_substeps(t, it.dt, 256, y0, y_true, S, W, it.ctrl, it.unbalance, scratch)
+        ok, err, _, _ = _rosw_step(t, it.dt, y0, y_try, S, W, it.ctrl, it.unbalance, it.J,
+                                   ROSW_ALPHA, ROSW_GAMMA_IJ, ROSW_B, ROSW_BHAT, ROSW_GAMMA,
+                                   it._stage, it._scale, -1, *it.obs, *rec, JAC_ASSEMBLE)
+        sim.advance(1)
+        if not (ok and err <= 1.0):
+            counts["rejected"] += 1
+            continue
+        l0, l1 = loaded(t, y0), loaded(t + it.dt, y_true)
+        switch = bool((l0 != l1).any())
+        counts["accepted"] += 1
+        counts["accepted, with a switch"] += switch
+        d = y_try - y_true
+        e = np.concatenate([np.abs(S.Tj @ d[:nq]), np.abs(d[nq:nu])]) / it._scale
+        if e.max() <= 1.0:
+            continue
+        counts["accepted beyond the tolerance"] += 1
+        counts["  of which with a switch"] += switch
+        i = int(np.argmax(e))
+        if i < n_sup:
+            counts["  largest in a journal"] += 1
+        elif i < n_sup + 2 * S.pad_dyn.shape[0]:
+            k = (i - n_sup) // 2
+            state = ("loading" if l1[k] and not l0[k] else "unloading" if l0[k] and not l1[k]
+                     else "loaded" if l0[k] else "free")
+            counts[f"  largest in a pad's {'tilt' if (i - n_sup) % 2 == 0 else 'pivot'}, "
+                   f"the pad {state}"] += 1
+        else:
+            counts["  largest in a damper housing"] += 1
+    print(f"\n{name}: {n_steps} grid steps from its full-size state, each against RK4 at "
+          "dt/256 from the same state")
+    for key, value in counts.items():
+        print(f"  {key}: {value}")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--window", type=float, default=0.1, help="compared span, s (0.1)")
@@ -98,6 +165,8 @@ def main() -> None:
     ap.add_argument("--scenarios", nargs="+", default=["fault_misalignment"] + [
         f for f in FAULTS if f != "fault_misalignment"], help="the first one's machine is also "
         "run without its faults")
+    ap.add_argument("--steps", type=int, default=0, help="grid steps of the first scenario "
+                    "to take apart (0: none)")
     args = ap.parse_args()
     print_free_vibration()
     print(f"window {args.window:g} s from each scenario at full size; error against the fast "
@@ -117,6 +186,8 @@ def main() -> None:
                   f"{cpu / args.window:9.2f}", flush=True)
         print(f"{label:22s} {'converged':>9s} {'':10s} {'':8s} {'':10s} {'':8s} "
               f"{cpu_ref / args.window:9.2f}", flush=True)
+    if args.steps:
+        step_analysis(args.scenarios[0], args.steps)
 
 
 if __name__ == "__main__":
