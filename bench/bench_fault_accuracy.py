@@ -19,7 +19,8 @@ on the imaginary axis): the damping it adds and the phase it loses.
 
 ``--steps N`` then takes the first scenario's steps apart: ``N`` grid steps from its full-size
 state, each tried once by the fast method (a Jacobian assembled at its start) and compared
-with RK4 at ``dt/256`` from the same state, in the error test's own norm (1 = the tolerance):
+with RK4 at ``dt/256`` from the same state, in the error test's own norm (positions and
+velocities of the film DOFs, 1 = the tolerance):
 the steps that hold a pad film switching between loaded and unloaded, those accepted with a
 true error above the tolerance, and for each of these the coordinate that holds it and whether
 its pad was loading, unloading, loaded or free.
@@ -121,6 +122,7 @@ def step_analysis(name: str, n_steps: int) -> None:
         return np.hypot(W.pad_res[:, 0], W.pad_res[:, 1]) > 0.0
 
     counts: Counter = Counter()
+    where: Counter = Counter()  # of the steps accepted beyond the tolerance
     for _ in range(n_steps):
         t, y0 = it.t, it.y.copy()
         _rk4_substeps(t, it.dt, 256, y0, y_true, S, W, it.ctrl, it.unbalance, scratch)
@@ -136,26 +138,32 @@ def step_analysis(name: str, n_steps: int) -> None:
         counts["accepted"] += 1
         counts["accepted, with a switch"] += switch
         d = y_try - y_true
-        e = np.concatenate([np.abs(S.Tj @ d[:nq]), np.abs(d[nq:nu])]) / it._scale
+        e = np.abs(np.concatenate([S.Tj @ d[:nq], d[nq:nu], S.Tj @ d[nu:nu + nq],
+                                   d[nu + nq:]])) / it._scale
         if e.max() <= 1.0:
             continue
         counts["accepted beyond the tolerance"] += 1
         counts["  of which with a switch"] += switch
         i = int(np.argmax(e))
+        what = "velocity" if i >= e.size // 2 else "position"
+        i %= e.size // 2
         if i < n_sup:
-            counts["  largest in a journal"] += 1
+            where[f"a journal's {what}"] += 1
         elif i < n_sup + 2 * S.pad_dyn.shape[0]:
             k = (i - n_sup) // 2
             state = ("loading" if l1[k] and not l0[k] else "unloading" if l0[k] and not l1[k]
                      else "loaded" if l0[k] else "free")
-            counts[f"  largest in a pad's {'tilt' if (i - n_sup) % 2 == 0 else 'pivot'}, "
-                   f"the pad {state}"] += 1
+            where[f"a pad's {'tilt' if (i - n_sup) % 2 == 0 else 'pivot'} {what}, "
+                  f"the pad {state}"] += 1
         else:
-            counts["  largest in a damper housing"] += 1
+            where[f"a damper housing's {what}"] += 1
     print(f"\n{name}: {n_steps} grid steps from its full-size state, each against RK4 at "
           "dt/256 from the same state")
-    for key, value in counts.items():
-        print(f"  {key}: {value}")
+    for key in ("rejected", "accepted", "accepted, with a switch",
+                "accepted beyond the tolerance", "  of which with a switch"):
+        print(f"  {key}: {counts[key]}")
+    for key, value in sorted(where.items(), key=lambda kv: -kv[1]):
+        print(f"    largest in {key}: {value}")
 
 
 def main() -> None:

@@ -102,6 +102,34 @@ def test_sub_stepped_run_in_chunks_equals_single_run_bit_for_bit():
         assert np.array_equal(joined.data[g], whole.data[g]), g
 
 
+def test_the_tolerance_sets_the_error_where_pads_load_and_unload():
+    """The loose pedestal's impacts load and unload the pads every revolution, so many steps
+    hold a kink of a film force.  From one state 0.05 s after the bolts let go, 0.1 s at
+    tolerances 1e-3 and 1e-4 against the run converged (tolerance 1e-7, the Jacobian at every
+    step, sub-steps to dt/512): a tenth of the tolerance leaves less than a third of the
+    probes' error (measured: 0.16, and 2.3 % of their vibration at 1e-3).  With the error test
+    on the positions alone, whose estimate misses a step across such a kink, the ratio was
+    0.46 (5.2 % at 1e-3)."""
+    import copy
+
+    sc = load_scenario(resolve_scenario("fault_looseness"), resolve_model)
+    start = Simulation(load_model(sc.model), sc, method="rosw")
+    start.advance(int(round(0.35 / start.dt)))
+
+    def probes(tolerance, **settings):
+        sim = copy.deepcopy(start)
+        sim.integrator.tolerance = tolerance
+        for key, value in settings.items():
+            setattr(sim.integrator, key, value)
+        return sim.advance(int(round(0.1 / sim.dt))).data["probes"]
+
+    ref = probes(1e-7, jac_interval=1, max_split=512)
+    ac_rms = np.sqrt(np.mean((ref - ref.mean(axis=1, keepdims=True)) ** 2))
+    err = [np.sqrt(np.mean((probes(tol) - ref) ** 2)) / ac_rms for tol in (1e-3, 1e-4)]
+    assert err[0] < 0.05
+    assert err[1] < 0.3 * err[0]
+
+
 @pytest.mark.parametrize("max_split", [0, 3, 1024])
 def test_max_split_must_be_a_power_of_two_up_to_the_fallback(max_split):
     it = Simulation(load_model(resolve_model("jeffcott")), method="rosw").integrator

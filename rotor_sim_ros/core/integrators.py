@@ -279,6 +279,13 @@ ROSW_BHAT = np.array([0.37810903145819369, -0.096042292212423178, 0.5, 0.2179332
 
 
 @njit
+def _embedded_error(ks, b, bhat, j):
+    """Component ``j`` of the step's error estimate ``Σ (b_i − b̂_i) k_i`` (order 3 − 2)."""
+    return ((b[0] - bhat[0]) * ks[0, j] + (b[1] - bhat[1]) * ks[1, j]
+            + (b[2] - bhat[2]) * ks[2, j] + (b[3] - bhat[3]) * ks[3, j])
+
+
+@njit
 def _rosw_step(t, h, y, y_out, S, W, ctrl, unb, J, alpha, gam, b, bhat, g, stage,
                scale, record_n, o_ptr, o_idx, o_val, rec_lin, rec_pad, rec_dmp, rec_flt, jac):
     """One ROS34PW2 step of size ``h`` from ``(t, y)`` into ``y_out``.
@@ -286,8 +293,9 @@ def _rosw_step(t, h, y, y_out, S, W, ctrl, unb, J, alpha, gam, b, bhat, g, stage
     ``jac`` (:data:`JAC_KEEP`, :data:`JAC_ASSEMBLE`, :data:`JAC_RESIZE`) says what is done
     with the Jacobian first; records the outputs at ``y`` (first
     stage) when ``record_n >= 0``.  Returns ``(ok, error_norm, t_stage, h_min)``: ``ok`` is
-    false if a stage met a closed film; ``error_norm`` is the embedded error estimate of the
-    film-relevant DOFs (journals, pads, housings) weighted by ``scale`` (1 = tolerance);
+    false if a stage met a closed film; ``error_norm`` is the largest embedded error estimate of
+    the film-relevant DOFs (journals, pads, housings), positions and velocities, each over its
+    ``scale`` (:meth:`ROSW._error_scale`; 1 = the tolerance);
     ``h_min`` the thinnest relative film met in the stages.
     """
     n_y = y.shape[0]
@@ -331,23 +339,23 @@ def _rosw_step(t, h, y, y_out, S, W, ctrl, unb, J, alpha, gam, b, bhat, g, stage
         solve_stage(J, hg, r, ks[i], nu)
     for j in range(n_y):
         y_out[j] = y[j] + b[0] * ks[0, j] + b[1] * ks[1, j] + b[2] * ks[2, j] + b[3] * ks[3, j]
-    # embedded error on the film-relevant DOFs: support nodes (via T_j), pads, housings
+    # embedded error of the film-relevant DOFs (support nodes via T_j, pads, housings), their
+    # positions against the scales' first half and their velocities against the second
     err = 0.0
     nq = S.n_q
-    for rr in range(S.Tj.shape[0]):
-        e = 0.0
+    n_sup2 = S.Tj.shape[0]
+    n_pos = scale.shape[0] // 2
+    for rr in range(n_sup2):
+        ep = 0.0
+        ev = 0.0
         for c in range(nq):
-            e += S.Tj[rr, c] * ((b[0] - bhat[0]) * ks[0, c] + (b[1] - bhat[1]) * ks[1, c]
-                                + (b[2] - bhat[2]) * ks[2, c] + (b[3] - bhat[3]) * ks[3, c])
-        e = abs(e) / scale[rr]
-        if e > err:
-            err = e
+            ep += S.Tj[rr, c] * _embedded_error(ks, b, bhat, c)
+            ev += S.Tj[rr, c] * _embedded_error(ks, b, bhat, nu + c)
+        err = max(err, abs(ep) / scale[rr], abs(ev) / scale[n_pos + rr])
     for j in range(nq, nu):
-        e = abs((b[0] - bhat[0]) * ks[0, j] + (b[1] - bhat[1]) * ks[1, j]
-                + (b[2] - bhat[2]) * ks[2, j] + (b[3] - bhat[3]) * ks[3, j])
-        e /= scale[S.Tj.shape[0] + j - nq]
-        if e > err:
-            err = e
+        i = n_sup2 + j - nq
+        err = max(err, abs(_embedded_error(ks, b, bhat, j)) / scale[i],
+                  abs(_embedded_error(ks, b, bhat, nu + j)) / scale[n_pos + i])
     return True, err, t, h_film
 
 
@@ -505,7 +513,8 @@ class ROSW(Integrator):
     Order 3 with any Jacobian approximation and L-stable, so the stiff pad and film modes
     (rates up to ~10⁵–10⁶ s⁻¹) do not limit the step; the film Jacobian is refreshed every
     ``jac_interval`` steps.  Each grid step whose embedded error on the film DOFs exceeds
-    ``tolerance`` × clearance (or whose stages close a film) is redone in sub-steps, halved
+    ``tolerance`` × clearance in a position or ``tolerance`` × clearance per grid step in a
+    velocity (or whose stages close a film) is redone in sub-steps, halved
     where they are rejected down to ``dt / max_split`` (a power of 2), so fast transients (a
     pad loading, a housing landing on its squeeze film, an impact) are resolved where they
     happen while the grid — and the output — stays uniform; a sub-step that cannot be resolved
@@ -548,10 +557,15 @@ class ROSW(Integrator):
         self._scale = self._error_scale()
 
     def _error_scale(self) -> np.ndarray:
-        """Error scale of the film-relevant DOFs.
+        """Error scale of the film-relevant DOFs: their positions, then their velocities.
 
-        Error scale of the film-relevant DOFs: tolerance × the film clearance (support
-        ``x, y`` rows, pad ``δ`` in rad via ``Cp/R``, pad ``γ``, housing ``x, y``).
+        Positions: tolerance × the film clearance (support ``x, y`` rows, pad ``δ`` in rad via
+        ``Cp/R``, pad ``γ``, housing ``x, y``).  Velocities: the same per grid step ``dt``,
+        the velocity error that moves the film by the position's scale within one step.  A
+        film force that switches (a pad loading or unloading, a pedestal landing on its stop)
+        has a kink that the velocity's error estimate shows and the position's barely does
+        (the position is one integration further from the force): without the velocities a
+        step across such a kink was accepted beyond the tolerance.
         """
         S = self.S
         n_sup = S.Tj.shape[0] // 2
@@ -567,7 +581,8 @@ class ROSW(Integrator):
             scale += [cp / r, cp]
         for d in range(S.damper_dyn.shape[0]):
             scale += [S.dmp_params[d, D_CD]] * 2
-        return self.tolerance * np.array(scale, dtype=float)
+        scale = self.tolerance * np.array(scale, dtype=float)
+        return np.concatenate([scale, scale / self.dt])
 
     def _run(self, n_steps, rec_lin, rec_pad, rec_dmp, rec_flt):
         return rosw_advance(n_steps, self.step_index, self.t_origin, self.dt, self.y, self.S,
