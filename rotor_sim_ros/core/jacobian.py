@@ -12,6 +12,11 @@ damper force against the housing ``(x, y, ẋ, ẏ)``).
 :func:`assemble_jacobian` chains them through the journal map ``T_j`` and the force inputs
 ``B_j`` and forms ``S = I − hγ J_v − (hγ)² J_p``, whose inverse solves the stage equations
 ``(I − hγ J) k = r`` as ``k_v = S⁻¹ (r_v + hγ J_p r_u)``, ``k_u = r_u + hγ k_v``.
+
+The step's products (:func:`solve_stage`, :func:`jacobian_times`) use transposed copies of
+``J_p``, ``J_v`` and ``S⁻¹``: a product then runs column by column, each row's sum in the same
+order as a row-wise dot product but the rows independent of each other, so the compiler
+vectorises it without reordering any sum (the kernels' floating-point flags forbid that).
 """
 
 from __future__ import annotations
@@ -74,8 +79,10 @@ class JacobianWork(NamedTuple):
 
     Jp: np.ndarray
     Jv: np.ndarray
+    JpT: np.ndarray       # J_p transposed (the step's products)
+    JvT: np.ndarray       # J_v transposed
     Sm: np.ndarray
-    Sinv: np.ndarray
+    SinvT: np.ndarray     # S⁻¹ transposed
     Fp: np.ndarray        # (2 n_supports, n_u) support-force derivatives w.r.t. u
     Fv: np.ndarray        # … and w.r.t. v
     Dv: np.ndarray        # (n_films, 5, 8) vs (X, Y, δ, γ, Ẋ, Ẏ, δ̇, γ̇)
@@ -95,8 +102,9 @@ def make_jacobian_work(S: SystemArrays, W: Workspace) -> JacobianWork:
     nu = S.n_q + 2 * n_pads + 2 * n_dmp
     ns2 = S.Tj.shape[0]
     return JacobianWork(
-        Jp=np.zeros((nu, nu)), Jv=np.zeros((nu, nu)), Sm=np.zeros((nu, nu)),
-        Sinv=np.zeros((nu, nu)), Fp=np.zeros((ns2, nu)), Fv=np.zeros((ns2, nu)),
+        Jp=np.zeros((nu, nu)), Jv=np.zeros((nu, nu)), JpT=np.zeros((nu, nu)),
+        JvT=np.zeros((nu, nu)), Sm=np.zeros((nu, nu)), SinvT=np.zeros((nu, nu)),
+        Fp=np.zeros((ns2, nu)), Fv=np.zeros((ns2, nu)),
         Dv=np.zeros((n_films, N_PAD_OUTPUTS, N_PAD_INPUTS)),
         Dd=np.zeros((n_dmp, N_DAMPER_OUTPUTS, N_DAMPER_INPUTS)),
         pressure=np.zeros_like(W.pad_pressure),
@@ -128,8 +136,8 @@ def system_film_derivatives(om, S, W, J):
 def assemble_jacobian(t, y, S, W, J, ctrl, hg):
     """Assemble the Jacobian and the stage matrix inverse.
 
-    Fill ``J.Jp``, ``J.Jv`` at the state ``y`` of the last ``rhs`` call and ``J.Sinv`` for the
-    stage equations with ``hg = h γ``.
+    Fill ``J.Jp``, ``J.Jv`` (and their transposes) at the state ``y`` of the last ``rhs`` call
+    and ``J.SinvT`` for the stage equations with ``hg = h γ``.
     """
     nq = S.n_q
     n_pads = S.pad_dyn.shape[0]
@@ -261,6 +269,10 @@ def assemble_jacobian(t, y, S, W, J, ctrl, hg):
     if S.flt_kind.shape[0] > 0:
         phi, _, _ = speed_at(t, ctrl)
         fault_jacobian(t, phi, om, y, nq, nu, S, W, Jp, Jv)
+    for r in range(nu):
+        for c in range(nu):
+            J.JpT[c, r] = Jp[r, c]
+            J.JvT[c, r] = Jv[r, c]
     stage_matrix(J, hg)
 
 
@@ -281,7 +293,7 @@ def stage_matrix(J, hg):
     inv = np.linalg.inv(Sm)
     for r in range(nu):  # element-wise: no broadcasting code (and its messages) to compile
         for c in range(nu):
-            J.Sinv[r, c] = inv[r, c]
+            J.SinvT[c, r] = inv[r, c]
 
 
 @njit
@@ -289,15 +301,16 @@ def solve_stage(J, hg, r, k, nu):
     """Solve ``(I − hγ J) k = r`` with the factor of :func:`assemble_jacobian`."""
     tmp = J.row
     for i in range(nu):
-        acc = r[nu + i]
-        for c in range(nu):
-            acc += hg * J.Jp[i, c] * r[c]
-        tmp[i] = acc
-    for i in range(nu):
-        acc = 0.0
-        for c in range(nu):
-            acc += J.Sinv[i, c] * tmp[c]
-        k[nu + i] = acc
+        tmp[i] = r[nu + i]
+        k[nu + i] = 0.0
+    for c in range(nu):
+        z = hg * r[c]
+        for i in range(nu):
+            tmp[i] += J.JpT[c, i] * z
+    for c in range(nu):
+        z = tmp[c]
+        for i in range(nu):
+            k[nu + i] += J.SinvT[c, i] * z
     for i in range(nu):
         k[i] = r[i] + hg * k[nu + i]
 
@@ -307,7 +320,9 @@ def jacobian_times(J, z, out, nu):
     """``out = J z`` with ``J = [[0, I], [J_p, J_v]]``."""
     for i in range(nu):
         out[i] = z[nu + i]
-        acc = 0.0
-        for c in range(nu):
-            acc += J.Jp[i, c] * z[c] + J.Jv[i, c] * z[nu + c]
-        out[nu + i] = acc
+        out[nu + i] = 0.0
+    for c in range(nu):
+        zu = z[c]
+        zv = z[nu + c]
+        for i in range(nu):
+            out[nu + i] += J.JpT[c, i] * zu + J.JvT[c, i] * zv

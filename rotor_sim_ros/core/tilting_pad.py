@@ -667,6 +667,16 @@ def _pad_contact(k, omega, journal, pads, params, pad_bearing, node_off, trig, w
 
 
 @njit
+def _pivot_angle(trig, o0):
+    """``(cos θp, sin θp)`` of the pad whose first node is ``o0``, from its node's angles."""
+    c0 = trig[T_COS, o0]
+    s0 = trig[T_SIN, o0]
+    cpv = trig[T_COS_PIVOT, o0]
+    spv = trig[T_SIN_PIVOT, o0]
+    return c0 * cpv + s0 * spv, s0 * cpv - c0 * spv
+
+
+@njit
 def _add_contact(k, omega, params, trig, o0, c, target):
     """Add a contact's integrated pressure ``c`` (pad outputs) and its friction to ``target``.
 
@@ -675,12 +685,7 @@ def _add_contact(k, omega, params, trig, o0, c, target):
     the component along the pad's tangential direction ``(−sin θp, cos θp)``.
     """
     mu = params[k, P_MU] * (1.0 if omega >= 0.0 else -1.0)
-    c0 = trig[T_COS, o0]
-    s0 = trig[T_SIN, o0]
-    cpv = trig[T_COS_PIVOT, o0]
-    spv = trig[T_SIN_PIVOT, o0]
-    ctp = c0 * cpv + s0 * spv       # cos θp
-    stp = s0 * cpv - c0 * spv       # sin θp
+    ctp, stp = _pivot_angle(trig, o0)
     fx, fy = c[PAD_FX], c[PAD_FY]
     target[PAD_FX] += fx - mu * fy
     target[PAD_FY] += fy + mu * fx
@@ -754,8 +759,10 @@ def pad_film_derivatives(journal, pads, omega, params, pad_bearing, node_off, tr
     With the set fixed, eq (5) on the free nodes is ``A(h) p = b(h', ḣ)``, so
     ``∂p/∂x = A⁻¹ (∂b/∂x − (∂A/∂x) p)``: a position changes ``h̄`` and ``∂h̄/∂θ`` by the nodal
     sensitivities of eqs (7), (9) (``∂A/∂x`` through ``d(h̄³/k)/dh̄``, Ng–Pan–Elrod factors
-    included), a rate only the load through eq (8).  Each column is one solve with the factors
-    of the free set; the pad's share (``damage``) scales them.
+    included), a rate only the load through eq (8).  Each of the journal's columns (``X, Y``
+    and their rates) is one solve with the factors of the free set; the tilt's and the pivot's
+    are combinations of them (:func:`_pad_film_columns`); the pad's share (``damage``) scales
+    them.
     """
     for k in range(params.shape[0]):
         o0 = node_off[k]
@@ -845,7 +852,7 @@ def _pad_film_columns(k, omega, params, node_off, trig, weights, fixed, out, pre
     dp = work[WORK_DH, :nn]     # ∂h̄/∂θ is not needed any more: reuse as the column
     s_h = work[WORK_HT, :nn]    # sensitivity of h̄ (positions) or of ∂h̄/∂t (rates)
     tmp = work[WORK_RATE, :nn]  # sensitivity of ∂h̄/∂θ (positions)
-    for c in range(N_PAD_INPUTS):
+    for c in (PAD_X, PAD_Y, PAD_RATE + PAD_X, PAD_RATE + PAD_Y):
         _unit_sensitivity(c, trig, o0, nn, cp, r, s_h, tmp)
         if c < PAD_RATE:
             if solid:
@@ -861,6 +868,16 @@ def _pad_film_columns(k, omega, params, node_off, trig, weights, fixed, out, pre
             assemble_load(s_h, dth, b2, periodic, rhs)
         solve_factored(fac, rhs, fx_set, periodic, dp)
         pad_outputs(weights, o0, nn, dp, out[k, :, c])
+    # the tilt and the pivot move h̄ through cos(θ − θp), sin(θ − θp) (eq (7)), combinations of
+    # the journal's cos θ, sin θ: with the pivot angle θp, their sensitivities (and so their
+    # columns, linear in them) are δ = a (cos θp · Y − sin θp · X), γ = −(cos θp · X + sin θp · Y)
+    cos_p, sin_p = _pivot_angle(trig, o0)
+    for base in (0, PAD_RATE):
+        for o in range(N_PAD_OUTPUTS):
+            ox = out[k, o, base + PAD_X]
+            oy = out[k, o, base + PAD_Y]
+            out[k, o, base + PAD_DELTA] = r * (cos_p * oy - sin_p * ox)
+            out[k, o, base + PAD_GAMMA] = -(cos_p * ox + sin_p * oy)
 
 
 __all__ = ["Pad", "TiltingPadBearing", "SolidContact", "FILM_FLOOR", "BearingForces",
