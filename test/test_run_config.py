@@ -85,6 +85,18 @@ def test_available_memory_is_positive():
     assert run_config.available_memory() > 0
 
 
+def test_method_names_and_tolerances_match_the_integrators():
+    """``run_config`` names the methods, which of them have a tolerance and its default
+    without loading the kernels: the same as the integrator classes say."""
+    from rotor_sim_ros.core.simulation import METHODS
+
+    assert set(run_config.METHOD_NAMES) == set(METHODS)
+    with_tolerance = {name: cls.default_tolerance for name, (cls, _) in METHODS.items()
+                      if getattr(cls, "default_tolerance", None) is not None}
+    assert set(run_config.TOLERANCE_METHODS) == set(with_tolerance)
+    assert set(with_tolerance.values()) == {run_config.default("tolerance")}
+
+
 def test_tolerance_reaches_the_fast_method_and_rk4_refuses_one(jeffcott):
     """``tolerance`` is the fast method's (its integrator's error scale follows it); RK4 has
     none: the run refuses another value and a direct ``Simulation`` any."""

@@ -29,7 +29,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import scipy.sparse
 
-from . import integrators
+from . import integrators, run_config
 from .equilibrium import static_equilibrium
 from .failures import (
     CONTACT,
@@ -146,7 +146,7 @@ class Simulation:
         default_tol = getattr(cls, "default_tolerance", None)
         if tolerance is not None and default_tol is None:
             raise ValueError(f"tolerance = {tolerance:g}: method {method!r} has no error "
-                             "tolerance (only rosw)")
+                             f"tolerance (only {', '.join(run_config.TOLERANCE_METHODS)})")
         self.tolerance = None if default_tol is None else float(
             tolerance if tolerance is not None else default_tol)
         events = tuple(scenario.events) if scenario is not None else ()
