@@ -575,11 +575,19 @@ def fault_jacobian(t, phi, om, y, nq, nu, S, W, Jp, Jv):
                     for i in range(2):
                         for j in range(2):
                             D[ra[i], cbb[j]] += kab * rsa[i] * csb[j]
-        # B D first (nq × 8), then times T: 8 (nq + nq²) products instead of 64 nq²
+        # B D first (nq × 8), then times T: 8 (nq + nq²) products instead of 64 nq², and
+        # only for the fault DOFs the force depends on (a pedestal's 2 of 8, a rub's 4); the
+        # outer products run along the rows of J and T (no sum to keep in order: vectorised)
         BD = W.flt_bd
         BDv = W.flt_bdv
-        for r in range(nq):
-            for b in range(N_FAULT_DOFS):
+        for b in range(N_FAULT_DOFS):
+            used = False
+            for a in range(N_FAULT_DOFS):
+                if D[a, b] != 0.0 or Dv[a, b] != 0.0:
+                    used = True
+            if not used:
+                continue
+            for r in range(nq):
                 aq = 0.0
                 av = 0.0
                 for a in range(N_FAULT_DOFS):
@@ -588,13 +596,10 @@ def fault_jacobian(t, phi, om, y, nq, nu, S, W, Jp, Jv):
                     av += ba * Dv[a, b]
                 BD[r, b] = aq
                 BDv[r, b] = av
-        for r in range(nq):
-            for c in range(nq):
-                aq = 0.0
-                av = 0.0
-                for b in range(N_FAULT_DOFS):
+            for r in range(nq):
+                gq = BD[r, b]
+                gv = BDv[r, b]
+                for c in range(nq):
                     tb = S.flt_T[f, b, c]
-                    aq += BD[r, b] * tb
-                    av += BDv[r, b] * tb
-                Jp[r, c] += aq
-                Jv[r, c] += av
+                    Jp[r, c] += gq * tb
+                    Jv[r, c] += gv * tb
