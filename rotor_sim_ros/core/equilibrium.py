@@ -28,7 +28,7 @@ import scipy.optimize
 
 from .damper_faults import DF_FX, DF_FY, DF_KLOCK
 from .dynamics import DD_K, DD_MASS, PD_COS, PD_KPIV, PD_KROT, PD_SIN, pad_weight_loads
-from .fault_kernels import static_fault_terms
+from .fault_kernels import FR_SEV, static_fault_terms
 from .integrators import ROSW
 from .looseness import mount_force
 from .pad_damage import DMG_KPIV, DMG_SHARE
@@ -179,8 +179,9 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
     n_s = len(system.support_nodes)
     n_p = system.n_pads
     n_d = system.n_dampers
-    # a centering spring, and a lock acting at t = 0 (:mod:`.damper_faults`)
-    locks = system.damper_damage(0.0)
+    # the faults at t = 0: a damper's lock (:mod:`.damper_faults`), a pedestal's gap
+    state = system.fault_state(0.0)
+    locks = state.dmp_dmg
     k_d = S.damper_dyn[:, DD_K] + locks[:, DF_KLOCK]
     spring = [d for d in range(n_d) if k_d[d] > 0.0]
     weight = max(abs(g) * model.rotor.mass, 1.0)
@@ -196,9 +197,10 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
 
     p0 = 2 * n_s + 2 * n_p + 2 * len(spring)      # the pedestals' unknowns follow
     # each pedestal's mount: its gap at t = 0, stiffnesses, damping, vertical-only
-    mounts = [(float(f.growth.severity(0.0)[0]) * f.model.clearance, f.model.inner_stiffness,
-               f.model.stiffness, f.model.damping, f.model.direction == "vertical")
-              for _, _, f in peds]
+    severity = [float(state.flt_res[system.faults.index(f), FR_SEV]) for _, _, f in peds]
+    mounts = [(s_f * f.model.clearance, f.model.inner_stiffness, f.model.stiffness,
+               f.model.damping, f.model.direction == "vertical")
+              for s_f, (_, _, f) in zip(severity, peds, strict=True)]
 
     def unpack(z):
         us = z[:2 * n_s] * c_ref
@@ -308,7 +310,7 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
     for i, (s, _, f) in enumerate(peds):
         # the pedestal settled under its share of the weight on rigid supports (−F_c), the
         # journal centred in its bearing on it
-        py = f.model.rest_position(-Fc[2 * s + 1], float(f.growth.severity(0.0)[0]), g)
+        py = f.model.rest_position(-Fc[2 * s + 1], severity[i], g)
         z0[p0 + 2 * i + 1] = py / c_ref
         z0[2 * s + 1] += py / c_ref
     discontinuous = any(s.film_bearing.cavitation == "reynolds_no_reformation"

@@ -97,7 +97,7 @@ class RotorSystem:
         self.n_u = self.n_q + 2 * self.n_pads + 2 * self.n_dampers
         self.n_y = 2 * self.n_u
         self.arrays = self._arrays()
-        self.pad_kernel.damage = self.pad_damage(0.0)
+        self.pad_kernel.damage = self.fault_state(0.0).pad_dmg
 
     # -- assembly -----------------------------------------------------------------------------
     def pedestals(self) -> list[tuple[int, tuple[int, int], Fault]]:
@@ -175,21 +175,19 @@ class RotorSystem:
             flt_T=c(flt["flt_T"]), flt_B=c(flt["flt_B"]), flt_K=c(flt["flt_K"]),
             flt_G=c(flt["flt_G"]), flt_sup=flt["flt_sup"], flt_pad=flt["flt_pad"])
 
-    def pad_damage(self, t: float) -> np.ndarray:
-        """Return the pads' damage state at time ``t`` (:mod:`.pad_damage`, ``(n_pads, 4)``).
+    def fault_state(self, t: float) -> Workspace:
+        """Return scratch arrays holding the faults' state at time ``t``.
 
-        The static equilibrium and the bearing coefficients use that at ``t = 0`` (the pad
-        kernel's :attr:`~.tilting_pad.PadFilmKernel.damage`), as the other faults' static part.
+        Every fault's severity (``flt_res[:, FR_SEV]``, in :attr:`faults` order), the housing
+        offsets ``offs``, the pads' damage ``pad_dmg`` (:mod:`.pad_damage`) and the dampers'
+        ``dmp_dmg`` (:mod:`.damper_faults`), set by the kernels' own
+        :func:`.fault_kernels.fault_offsets`.  The static equilibrium and the bearing
+        coefficients use the state at ``t = 0`` (the pad kernel's
+        :attr:`~.tilting_pad.PadFilmKernel.damage` is its ``pad_dmg``).
         """
         w = self.workspace()
         fault_offsets(float(t), self.arrays, w)
-        return w.pad_dmg.copy()
-
-    def damper_damage(self, t: float) -> np.ndarray:
-        """Return the dampers' fault state at time ``t`` (:mod:`.damper_faults`)."""
-        w = self.workspace()
-        fault_offsets(float(t), self.arrays, w)
-        return w.dmp_dmg.copy()
+        return w
 
     def workspace(self) -> Workspace:
         """Fresh scratch arrays for one integrator."""
