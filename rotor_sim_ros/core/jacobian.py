@@ -6,8 +6,9 @@ linear bearings, pivot and centering springs) is exact, and so are the film term
 cavitated set of the evaluation, the film pressure solves a linear system, and
 :func:`.tilting_pad.pad_film_derivatives` / :func:`.squeeze_film.damper_film_derivatives`
 differentiate it with one extra solve per input (pad outputs ``(F_x, F_y, F_p, M_p, F_t)``
-against the journal ``(X, Y, Ẋ, Ẏ)`` relative to the housing and the pad's ``(δ, γ, δ̇, γ̇)``;
-damper force against the housing ``(x, y, ẋ, ẏ)``).
+against the journal ``(X, Y, Ẋ, Ẏ)`` relative to the housing, and against the pad's
+``(δ, γ, δ̇, γ̇)`` as combinations of those columns; damper force against the housing
+``(x, y, ẋ, ẏ)``).
 
 :func:`assemble_jacobian` chains them through the journal map ``T_j`` and the force inputs
 ``B_j`` and forms ``S = I − hγ J_v − (hγ)² J_p``, whose inverse solves the stage equations
