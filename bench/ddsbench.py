@@ -144,6 +144,8 @@ class ClockOrder:
         self.pairs = dict.fromkeys(topics, 0)
         self.clock_first_dds = dict.fromkeys(topics, 0)
         self.clock_first_app = dict.fromkeys(topics, 0)
+        self.first_clock: tuple[int, int] | None = None  # (sim ns, received ns)
+        self.last_clock: tuple[int, int] | None = None
 
     @staticmethod
     def _keep(d: OrderedDict, key: int, value: int) -> None:
@@ -159,6 +161,9 @@ class ClockOrder:
 
     def on_clock(self, t_ns: int, received: int) -> None:
         """A ``/clock`` of sim time ``t_ns`` received at ``received`` (DDS, ns)."""
+        if self.first_clock is None:
+            self.first_clock = (t_ns, received)
+        self.last_clock = (t_ns, received)
         self._keep(self.clocks, t_ns, received)
         for topic, chunks in self.chunks.items():
             if t_ns in chunks:
@@ -171,6 +176,14 @@ class ClockOrder:
             self._pair(topic, self.clocks[end], received, True)
         else:
             self._keep(self.chunks[topic], end, received)
+
+    def rate(self) -> float | None:
+        """Sim time over wall time between the first and the last ``/clock`` received (the
+        live real-time factor as a consumer sees it), ``None`` before two."""
+        if self.first_clock is None or self.last_clock[1] == self.first_clock[1]:
+            return None
+        return (self.last_clock[0] - self.first_clock[0]) / (self.last_clock[1]
+                                                           - self.first_clock[1])
 
     def summary(self) -> dict[str, dict[str, int]]:
         """Per data topic: pairs, /clock first by DDS time and by callback order."""
@@ -239,7 +252,8 @@ def consume(out: Path, with_fft: bool) -> None:
     finally:
         start = first_seen[0] if first_seen else time.time()
         out.write_text(json.dumps({"topics": {t: s.summary(start) for t, s in stats.items()},
-                                   "clock_order": order.summary()}))
+                                   "clock_order": order.summary(),
+                                   "clock_rate": order.rate()}))
         node.destroy_node()
         rclpy.try_shutdown()
 
@@ -262,6 +276,7 @@ class SessionResult:
     duration: float
     topics: dict[str, dict]
     clock_order: dict[str, dict[str, int]]
+    clock_rate: float | None
     processes: dict[str, tuple[dict[str, float], dict[str, float]]]
 
 
@@ -304,7 +319,7 @@ def run_session(label: str, nodes: dict[str, list[str]], duration: float, with_f
             for p in reversed(list(procs.values())):
                 p.__exit__()
     return SessionResult(label, duration, figures["topics"], figures["clock_order"],
-                         {n: (start[n], end[n]) for n in procs})
+                         figures["clock_rate"], {n: (start[n], end[n]) for n in procs})
 
 
 def print_topics(result: SessionResult) -> None:
@@ -321,6 +336,9 @@ def print_topics(result: SessionResult) -> None:
                f"{dds['p50']:7.2f} {dds['p99']:7.2f} {dds['max']:8.2f}")
         print(f"{topic:<22}{s['messages']:>7}{s['gaps']:>6}{s['lost']:>6}{s['reorders']:>6}"
               f"{first:>6}  {lat}")
+    if result.clock_rate is not None:
+        print(f"live real-time factor (sim time over wall time between the first and the last "
+              f"/clock the consumer received): {result.clock_rate:.2f}")
     print("/clock before the chunk it describes (of the pairs matched):")
     for topic, c in result.clock_order.items():
         if c["pairs"]:
