@@ -157,8 +157,13 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
     model = system.model
     om = model.speed if speed is None else speed
     g = model.gravity if gravity is None else gravity
-    K_f, F_f, offsets = static_fault_terms(model.rotor, [s.name for s in model.supports],
-                                           system.faults, n_dof=system.K.shape[0])
+    # the faults at t = 0: the couplings' pull, the housings' offsets, a damper's lock
+    # (:mod:`.damper_faults`), a pedestal's gap
+    state = system.fault_state(0.0)
+    fault_severity = state.flt_res[:, FR_SEV]
+    K_f, F_f = static_fault_terms(model.rotor, system.faults, fault_severity,
+                                  n_dof=system.K.shape[0])
+    offsets = state.offs
     K = system.K + K_f
     n = K.shape[0]
     sdofs = np.array([4 * nd + c for nd in system.support_nodes for c in (0, 1)])
@@ -179,8 +184,6 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
     n_s = len(system.support_nodes)
     n_p = system.n_pads
     n_d = system.n_dampers
-    # the faults at t = 0: a damper's lock (:mod:`.damper_faults`), a pedestal's gap
-    state = system.fault_state(0.0)
     locks = state.dmp_dmg
     k_d = S.damper_dyn[:, DD_K] + locks[:, DF_KLOCK]
     spring = [d for d in range(n_d) if k_d[d] > 0.0]
@@ -197,7 +200,7 @@ def static_equilibrium(system: RotorSystem, speed: float | None = None,
 
     p0 = 2 * n_s + 2 * n_p + 2 * len(spring)      # the pedestals' unknowns follow
     # each pedestal's mount: its gap at t = 0, stiffnesses, damping, vertical-only
-    severity = [float(state.flt_res[system.faults.index(f), FR_SEV]) for _, _, f in peds]
+    severity = [float(fault_severity[system.faults.index(f)]) for _, _, f in peds]
     mounts = [(s_f * f.model.clearance, f.model.inner_stiffness, f.model.stiffness,
                f.model.damping, f.model.direction == "vertical")
               for s_f, (_, _, f) in zip(severity, peds, strict=True)]

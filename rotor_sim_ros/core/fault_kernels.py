@@ -292,23 +292,21 @@ def fault_arrays(rotor, K: np.ndarray, supports, T: np.ndarray, Minv: np.ndarray
             "flt_K": kp, "flt_G": G, "flt_sup": sup, "flt_pad": pad}
 
 
-def static_fault_terms(rotor, support_names: list[str], faults: tuple[Fault, ...],
-                       t: float = 0.0, n_dof: int = 0
-                       ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Return the faults' static part at time ``t``, for the static equilibrium.
+def static_fault_terms(rotor, faults: tuple[Fault, ...], severity: np.ndarray,
+                       n_dof: int = 0) -> tuple[np.ndarray, np.ndarray]:
+    """Return the couplings' static part, for the static equilibrium.
 
-    ``(K_f, F_f, offsets)``: the couplings' stiffness and the force of their offset on the
-    ``n_dof`` structural DOFs (default: the shaft's), and each support's housing offset
-    ``(n_supports, 2)``, m.  Rubs (assumed clear of their ring), cracks and bows (rotating)
+    ``(K_f, F_f)``: the couplings' stiffness and the force of their offset on the ``n_dof``
+    structural DOFs (default: the shaft's), each coupling at its ``severity`` (in ``faults``
+    order: the ``FR_SEV`` column of :meth:`.system.RotorSystem.fault_state`).  Housing offsets
+    are that state's ``offs``; rubs (assumed clear of their ring), cracks and bows (rotating)
     have no static part.
     """
     n = n_dof or rotor.n_dof
     K = np.zeros((n, n))
     F = np.zeros(n)
-    offsets = np.zeros((len(support_names), 2))
-    for f in faults:
+    for f, s in zip(faults, severity, strict=True):
         m = f.model
-        s = float(f.growth.severity(t)[0])
         if isinstance(m, CouplingMisalignment):
             dofs = fault_dofs(rotor, m)
             kk = (m.lateral_stiffness, m.lateral_stiffness, m.angular_stiffness,
@@ -317,9 +315,7 @@ def static_fault_terms(rotor, support_names: list[str], faults: tuple[Fault, ...
             for dof, k, x0 in zip(dofs, kk, target, strict=True):
                 K[dof, dof] += k
                 F[dof] += k * s * x0
-        elif isinstance(m, HousingOffset):
-            offsets[support_names.index(m.support)] += s * np.asarray(m.offset)
-    return K, F, offsets
+    return K, F
 
 
 @njit
