@@ -704,14 +704,13 @@ def _pad_contact_derivatives(k, omega, params, node_off, trig, weights, work, ou
     o0 = node_off[k]
     nn = node_off[k + 1] - o0
     cp = params[k, P_CP]
-    r = params[k, P_ARM]
     thr = solid_threshold(params[k, P_CONTACT] / cp)
     dp = work[WORK_RATE, :nn]
     s_h = work[WORK_DU, :nn]
     s_dh = work[WORK_DV, :nn]
     c = work[WORK_DIA, :N_PAD_OUTPUTS]
-    for col in range(N_PAD_INPUTS):
-        _unit_sensitivity(col, trig, o0, nn, cp, r, s_h, s_dh)
+    for col in (PAD_X, PAD_Y, PAD_RATE + PAD_X, PAD_RATE + PAD_Y):
+        _unit_sensitivity(col, trig, o0, nn, cp, s_h, s_dh)
         for i in range(nn):
             dp[i] = 0.0
             if thr - work[WORK_H, i] > 0.0:
@@ -724,27 +723,22 @@ def _pad_contact_derivatives(k, omega, params, node_off, trig, weights, work, ou
 
 
 @njit
-def _unit_sensitivity(c, trig, o0, nn, cp, r, s_h, s_dh):
-    """Nodal film sensitivities of a unit input ``c``.
+def _unit_sensitivity(c, trig, o0, nn, cp, s_h, s_dh):
+    """Nodal film sensitivities of a unit journal input ``c``.
 
-    The change of ``h̄`` and ``∂h̄/∂θ`` (eqs (7), (9)) per unit input ``c`` of ``(X, Y, δ, γ)``,
-    or of ``∂h̄/∂t`` (eq (8)) per unit rate ``c − PAD_RATE`` of ``(Ẋ, Ẏ, δ̇, γ̇)``.
+    The change of ``h̄`` and ``∂h̄/∂θ`` (eqs (7), (9)) per unit ``X`` or ``Y``, or of ``∂h̄/∂t``
+    (eq (8)) per unit ``Ẋ`` or ``Ẏ`` (``c − PAD_RATE``); the tilt's and the pivot's follow
+    from them (:func:`_tilt_and_pivot_columns`).
     """
-    k = c % PAD_RATE
+    along_x = c % PAD_RATE == PAD_X
     for i in range(nn):
         j = o0 + i
-        if k == PAD_X:
+        if along_x:
             s_h[i] = -trig[T_COS, j] / cp
             s_dh[i] = trig[T_SIN, j] / cp
-        elif k == PAD_Y:
+        else:
             s_h[i] = -trig[T_SIN, j] / cp
             s_dh[i] = -trig[T_COS, j] / cp
-        elif k == PAD_DELTA:
-            s_h[i] = -r / cp * trig[T_SIN_PIVOT, j]
-            s_dh[i] = -r / cp * trig[T_COS_PIVOT, j]
-        else:
-            s_h[i] = trig[T_COS_PIVOT, j] / cp
-            s_dh[i] = -trig[T_SIN_PIVOT, j] / cp
 
 
 @njit
@@ -761,8 +755,8 @@ def pad_film_derivatives(journal, pads, omega, params, pad_bearing, node_off, tr
     sensitivities of eqs (7), (9) (``∂A/∂x`` through ``d(h̄³/k)/dh̄``, Ng–Pan–Elrod factors
     included), a rate only the load through eq (8).  Each of the journal's columns (``X, Y``
     and their rates) is one solve with the factors of the free set; the tilt's and the pivot's
-    are combinations of them (:func:`_pad_film_columns`); the pad's share (``damage``) scales
-    them.
+    are combinations of them (:func:`_tilt_and_pivot_columns`); the pad's share (``damage``)
+    scales them.
     """
     for k in range(params.shape[0]):
         o0 = node_off[k]
@@ -800,6 +794,7 @@ def pad_film_derivatives(journal, pads, omega, params, pad_bearing, node_off, tr
             pad_film_geometry(k, journal, pads, params, pad_bearing, node_off, trig, damage,
                               work)
             _pad_contact_derivatives(k, omega, params, node_off, trig, weights, work, out)
+        _tilt_and_pivot_columns(k, trig, o0, params[k, P_ARM], out)
         if share != 1.0:
             for o in range(N_PAD_OUTPUTS):
                 for c in range(N_PAD_INPUTS):
@@ -818,7 +813,6 @@ def _pad_film_columns(k, omega, params, node_off, trig, weights, fixed, out, pre
     nn = node_off[k + 1] - o0
     fx_set = fixed[o0:o0 + nn]
     cp = params[k, P_CP]
-    r = params[k, P_ARM]
     dth = params[k, P_DTH]
     b1 = params[k, P_B1]
     b2 = params[k, P_B2]
@@ -853,7 +847,7 @@ def _pad_film_columns(k, omega, params, node_off, trig, weights, fixed, out, pre
     s_h = work[WORK_HT, :nn]    # sensitivity of h̄ (positions) or of ∂h̄/∂t (rates)
     tmp = work[WORK_RATE, :nn]  # sensitivity of ∂h̄/∂θ (positions)
     for c in (PAD_X, PAD_Y, PAD_RATE + PAD_X, PAD_RATE + PAD_Y):
-        _unit_sensitivity(c, trig, o0, nn, cp, r, s_h, tmp)
+        _unit_sensitivity(c, trig, o0, nn, cp, s_h, tmp)
         if c < PAD_RATE:
             if solid:
                 for i in range(nn):
@@ -868,9 +862,18 @@ def _pad_film_columns(k, omega, params, node_off, trig, weights, fixed, out, pre
             assemble_load(s_h, dth, b2, periodic, rhs)
         solve_factored(fac, rhs, fx_set, periodic, dp)
         pad_outputs(weights, o0, nn, dp, out[k, :, c])
-    # the tilt and the pivot move h̄ through cos(θ − θp), sin(θ − θp) (eq (7)), combinations of
-    # the journal's cos θ, sin θ: with the pivot angle θp, their sensitivities (and so their
-    # columns, linear in them) are δ = a (cos θp · Y − sin θp · X), γ = −(cos θp · X + sin θp · Y)
+
+
+@njit
+def _tilt_and_pivot_columns(k, trig, o0, r, out):
+    """Fill pad ``k``'s tilt and pivot columns of ``out`` from its journal columns.
+
+    The tilt and the pivot move ``h̄`` through ``cos(θ − θp)``, ``sin(θ − θp)`` (eq (7)),
+    combinations of the journal's ``cos θ``, ``sin θ``: with the pivot angle ``θp`` their
+    sensitivities, and so every output's derivative (film and contact, linear in them), are
+    ``δ = a (cos θp · Y − sin θp · X)`` and ``γ = −(cos θp · X + sin θp · Y)``, positions and
+    rates alike.
+    """
     cos_p, sin_p = _pivot_angle(trig, o0)
     for base in (0, PAD_RATE):
         for o in range(N_PAD_OUTPUTS):
