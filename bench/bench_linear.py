@@ -24,6 +24,7 @@ Usage: ``python bench/bench_linear.py [--seconds 0.1]``
 from __future__ import annotations
 
 import argparse
+import copy
 import os
 import time
 from dataclasses import replace
@@ -80,7 +81,7 @@ def run(model: Model, method: str, seconds: float, **settings) -> tuple[Simulati
                                                                           np.ndarray, float]:
     """A run of ``seconds``: (its simulation at the start, times, probes, CPU s)."""
     sim = Simulation(model, method=method, **settings)
-    start = Simulation(model, method=method, **settings)
+    start = copy.deepcopy(sim)
     t0 = time.process_time()
     chunk = sim.advance(int(round(seconds / sim.dt)))
     return start, chunk.times, chunk.data["probes"], time.process_time() - t0
